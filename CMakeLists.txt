@@ -1,0 +1,56 @@
+# suspension: effective viscosity of fluid-proppant slurries by particle simulation
+# (Kuzkin, Krivtsov & Linkov, arXiv:1310.2720), the closures fitted to it, and a PKN
+# fracture demo that uses them.
+cmake_minimum_required(VERSION 3.25)
+project(suspension VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Effective viscosity of fluid-proppant slurries: particle simulation, closures, PKN demo")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(SUSPENSION_IS_TOP_LEVEL ${PROJECT_IS_TOP_LEVEL})
+option(SUSPENSION_BUILD_TESTS "Build the test suite" ${SUSPENSION_IS_TOP_LEVEL})
+option(SUSPENSION_INSTALL "Generate the install rules" ${SUSPENSION_IS_TOP_LEVEL})
+option(SUSPENSION_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SUSPENSION_NATIVE "Tune for this CPU (-march=native); off for portable binaries" OFF)
+
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+# Installed binaries find the installed libraries wherever the tree is put.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(SuspensionWarnings)
+
+# Dependencies: all from Debian's packages (.ci/packages), never downloaded.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(SUNDIALS REQUIRED)
+find_package(CLI11 QUIET CONFIG)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Threads REQUIRED)
+
+# Provenance compiled into every product: the commit and the build date.
+include(SuspensionVersion)
+
+add_subdirectory(libsuspension)
+add_subdirectory(frac1d)
+
+if(SUSPENSION_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(SUSPENSION_INSTALL)
+  include(SuspensionInstall)
+endif()

@@ -1,0 +1,1 @@
+# frac1d: filled in by the frac1d component.

@@ -1,0 +1,16 @@
+# libsuspension: the library (closures, particle simulations, analysis) and the
+# `suspension` command. One folder per physics family under src/, each with its own
+# CMakeLists.txt and README.md; public headers under include/suspension/.
+set(SUSPENSION_INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/include)
+
+add_subdirectory(src/common)    # errors, atomic files, HDF5, YAML, gnuplot (internal, static)
+# suspension::closure (shared; C and C++ API, fitting) and the other components:
+foreach(component closure analysis particles rigid pd sph channel campaign)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${component}/CMakeLists.txt)
+    add_subdirectory(src/${component})
+  endif()
+endforeach()
+add_subdirectory(src/app)       # the `suspension` command
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

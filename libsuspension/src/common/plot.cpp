@@ -1,0 +1,151 @@
+// PNG figures through gnuplot (see plot.hpp). One data file per series and one script
+// in a private temporary directory; gnuplot writes the PNG to a temporary name that is
+// renamed into place, so a failed plot never leaves a broken picture behind.
+#include <suspension/common/atomic_file.hpp>
+#include <suspension/common/error.hpp>
+#include <suspension/common/plot.hpp>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace suspension::plot {
+namespace {
+
+std::string quote(const std::string& text) {
+  std::string out = "\"";
+  for (char ch : text) {
+    if (ch == '"' || ch == '\\') out += '\\';
+    out += ch;
+  }
+  return out + "\"";
+}
+
+class TempDir {
+ public:
+  TempDir() {
+    std::string pattern = (std::filesystem::temp_directory_path() / "suspension-plot-XXXXXX").string();
+    if (::mkdtemp(pattern.data()) == nullptr) throw Error("cannot create a temporary directory");
+    path_ = pattern;
+  }
+  ~TempDir() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+void write_series(const Series& s, const std::filesystem::path& file) {
+  std::ofstream out(file);
+  out.precision(17);
+  const bool errors = !s.y_error.empty();
+  if (s.x.size() != s.y.size() || (errors && s.y_error.size() != s.y.size())) {
+    throw Error("plot: series '" + s.title + "' has x, y and error lists of different lengths");
+  }
+  for (std::size_t i = 0; i < s.x.size(); ++i) {
+    if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
+      out << "\n";  // a gap: gnuplot breaks the line there
+      continue;
+    }
+    out << s.x[i] << ' ' << s.y[i];
+    if (errors) out << ' ' << s.y_error[i];
+    out << '\n';
+  }
+}
+
+void write_panel(std::ostream& script, const Figure& f, const std::filesystem::path& dir,
+                 int panel) {
+  script << "reset\nset grid\nset key top left box opaque\nset tics nomirror\n";
+  if (!f.title.empty()) script << "set title " << quote(f.title) << "\n";
+  script << "set xlabel " << quote(f.x_label) << "\nset ylabel " << quote(f.y_label) << "\n";
+  if (f.log_x) script << "set logscale x\n";
+  if (f.log_y) script << "set logscale y\n";
+  if (!f.x_range.empty()) script << "set xrange " << f.x_range << "\n";
+  if (!f.y_range.empty()) script << "set yrange " << f.y_range << "\n";
+  if (!f.extra_commands.empty()) script << f.extra_commands << "\n";
+  if (f.series.empty()) {
+    script << "set label 1 'no data' at graph 0.5, graph 0.5 center\nplot NaN notitle\n";
+    return;
+  }
+  script << "plot ";
+  for (std::size_t i = 0; i < f.series.size(); ++i) {
+    const auto& s = f.series[i];
+    std::ostringstream name;
+    name << 'p' << panel << 's' << i << ".dat";
+    const auto data = dir / name.str();
+    write_series(s, data);
+    const char* using_columns = s.y_error.empty() ? "1:2" : "1:2:3";
+    script << (i ? ", \\\n     " : "") << quote(data.string()) << " using " << using_columns
+           << " with " << s.style << ' ' << s.extra << " title " << quote(s.title);
+  }
+  script << "\n";
+}
+
+void render(const std::vector<Figure>& panels, int rows, int cols,
+            const std::filesystem::path& png) {
+  if (!available()) {
+    throw Error("cannot draw " + png.string() +
+                ": gnuplot with the pngcairo terminal is not installed (Debian package gnuplot-nox)");
+  }
+  TempDir dir;
+  const int width = panels.empty() ? 900 : panels.front().width * cols;
+  const int height = panels.empty() ? 600 : panels.front().height * rows;
+  AtomicFile out(png);
+  const auto script_path = dir.path() / "figure.gp";
+  {
+    std::ofstream script(script_path);
+    script << "set terminal pngcairo size " << width << "," << height
+           << " enhanced font 'DejaVu Sans,11'\n";
+    script << "set output " << quote(out.temp_path().string()) << "\n";
+    if (rows * cols > 1) script << "set multiplot layout " << rows << "," << cols << "\n";
+    for (std::size_t p = 0; p < panels.size(); ++p) {
+      write_panel(script, panels[p], dir.path(), static_cast<int>(p));
+    }
+    if (rows * cols > 1) script << "unset multiplot\n";
+    script << "set output\n";
+  }
+  const auto log = dir.path() / "gnuplot.log";
+  const std::string command = "gnuplot " + quote(script_path.string()) + " > " +
+                              quote(log.string()) + " 2>&1";
+  const int status = std::system(command.c_str());
+  if (status != 0) {
+    std::ifstream in(log);
+    std::stringstream text;
+    text << in.rdbuf();
+    throw Error("gnuplot failed drawing " + png.string() + ": " + text.str());
+  }
+  out.commit();
+}
+
+}  // namespace
+
+bool available() {
+  static const bool found = [] {
+    return std::system("echo 'set terminal pngcairo' | gnuplot > /dev/null 2>&1") == 0;
+  }();
+  return found;
+}
+
+void to_png(const Figure& figure, const std::filesystem::path& png) {
+  render({figure}, 1, 1, png);
+}
+
+void to_png(const std::vector<Figure>& panels, int rows, int cols,
+            const std::filesystem::path& png) {
+  if (rows < 1 || cols < 1 || static_cast<int>(panels.size()) > rows * cols) {
+    throw Error("plot: " + std::to_string(panels.size()) + " panels do not fit a " +
+                std::to_string(rows) + " x " + std::to_string(cols) + " layout");
+  }
+  render(panels, rows, cols, png);
+}
+
+}  // namespace suspension::plot
