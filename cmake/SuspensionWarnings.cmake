@@ -4,6 +4,11 @@ add_library(suspension_warnings INTERFACE)
 target_compile_options(suspension_warnings INTERFACE
   $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion>
   $<$<COMPILE_LANGUAGE:C>:-Wall -Wextra -Wpedantic>)
+# GCC 12 reports bogus -Wrestrict on std::string concatenation inside libstdc++
+# (GCC bug 105329); it is not about our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(suspension_warnings INTERFACE $<$<COMPILE_LANGUAGE:CXX>:-Wno-restrict>)
+endif()
 if(SUSPENSION_NATIVE)
   target_compile_options(suspension_warnings INTERFACE -march=native)
 endif()

@@ -131,9 +131,10 @@ void write_units(hid_t object, const std::string& units, const std::filesystem::
 std::string read_fixed_or_variable_string(hid_t object, hid_t type, bool is_attribute,
                                           const std::filesystem::path& file,
                                           const std::string& path) {
+  // The memory type is a copy of the stored one: HDF5 cannot convert between the
+  // ASCII and UTF-8 character sets, so both must carry the same one.
   if (H5Tis_variable_str(type) > 0) {
-    Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
-    H5Tset_size(mem.get(), H5T_VARIABLE);
+    Handle mem(H5Tcopy(type), H5Tclose);
     char* buffer = nullptr;
     const herr_t status = is_attribute ? H5Aread(object, mem.get(), &buffer)
                                        : H5Dread(object, mem.get(), H5S_ALL, H5S_ALL,
@@ -145,8 +146,7 @@ std::string read_fixed_or_variable_string(hid_t object, hid_t type, bool is_attr
   }
   const std::size_t size = H5Tget_size(type);
   std::string value(size, '\0');
-  Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
-  H5Tset_size(mem.get(), size);
+  Handle mem(H5Tcopy(type), H5Tclose);
   H5Tset_strpad(mem.get(), H5T_STR_NULLPAD);
   const herr_t status = is_attribute
                             ? H5Aread(object, mem.get(), value.data())

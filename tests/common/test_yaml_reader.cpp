@@ -1,0 +1,73 @@
+// yaml::Reader: every error names the file, the full key, the value and the range.
+#include <suspension/common/error.hpp>
+#include <suspension/common/yaml_reader.hpp>
+
+#include <gtest/gtest.h>
+
+using suspension::InputError;
+using suspension::yaml::Reader;
+
+namespace {
+// Runs `body`, expects an InputError whose message holds every one of `parts`.
+template <class Body>
+void expect_input_error(Body body, std::initializer_list<const char*> parts) {
+  try {
+    body();
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    for (const char* part : parts) {
+      EXPECT_NE(std::string(e.what()).find(part), std::string::npos)
+          << "missing '" << part << "' in: " << e.what();
+    }
+  }
+}
+}  // namespace
+
+TEST(YamlReader, ReadsValuesAndDefaults) {
+  auto r = Reader::load_string(
+      "concentration: 0.3\nsteps: 1e5\nplacement: lattice\nthermostat: {time_constant: 2}\n"
+      "times: [1, 2.5]\nflag: true\n",
+      "scene.yaml");
+  EXPECT_DOUBLE_EQ(r.number("concentration", 0, suspension::yaml::closed(0, 0.7)), 0.3);
+  EXPECT_EQ(r.integer("steps", 1, 1), 100000);
+  EXPECT_EQ(r.choice("placement", "auto", {"random", "lattice", "auto"}), "lattice");
+  EXPECT_EQ(r.integer("seed", 7), 7);
+  auto th = r.child("thermostat");
+  EXPECT_DOUBLE_EQ(th.number("time_constant", 1.0, suspension::yaml::positive()), 2.0);
+  EXPECT_DOUBLE_EQ(th.number("strip_width", 5.0), 5.0);
+  EXPECT_EQ(r.numbers("times", {}), (std::vector<double>{1, 2.5}));
+  EXPECT_TRUE(r.boolean("flag", false));
+  auto absent = r.child("absent");
+  EXPECT_DOUBLE_EQ(absent.number("x", 4.0), 4.0);
+  EXPECT_NO_THROW(th.finish());
+  EXPECT_NO_THROW(r.finish());
+}
+
+TEST(YamlReader, OutOfRangeNamesKeyValueAndRange) {
+  auto r = Reader::load_string("concentration: 0.8\n", "scene.yaml");
+  expect_input_error([&] { r.number("concentration", 0, suspension::yaml::closed(0, 0.7)); },
+                     {"scene.yaml", "concentration", "0.8", "[0, 0.7]"});
+}
+
+TEST(YamlReader, WrongTypeAndUnknownKeysAreErrors) {
+  auto r = Reader::load_string("steps: many\nthermostat: {time_constnat: 1}\n", "s.yaml");
+  expect_input_error([&] { r.integer("steps", 1); }, {"s.yaml", "steps", "many", "integer"});
+  auto th = r.child("thermostat");
+  (void)th.number("time_constant", 1.0);
+  expect_input_error([&] { th.finish(); }, {"thermostat.time_constnat", "unknown", "time_constant"});
+  auto r2 = Reader::load_string("placement: diagonal\n", "s.yaml");
+  expect_input_error([&] { r2.choice("placement", "auto", {"random", "lattice", "auto"}); },
+                     {"placement", "diagonal", "random | lattice | auto"});
+  auto r3 = Reader::load_string("times: [1, x]\n", "s.yaml");
+  expect_input_error([&] { r3.numbers("times", {}); }, {"times[1]", "x"});
+  auto r4 = Reader::load_string("steps: 2.5\n", "s.yaml");
+  expect_input_error([&] { r4.integer("steps", 1); }, {"steps", "2.5"});
+  auto r5 = Reader::load_string("x: 1\n", "s.yaml");
+  expect_input_error([&] { r5.number_required("c_star"); }, {"c_star", "required"});
+}
+
+TEST(YamlReader, BrokenYamlAndMissingFilesAreErrors) {
+  EXPECT_THROW(Reader::load_string("a: [1, 2\n", "bad.yaml"), suspension::Error);
+  EXPECT_THROW(Reader::load_file("/nonexistent/scene.yaml"), InputError);
+  EXPECT_THROW(Reader::load_string("just a string", "scalar.yaml"), InputError);
+}
