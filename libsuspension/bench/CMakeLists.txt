@@ -1,0 +1,7 @@
+# Benchmarks (not tests): the PD engine against LAMMPS on the same system. See README.md.
+add_executable(pd_throughput pd_throughput.cpp)
+target_link_libraries(pd_throughput PRIVATE suspension_pd $<TARGET_NAME_IF_EXISTS:suspension_channel> suspension_common)
+suspension_target_defaults(pd_throughput)
+add_executable(pd_lammps_table pd_lammps_table.cpp)
+target_link_libraries(pd_lammps_table PRIVATE suspension_pd $<TARGET_NAME_IF_EXISTS:suspension_channel> suspension_common)
+suspension_target_defaults(pd_lammps_table)

@@ -1,0 +1,44 @@
+// PD engine throughput on the pure-fluid channel (the benchmark's "our side"; see
+// bench/README.md). Usage:
+//   pd_throughput N STEPS THREADS [WARMUP]
+// Builds the §3 reference system scaled to N fluid particles (eq. 8), runs WARMUP steps
+// (default 200), then STEPS timed steps, and prints one line:
+//   pd N=<fluid> particles=<all incl. walls> threads=<T> steps=<S> seconds=<s>
+//      particle_steps_per_s=<fluid particles x steps / s> rebuilds=<list builds>
+// Particle-steps count the mobile fluid particles (the walls are frozen), the same count
+// as LAMMPS's integrated group.
+#include <suspension/pd/particle_dynamics.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+int main(int argc, char** argv) {
+  if (argc < 4) {
+    std::fprintf(stderr, "usage: %s N STEPS THREADS [WARMUP]\n", argv[0]);
+    return 2;
+  }
+  suspension::pd::Parameters p;
+  p.fluid_particles = std::atoll(argv[1]);
+  const long steps = std::atol(argv[2]);
+  p.threads = std::atoi(argv[3]);
+  const long warmup = argc > 4 ? std::atol(argv[4]) : 200;
+  p.seed = 7;
+  suspension::pd::ParticleDynamics sim(p);
+  sim.advance(warmup);
+  const auto builds0 = sim.list_stats().rebuilds;
+  const auto t0 = std::chrono::steady_clock::now();
+  sim.advance(steps);
+  const auto t1 = std::chrono::steady_clock::now();
+  const double seconds = std::chrono::duration<double>(t1 - t0).count();
+  const auto fluid = sim.constants().fluid_particles;
+  const auto s = sim.sample();
+  std::printf("pd N=%lld particles=%zu threads=%d steps=%ld seconds=%.4f particle_steps_per_s=%.6e rebuilds=%lld "
+              "pairs=%zu T/fa=%.4f v_av=%.5f\n",
+              static_cast<long long>(fluid), sim.particles().size(), p.threads, steps, seconds,
+              static_cast<double>(fluid) * static_cast<double>(steps) / seconds,
+              static_cast<long long>(sim.list_stats().rebuilds - builds0), sim.list_stats().pairs,
+              s.temperature / (sim.derived().force * sim.derived().distance), s.v_av);
+  return 0;
+}

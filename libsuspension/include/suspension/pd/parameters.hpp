@@ -1,0 +1,89 @@
+// Parameters of a PD channel simulation (§2.1 and §3 of the seed paper), as a plain
+// struct with the paper's values as defaults, and the quantities derived from them at
+// the resolution N by the scaling relations (8). The physics never sees YAML: the scene
+// is read into this struct by pd/scene.cpp.
+//
+// Units: the paper's unit system, in which the reference system (N0 = 4e4 particles)
+// has m = 0.09, a = 0.3, f = 0.3 (so v_s = sqrt(6fa/m) = 2.449 and t* = 2 pi sqrt(ma/6f)
+// = 0.7695). Ratios marked (a), (t*), (v_s), (fa) are in those units of the simulated
+// resolution N.
+#pragma once
+
+#include <suspension/rigid/placement.hpp>
+
+#include <cstdint>
+#include <string>
+
+namespace suspension::pd {
+
+struct Parameters {
+  // Resolution and suspension.
+  std::int64_t fluid_particles = 40000;  // N: the fluid lattice is n x n, n = round(sqrt(N))
+  double concentration = 0.0;            // c = pi R^2 N_p / L^2, in [0, 0.7]
+  double radius_over_length = 0.05;      // R / L (§3: 1/20)
+  double density_ratio = 2.0;            // rho_p / rho_f (§3: 2)
+  rigid::Placement placement = rigid::Placement::automatic;  // random (c <= 0.4) | lattice
+
+  // Reference system of §3 at N0 (scaled to N by eq. 8).
+  double reference_particles = 4e4;  // N0
+  double mass = 0.09;                // m at N0
+  double distance = 0.3;             // a at N0
+  double force = 0.3;                // f at N0
+  double body_force = 2.58e-5;       // m g / f at N0 and c = 0 (g scales as N0/N, eq. 8)
+  bool body_force_on = true;         // false: no driving (equilibrium / NVE runs)
+
+  // Numerical parameters of §3 (dimensionless).
+  double lattice_ratio = 0.98;     // a0 / a
+  double cutoff_ratio = 2.1;       // a_cut / a
+  double time_step = 0.01;         // dt / t*
+  double random_velocity = 0.14;   // v0 / v_s
+
+  // Berendsen strip thermostat.
+  bool thermostat_on = true;
+  double strip_width = 5.0;       // (a): strip x in [0, 5a)
+  double time_constant = 1.0;     // (t*): Berendsen tau (see README for the choice)
+  double temperature = 0.125;     // T / (f a), T = thermal kinetic energy per particle
+
+  // Initial flow: Poiseuille u(y) = rho_f g y (L - y) / (2 mu0) of the pure fluid.
+  // mu0 <= 0: the built-in estimate (README), scaled to N by (8): mu ~ sqrt(N0/N).
+  double initial_viscosity = 0.0;  // mu0 (paper units of the resolution N)
+  bool initial_flow = true;        // false: start at rest (plus the random velocities)
+
+  // Construction details (the paper is silent; see README).
+  int wall_rows = 2;               // rows of frozen fluid particles per wall (§2: two)
+  double skin = 0.3;               // (a): Verlet-list skin
+  double disc_gap = 1.0;           // (a): minimum gap between disc surfaces at placement
+  double wall_clearance = 1.0;     // (a): minimum gap between a disc surface and a wall
+  double fluid_exclusion = 1.0;    // (a): fluid sites within R + this of a disc centre are removed
+
+  std::uint64_t seed = 1;
+  int threads = 1;
+};
+
+// Quantities at the resolution N (eq. 8) and of the constructed system.
+struct Derived {
+  int columns = 0;                  // n: fluid lattice n x n
+  std::int64_t lattice_sites = 0;   // n^2 (= N used in eq. 8)
+  double scale = 1;                 // N0 / N
+  double distance = 0, mass = 0, force = 0;  // a, m, f at N (eq. 8)
+  double spacing = 0;               // a0 = 0.98 a
+  double length = 0;                // L = n a0
+  double sound_speed = 0;           // v_s = sqrt(6 f a / m) (independent of N)
+  double time_unit = 0;             // t* = 2 pi sqrt(m a / 6 f)
+  double time_step = 0;             // dt
+  double cutoff = 0;                // a_cut
+  double fluid_density = 0;         // rho_f = m / a0^2
+  double reference_body_force = 0;  // g at c = 0: (N0/N) (mg/f)_0 f0 / m0
+  double radius = 0;                // R = (R/L) L
+  std::int64_t discs = 0;           // N_p = round(c L^2 / (pi R^2))
+  double initial_viscosity = 0;     // mu0 used for the initial profile
+  double temperature = 0;           // T0 = (T/fa) f a
+};
+
+Derived derive(const Parameters& p);
+
+// The built-in a-priori estimate of the pure-fluid viscosity at resolution N, in paper
+// units (README: measured once at N0 with the default parameters, scaled by eq. 8).
+double estimated_viscosity(const Parameters& p);
+
+}  // namespace suspension::pd

@@ -1,0 +1,100 @@
+// The PD channel simulation of the seed paper (§2.1): fluid particles interacting by the
+// spline force (6), rigid proppant discs of ring particles (Fig. 1, eq. 7), walls of
+// frozen fluid particles, body force g along x on every mobile particle, Berendsen strip
+// thermostat, symplectic leap-frog with dt = 0.01 t*. Implements channel::Simulation,
+// so the run driver (src/channel) measures mu_s from v_av by eq. (5).
+//
+// One step (kick-drift-kick form of the leap-frog, see README):
+//   v += (F/m + g) dt/2;  x += v dt         (fluid; discs: V, omega, centre, angle)
+//   members placed rigidly; Verlet list rebuilt (with spatial sort) if a particle moved
+//   more than skin/2; pair forces (6) and the disc-disc law; F, torque of the discs;
+//   v += (F/m + g) dt/2;  thermostat on the strip.
+// The pieces are separate classes (particles/, rigid/, pd/spline_pair, pd/strip_thermostat);
+// this class only owns the state and the order of the phases.
+#pragma once
+
+#include <suspension/channel/simulation.hpp>
+#include <suspension/particles/channel_box.hpp>
+#include <suspension/particles/pair_forces.hpp>
+#include <suspension/particles/particle_arrays.hpp>
+#include <suspension/particles/random.hpp>
+#include <suspension/particles/verlet_list.hpp>
+#include <suspension/pd/parameters.hpp>
+#include <suspension/pd/spline_pair.hpp>
+#include <suspension/pd/strip_thermostat.hpp>
+#include <suspension/rigid/rigid_discs.hpp>
+
+#include <optional>
+
+namespace suspension::pd {
+
+// Neighbour-list counters (diagnostics, benchmark).
+struct ListStats {
+  std::int64_t rebuilds = 0;   // list builds since construction (or resume)
+  std::size_t pairs = 0;       // listed pairs at the last build (all classes)
+};
+
+class ParticleDynamics final : public channel::Simulation {
+ public:
+  // Builds the initial state (lattice, discs, velocities) from the parameters.
+  // Throws suspension::Error if the discs cannot be placed.
+  explicit ParticleDynamics(const Parameters& params);
+
+  // channel::Simulation
+  std::string method() const override { return "pd"; }
+  void advance(std::int64_t steps) override;
+  std::int64_t step_count() const override { return step_; }
+  double time() const override { return static_cast<double>(step_) * derived_.time_step; }
+  double time_step() const override { return derived_.time_step; }
+  channel::Sample sample() const override;
+  void add_to_profile(channel::ProfileBins& bins) const override;
+  channel::ChannelConstants constants() const override;
+  channel::Snapshot snapshot() const override;
+  void check_health() const override;
+  void write_checkpoint(h5::File& file, const std::string& group) const override;
+  void read_checkpoint(const h5::File& file, const std::string& group) override;
+  void write_parameters(h5::File& file, const std::string& object) const override;
+
+  // For tests and diagnostics.
+  const Parameters& params() const { return params_; }
+  const Derived& derived() const { return derived_; }
+  const particles::ChannelBox& box() const { return box_; }
+  const particles::ParticleArrays& particles() const { return particles_; }
+  particles::ParticleArrays& mutable_particles() { return particles_; }
+  const rigid::RigidDiscs* discs() const { return discs_ ? &*discs_ : nullptr; }
+  rigid::RigidDiscs* mutable_discs() { return discs_ ? &*discs_ : nullptr; }
+  const StripThermostat* thermostat() const { return thermostat_ ? &*thermostat_ : nullptr; }
+  const ListStats& list_stats() const { return stats_; }
+  double body_force() const { return body_force_; }          // g (acceleration along x)
+  double suspension_density() const { return density_; }     // rho_s, eq. (5)
+  double potential_energy() const;
+  double kinetic_energy() const;
+  // After editing positions/velocities by hand (tests): rebuild the list and forces.
+  void refresh();
+
+ private:
+  void build_initial_state();
+  void rebuild_list(bool sort);
+  void compute_forces();
+  void kick(double dt);
+  void drift(double dt);
+  void step();
+
+  Parameters params_;
+  Derived derived_;
+  particles::ChannelBox box_;
+  particles::ParticleArrays particles_;
+  std::optional<rigid::RigidDiscs> discs_;  // absent for c = 0 (no rigid-body arrays)
+  std::optional<StripThermostat> thermostat_;
+  SplinePair fluid_law_;
+  RepulsivePair contact_law_;
+  particles::VerletList list_;
+  particles::ForceAccumulator forces_;
+  particles::Random random_;
+  double body_force_ = 0;  // g(c) = g0 rho_f / rho_s
+  double density_ = 0;     // rho_s
+  std::int64_t step_ = 0;
+  ListStats stats_;
+};
+
+}  // namespace suspension::pd

@@ -1,0 +1,102 @@
+// The PD pair force, eq. (6) of the seed paper (the "spline potential" of Krivtsov):
+//
+//   F_ij = (f k(r) / a) ((a/r)^8 - (a/r)^14) r_ij,   r_ij = r_j - r_i,   (force on i)
+//   k(r) = 1                                          r < b
+//        = (1 - ((r^2 - b^2)/(a_cut^2 - b^2))^2)^2    b <= r < a_cut
+//        = 0                                          r >= a_cut
+//   b = (13/7)^(1/6) a (the inflection point of the 8-14 force), a_cut = 2.1 a.
+//
+// Sign: for r < a the bracket is negative, so F_ij points along -r_ij, away from j:
+// repulsive, as it must be. In the convention of the pair loop (particles/pair_forces.hpp:
+// force on i = force_over_r * (r_i - r_j), positive = repulsive):
+//   force_over_r(r^2) = (f/a) k (s^7 - s^4),   s = a^2/r^2.
+// The force uses only r^2: no square root, and the clamp of u to [0, 1] makes k = 1
+// below b and k = 0 at and beyond a_cut without a branch.
+//
+// Potential: U(r) = int_r^a_cut F(s) ds in closed form. With tau = r^2/a^2,
+//   U = (f a / 2) int_tau^tau_c k(t) (t^-7 - t^-4) dt,
+// and k is a polynomial of degree 4 in t, so the integrand is a sum of powers of t (one
+// of them t^-1, giving a logarithm). For r < b, k = 1 and U is the 8-14 (12-6 in energy)
+// form plus the constant U(b): the well depth at r = a is U(a) ~ -fa/12 (exactly
+// -fa/12 + (spline correction, ~1e-3 fa)).
+#pragma once
+
+namespace suspension::pd {
+
+class SplinePair {
+ public:
+  struct Params {
+    double distance = 1;       // a, equilibrium distance
+    double force = 1;          // f, force constant
+    double cutoff_ratio = 2.1; // a_cut / a
+    // Precomputed from the above by make().
+    double a2 = 1, b2 = 1, cutoff2 = 1, inv_spline_width = 1, f_over_a = 1;
+    double tau_b = 1, tau_c = 1;   // b^2/a^2, a_cut^2/a^2
+    double kappa[5] = {1, 0, 0, 0, 0};  // k(tau) = sum kappa_n tau^n on [tau_b, tau_c]
+    double energy_at_b = 0;        // U(b) / (f a)
+  };
+  // a > 0, f > 0, cutoff_ratio > (13/7)^(1/6).
+  static Params make(double distance, double force, double cutoff_ratio = 2.1);
+
+  explicit SplinePair(const Params& p) : p_(p) {}
+  const Params& params() const { return p_; }
+  double cutoff2() const { return p_.cutoff2; }
+
+  // |F|/r (> 0 repulsive) from r^2; exactly 0 for r >= a_cut.
+  double force_over_r(double r2) const noexcept {
+    const double s = p_.a2 / r2;
+    const double s2 = s * s;
+    const double s4 = s2 * s2;
+    const double s7 = s4 * s2 * s;
+    double u = (r2 - p_.b2) * p_.inv_spline_width;
+    u = u < 0.0 ? 0.0 : (u > 1.0 ? 1.0 : u);
+    const double w = 1.0 - u * u;
+    return p_.f_over_a * (w * w) * (s7 - s4);
+  }
+  // The spline factor k(r) from r^2.
+  double spline(double r2) const noexcept {
+    double u = (r2 - p_.b2) * p_.inv_spline_width;
+    u = u < 0.0 ? 0.0 : (u > 1.0 ? 1.0 : u);
+    const double w = 1.0 - u * u;
+    return w * w;
+  }
+  // U(r) from r^2, closed form (see above); 0 for r >= a_cut.
+  double energy(double r2) const noexcept;
+
+ private:
+  Params p_;
+};
+
+// Proppant-proppant law (members of different discs): eq. (6) truncated at r = a, i.e.
+// only its repulsive branch (the choice the paper makes for SPH, §2.2; see README):
+//   force_over_r = (f/a)(s^7 - s^4) for r < a, 0 beyond;   U = fa/12 (s^6 - 2 s^3 + 1).
+// The force is continuous (zero at r = a) and U(a) = 0.
+class RepulsivePair {
+ public:
+  struct Params {
+    double distance = 1, force = 1;
+    double a2 = 1, f_over_a = 1, fa = 1;
+  };
+  static Params make(double distance, double force);
+  explicit RepulsivePair(const Params& p) : p_(p) {}
+  const Params& params() const { return p_; }
+  double cutoff2() const { return p_.a2; }
+
+  double force_over_r(double r2) const noexcept {
+    const double s = r2 < p_.a2 ? p_.a2 / r2 : 1.0;  // s = 1 gives exactly 0
+    const double s2 = s * s;
+    const double s4 = s2 * s2;
+    return p_.f_over_a * (s4 * s2 * s - s4);
+  }
+  double energy(double r2) const noexcept {
+    if (r2 >= p_.a2) return 0.0;
+    const double s = p_.a2 / r2;
+    const double s3 = s * s * s;
+    return p_.fa / 12.0 * (s3 * s3 - 2.0 * s3 + 1.0);
+  }
+
+ private:
+  Params p_;
+};
+
+}  // namespace suspension::pd

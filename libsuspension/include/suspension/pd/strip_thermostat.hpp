@@ -1,0 +1,62 @@
+// Berendsen thermostat on a strip at the left boundary of the channel (§2.1 of the seed
+// paper: "applied to a narrow fluid strip (of 5a width) near the left boundary"; the
+// fluid heated by the shear flow is cooled after it crosses the periodic seam).
+//
+// It acts on the thermal part of the velocity only. The strip x in [0, w) is cut into
+// square-ish bins across the channel (height ~ w); in each bin b the instantaneous mean
+// velocity (ux_b, uy_b) of its fluid particles is the local flow, and only the deviation
+// is scaled:
+//   v <- u_b + lambda (v - u_b),   lambda = sqrt(1 + (dt/tau)(T0/T - 1))   (Berendsen 1984),
+// with T the thermal kinetic energy per particle of the strip,
+//   T = sum_b sum_{i in b} m |v_i - u_b|^2 / 2  /  (DOF/2),  DOF = sum_b 2 (n_b - 1),
+// (two velocity components per particle, minus the two bin means removed: unbiased).
+// Consequences: the momentum of every bin is unchanged to rounding (the thermostat never
+// drags the mean flow), and in equilibrium T relaxes to T0 at the rate 1/tau (for
+// T0/T - 1 small, dT/dt = (T0 - T)/tau).
+// lambda is clamped to [0.8, 1.25] per step as a guard against a nearly empty strip.
+#pragma once
+
+#include <suspension/particles/channel_box.hpp>
+#include <suspension/particles/particle_arrays.hpp>
+
+#include <vector>
+
+namespace suspension::pd {
+
+class StripThermostat {
+ public:
+  struct Params {
+    double width = 1;        // w (length units), strip x in [0, w)
+    double time_constant = 1;// tau (time units)
+    double temperature = 1;  // T0: thermal kinetic energy per particle (energy units)
+    double mass = 1;         // m of a fluid particle
+    double length = 1;       // L (channel width, for the bins)
+  };
+  StripThermostat() = default;
+  explicit StripThermostat(const Params& p);
+
+  const Params& params() const { return p_; }
+  int bins() const { return bins_; }
+  // Apply one thermostat step of length dt to the fluid particles in the strip.
+  // Returns the strip temperature before scaling (0 if the strip has < 2 particles per bin).
+  double apply(particles::ParticleArrays& particles, const particles::ChannelBox& box, double dt);
+  // Strip temperature without changing anything.
+  double measure(const particles::ParticleArrays& particles, const particles::ChannelBox& box) const;
+  double last_lambda() const { return lambda_; }
+  double last_temperature() const { return temperature_; }
+
+ private:
+  Params p_;
+  int bins_ = 1;
+  double lambda_ = 1, temperature_ = 0;
+  std::vector<int> strip_;  // scratch: particle indices in the strip
+};
+
+// Thermal kinetic energy per fluid particle of the fluid with wrapped x in [0, x_width),
+// with the instantaneous flow of `bins` equal bins across y in [0, length] removed
+// (unbiased: 2(n_b - 1) degrees of freedom per bin). The thermostat measures its strip
+// with it; the simulation measures the whole channel (x_width = L).
+double thermal_temperature(const particles::ParticleArrays& particles, const particles::ChannelBox& box,
+                           double x_width, int bins, double length, double mass);
+
+}  // namespace suspension::pd

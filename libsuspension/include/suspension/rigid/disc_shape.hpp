@@ -1,0 +1,29 @@
+// A proppant particle as a rigid set of ring particles (the seed paper, Fig. 1):
+//  * an outer ring of n_out = round(2 pi R / a) particles at radius R (spacing ~ a),
+//  * an inner ring of n_in = round(2 pi (R - a) / a) particles at radius R - a,
+//  * three central particles on a line, (-a, 0), (0, 0), (a, 0), marking the orientation.
+// The rigid body has the mass and moment of inertia of a solid disc of radius R and
+// density rho_p: m_p = rho_p pi R^2, Theta_p = m_p R^2 / 2 (the members carry no mass of
+// their own; they only transmit forces, eq. (7)).
+// Offsets are in the body frame (angle 0), relative to the centre of mass (the shape is
+// symmetric, so the centre of the rings is the centre of mass).
+#pragma once
+
+#include <vector>
+
+namespace suspension::rigid {
+
+struct DiscShape {
+  double radius = 0;          // R
+  double mass = 0;            // m_p
+  double inertia = 0;         // Theta_p about the centre
+  int outer = 0, inner = 0;   // ring counts (the 3 central particles come last)
+  std::vector<double> offset_x, offset_y;  // member offsets, body frame
+  int members() const { return static_cast<int>(offset_x.size()); }
+};
+
+// R > 2a (so that the inner ring exists and stays outside the central particles),
+// a > 0, density > 0. Throws suspension::Error otherwise.
+DiscShape make_disc_shape(double radius, double spacing, double density);
+
+}  // namespace suspension::rigid

@@ -1,0 +1,22 @@
+# suspension::pd: the particle-dynamics method of the seed paper (§2.1): spline pair
+# force (6), Berendsen strip thermostat, the PD channel simulation and its scene
+# factory ("method: pd"). Builds on suspension::particles and suspension::rigid.
+add_library(suspension_pd STATIC
+  spline_pair.cpp
+  strip_thermostat.cpp
+  parameters.cpp
+  particle_dynamics.cpp
+  scene.cpp)
+add_library(suspension::pd ALIAS suspension_pd)
+target_include_directories(suspension_pd PUBLIC
+  $<BUILD_INTERFACE:${SUSPENSION_INCLUDE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# channel::register_method and ProfileBins live in suspension_channel (src/channel);
+# suspension_common (YAML, HDF5, errors) is internal: build tree only.
+target_link_libraries(suspension_pd
+  PUBLIC suspension_particles suspension_rigid
+  PRIVATE $<BUILD_INTERFACE:suspension_common>
+          $<BUILD_INTERFACE:$<TARGET_NAME_IF_EXISTS:suspension_channel>>)
+suspension_target_defaults(suspension_pd)
+if(SUSPENSION_INSTALL)
+  install(TARGETS suspension_pd EXPORT suspensionTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+endif()

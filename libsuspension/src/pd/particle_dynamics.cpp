@@ -1,0 +1,580 @@
+// The PD channel simulation (see particle_dynamics.hpp): construction of the initial
+// state (§2), the leap-frog step, measurements, health checks and checkpoints.
+#include <suspension/common/error.hpp>
+#include <suspension/particles/cell_grid.hpp>
+#include <suspension/particles/channel_lattice.hpp>
+#include <suspension/pd/particle_dynamics.hpp>
+#include <suspension/rigid/placement.hpp>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+namespace suspension::pd {
+
+using particles::Kind;
+
+namespace {
+int thread_count(const Parameters& p) { return p.threads < 1 ? 1 : p.threads; }
+
+std::string step_text(std::int64_t step) { return "step " + std::to_string(step); }
+}  // namespace
+
+ParticleDynamics::ParticleDynamics(const Parameters& params)
+    : params_(params),
+      derived_(derive(params)),
+      fluid_law_(SplinePair::make(derived_.distance, derived_.force, params.cutoff_ratio)),
+      contact_law_(RepulsivePair::make(derived_.distance, derived_.force)),
+      random_(params.seed) {
+  build_initial_state();
+}
+
+void ParticleDynamics::build_initial_state() {
+  const Derived& d = derived_;
+  const double a = d.distance;
+  const auto lattice = particles::make_channel_lattice(d.columns, d.spacing, params_.wall_rows);
+  box_ = lattice.box;
+
+  // Discs first: the fluid lattice sites they cover are removed.
+  std::vector<rigid::DiscCentre> centres;
+  if (d.discs > 0) {
+    rigid::PlacementRule rule;
+    rule.radius = d.radius;
+    rule.gap = params_.disc_gap * a;
+    rule.wall_clearance = params_.wall_clearance * a;
+    const auto count = static_cast<std::size_t>(d.discs);
+    centres = rigid::resolve_placement(params_.placement, params_.concentration) == rigid::Placement::random
+                  ? rigid::place_random(box_, count, rule, random_)
+                  : rigid::place_lattice(box_, count, rule, random_);
+  }
+  const double exclusion = d.radius + params_.fluid_exclusion * a;
+  std::int32_t tag = 0;
+  for (const auto& site : lattice.fluid) {
+    const bool covered = std::any_of(centres.begin(), centres.end(), [&](const rigid::DiscCentre& c) {
+      const double dx = box_.minimum_image(site.x - c.x), dy = site.y - c.y;
+      return dx * dx + dy * dy < exclusion * exclusion;
+    });
+    if (!covered) particles_.add(site.x, site.y, Kind::fluid, -1, tag++);
+  }
+  for (const auto& site : lattice.walls) particles_.add(site.x, site.y, Kind::wall, -1, tag++);
+  const auto fluid_count = static_cast<double>(particles_.count(Kind::fluid));
+
+  double disc_mass = 0.0;
+  if (!centres.empty()) {
+    discs_.emplace(rigid::make_disc_shape(d.radius, a, params_.density_ratio * d.fluid_density));
+    for (const auto& c : centres) discs_->add(c.x, c.y, random_.uniform(0.0, 2 * std::numbers::pi), 0, 0, 0);
+    disc_mass = discs_->shape().mass * static_cast<double>(discs_->count());
+  }
+  // Eq. (5): rho_s; the body force is renormalised so that rho_s g = rho_f g0 (§2).
+  density_ = (d.mass * fluid_count + disc_mass) / (d.length * d.length);
+  body_force_ = d.reference_body_force * d.fluid_density / density_;
+
+  // Initial velocities: Poiseuille profile of the pure fluid plus random velocities of
+  // amplitude v0 in a uniformly random direction (fluid only), zero net random momentum.
+  const double drive = params_.initial_flow ? d.fluid_density * d.reference_body_force : 0.0;
+  const double curvature = drive / (2.0 * d.initial_viscosity);  // u = curvature y (L - y)
+  auto profile = [&](double yy) { return curvature * yy * (d.length - yy); };
+  const double v0 = params_.random_velocity * d.sound_speed;
+  std::vector<double> rx, ry;
+  double mx = 0.0, my = 0.0;
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    if (particles_.kind[i] != Kind::fluid) continue;
+    const double theta = random_.uniform(0.0, 2 * std::numbers::pi);
+    rx.push_back(v0 * std::cos(theta));
+    ry.push_back(v0 * std::sin(theta));
+    mx += rx.back();
+    my += ry.back();
+  }
+  if (!rx.empty()) {
+    mx /= static_cast<double>(rx.size());
+    my /= static_cast<double>(ry.size());
+  }
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    if (particles_.kind[i] != Kind::fluid) continue;
+    particles_.vx[i] = profile(particles_.y[i]) + rx[k] - mx;
+    particles_.vy[i] = ry[k] - my;
+    ++k;
+  }
+  if (discs_) {
+    for (std::size_t n = 0; n < discs_->count(); ++n) {
+      discs_->vx[n] = profile(discs_->y[n]);
+      discs_->omega[n] = -0.5 * curvature * (d.length - 2.0 * discs_->y[n]);  // half the vorticity
+    }
+    discs_->add_members(particles_);
+  }
+
+  if (params_.thermostat_on) {
+    StripThermostat::Params tp;
+    tp.width = params_.strip_width * a;
+    tp.time_constant = params_.time_constant * d.time_unit;
+    tp.temperature = d.temperature;
+    tp.mass = d.mass;
+    tp.length = d.length;
+    thermostat_.emplace(tp);
+  }
+
+  list_ = particles::VerletList(d.cutoff, params_.skin * a, discs_ ? 2 : 1);
+  rebuild_list(true);
+  compute_forces();
+}
+
+void ParticleDynamics::rebuild_list(bool sort) {
+  auto& p = particles_;
+  const int threads = thread_count(params_);
+  if (sort) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.kind[i] == Kind::fluid) p.x[i] = box_.wrap(p.x[i]);
+    }
+    if (discs_) {
+      discs_->wrap(box_);
+      discs_->place_members(p);
+    }
+    p.permute(particles::spatial_order(box_, list_.cutoff() + list_.skin(), p.x, p.y));
+    if (discs_) discs_->index_members(p);
+  }
+  // Pair classes: 0 = eq. (6) (fluid with anything, disc member with wall), 1 = the
+  // repulsive disc-disc law; frozen pairs (wall-wall) and same-disc pairs do not interact.
+  const auto* kind = p.kind.data();
+  const auto* body = p.body.data();
+  auto classify = [kind, body](std::size_t i, std::size_t j) -> int {
+    if (kind[i] == Kind::wall && kind[j] == Kind::wall) return -1;
+    if (kind[i] == Kind::member && kind[j] == Kind::member) return body[i] == body[j] ? -1 : 1;
+    return 0;
+  };
+  list_.build(box_, p.x, p.y, classify, threads);
+  ++stats_.rebuilds;
+  stats_.pairs = 0;
+  for (int c = 0; c < list_.classes(); ++c) stats_.pairs += list_.pairs(c).pair_count();
+}
+
+void ParticleDynamics::compute_forces() {
+  auto& p = particles_;
+  forces_.reset(p.size(), thread_count(params_));
+  particles::add_pair_forces(list_, 0, box_, p.x, p.y, fluid_law_, forces_);
+  if (discs_) particles::add_pair_forces(list_, 1, box_, p.x, p.y, contact_law_, forces_);
+  forces_.reduce(p.fx, p.fy);
+  if (discs_) discs_->gather_forces(p);
+}
+
+void ParticleDynamics::kick(double dt) {
+  auto& p = particles_;
+  const double inv_mass = 1.0 / derived_.mass, g = body_force_;
+  const long n = static_cast<long>(p.size());
+  double* vx = p.vx.data();
+  double* vy = p.vy.data();
+  const double* fx = p.fx.data();
+  const double* fy = p.fy.data();
+  const Kind* kind = p.kind.data();
+#pragma omp parallel for schedule(static) num_threads(thread_count(params_))
+  for (long i = 0; i < n; ++i) {
+    if (kind[i] != Kind::fluid) continue;
+    vx[i] += (fx[i] * inv_mass + g) * dt;
+    vy[i] += fy[i] * inv_mass * dt;
+  }
+  if (discs_) {
+    discs_->kick(dt, g, 0.0);
+    discs_->place_members(p);  // member velocities (positions are unchanged)
+  }
+}
+
+void ParticleDynamics::drift(double dt) {
+  auto& p = particles_;
+  const long n = static_cast<long>(p.size());
+  double* x = p.x.data();
+  double* y = p.y.data();
+  const double* vx = p.vx.data();
+  const double* vy = p.vy.data();
+  const Kind* kind = p.kind.data();
+#pragma omp parallel for schedule(static) num_threads(thread_count(params_))
+  for (long i = 0; i < n; ++i) {
+    if (kind[i] != Kind::fluid) continue;
+    x[i] += vx[i] * dt;
+    y[i] += vy[i] * dt;
+  }
+  if (discs_) {
+    discs_->drift(dt);
+    discs_->place_members(p);
+  }
+}
+
+void ParticleDynamics::step() {
+  const double dt = derived_.time_step;
+  kick(0.5 * dt);
+  drift(dt);
+  if (list_.needs_rebuild(particles_.x, particles_.y, thread_count(params_))) rebuild_list(true);
+  compute_forces();
+  kick(0.5 * dt);
+  if (thermostat_) thermostat_->apply(particles_, box_, dt);
+  ++step_;
+}
+
+void ParticleDynamics::advance(std::int64_t steps) {
+  for (std::int64_t s = 0; s < steps; ++s) step();
+}
+
+void ParticleDynamics::refresh() {
+  if (discs_) discs_->place_members(particles_);
+  rebuild_list(true);
+  compute_forces();
+}
+
+double ParticleDynamics::potential_energy() const {
+  const auto& p = particles_;
+  double e = particles::pair_energy(list_, 0, box_, p.x, p.y, fluid_law_, thread_count(params_));
+  if (discs_) e += particles::pair_energy(list_, 1, box_, p.x, p.y, contact_law_, thread_count(params_));
+  return e;
+}
+
+double ParticleDynamics::kinetic_energy() const {
+  const auto& p = particles_;
+  double e = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] == Kind::fluid) e += p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i];
+  }
+  e *= 0.5 * derived_.mass;
+  if (discs_) e += discs_->kinetic_energy();
+  return e;
+}
+
+channel::Sample ParticleDynamics::sample() const {
+  const auto& p = particles_;
+  channel::Sample s;
+  s.time = time();
+  double px = 0.0, py = 0.0, fluid = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::fluid) continue;
+    px += p.vx[i];
+    py += p.vy[i];
+    fluid += 1.0;
+  }
+  px *= derived_.mass;
+  py *= derived_.mass;
+  double mass = derived_.mass * fluid;
+  if (discs_) {
+    px += discs_->momentum_x();
+    py += discs_->momentum_y();
+    mass += discs_->shape().mass * static_cast<double>(discs_->count());
+  }
+  s.momentum_x = px;
+  s.momentum_y = py;
+  s.v_av = mass > 0 ? px / mass : 0.0;
+  s.kinetic_energy = kinetic_energy();
+  s.potential_energy = potential_energy();
+  const int bins = std::max(1, static_cast<int>(std::lround(derived_.length / (params_.strip_width * derived_.distance))));
+  s.temperature = thermal_temperature(p, box_, box_.length, bins, derived_.length, derived_.mass);
+  return s;
+}
+
+void ParticleDynamics::add_to_profile(channel::ProfileBins& bins) const {
+  const auto& p = particles_;
+  const int nb = std::max(1, bins.bins);
+  const double length = derived_.length;
+  std::vector<double> n(static_cast<std::size_t>(nb), 0.0), ux(n), uy(n);
+  auto bin_of = [&](double yy) {
+    return static_cast<std::size_t>(std::clamp(static_cast<int>(std::floor(yy / length * nb)), 0, nb - 1));
+  };
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::fluid) continue;
+    const auto b = bin_of(p.y[i]);
+    n[b] += 1.0;
+    ux[b] += p.vx[i];
+    uy[b] += p.vy[i];
+  }
+  for (std::size_t b = 0; b < n.size(); ++b) {
+    if (n[b] > 0) {
+      ux[b] /= n[b];
+      uy[b] /= n[b];
+    }
+  }
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::fluid) continue;
+    const auto b = bin_of(p.y[i]);
+    const double dx = p.vx[i] - ux[b], dy = p.vy[i] - uy[b];
+    // n/(n-1): the bin mean removed one velocity sample's worth of fluctuation.
+    const double unbias = n[b] > 1 ? n[b] / (n[b] - 1.0) : 0.0;
+    bins.add(p.y[i], p.vx[i], 0.5 * derived_.mass * (dx * dx + dy * dy) * unbias);
+  }
+}
+
+channel::ChannelConstants ParticleDynamics::constants() const {
+  channel::ChannelConstants c;
+  c.length = derived_.length;
+  c.body_force = body_force_;
+  c.density = density_;
+  c.fluid_mass = derived_.mass;
+  c.sound_speed = derived_.sound_speed;
+  c.time_unit = derived_.time_unit;
+  c.reference_viscosity = 0.0;
+  c.fluid_particles = static_cast<std::int64_t>(particles_.count(Kind::fluid));
+  c.discs = discs_ ? static_cast<std::int64_t>(discs_->count()) : 0;
+  return c;
+}
+
+channel::Snapshot ParticleDynamics::snapshot() const {
+  const auto& p = particles_;
+  channel::Snapshot s;
+  s.length = derived_.length;
+  s.x.reserve(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    s.x.push_back(box_.wrap(p.x[i]));
+    s.y.push_back(p.y[i]);
+    s.kind.push_back(static_cast<int>(p.kind[i]));
+  }
+  if (discs_) {
+    for (std::size_t n = 0; n < discs_->count(); ++n) {
+      s.disc_x.push_back(box_.wrap(discs_->x[n]));
+      s.disc_y.push_back(discs_->y[n]);
+      s.disc_angle.push_back(discs_->angle[n]);
+      s.disc_radius.push_back(discs_->shape().radius);
+    }
+  }
+  return s;
+}
+
+void ParticleDynamics::check_health() const {
+  const auto& p = particles_;
+  const double vmax = 5.0 * derived_.sound_speed;
+  const double margin = derived_.distance;
+  double kinetic = 0.0, mobile = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::fluid) continue;
+    const double v2 = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i];
+    if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i]) || !std::isfinite(v2)) {
+      throw Error("PD blow-up at " + step_text(step_) + ": fluid particle " + std::to_string(p.tag[i]) +
+                  " has a non-finite position or velocity");
+    }
+    if (v2 > vmax * vmax) {
+      throw Error("PD blow-up at " + step_text(step_) + ": fluid particle " + std::to_string(p.tag[i]) +
+                  " moves at " + std::to_string(std::sqrt(v2) / derived_.sound_speed) +
+                  " v_s (limit 5 v_s); the time step is too large or the state is broken");
+    }
+    if (p.y[i] < box_.y_min - margin || p.y[i] > box_.y_max + margin) {
+      throw Error("PD blow-up at " + step_text(step_) + ": fluid particle " + std::to_string(p.tag[i]) +
+                  " left the channel through a wall (y = " + std::to_string(p.y[i]) + ")");
+    }
+    kinetic += 0.5 * derived_.mass * v2;
+    mobile += 1.0;
+  }
+  // Runaway energy: 20 times the thermostat's target per particle.
+  const double limit = 20.0 * params_.temperature * derived_.force * derived_.distance;
+  if (mobile > 0 && kinetic / mobile > limit) {
+    throw Error("PD blow-up at " + step_text(step_) + ": kinetic energy per fluid particle " +
+                std::to_string(kinetic / mobile / (derived_.force * derived_.distance)) +
+                " fa exceeds the runaway limit " + std::to_string(20.0 * params_.temperature) + " fa");
+  }
+  if (discs_) {
+    const auto& d = *discs_;
+    const double radius = d.shape().radius;
+    for (std::size_t n = 0; n < d.count(); ++n) {
+      if (!std::isfinite(d.x[n]) || !std::isfinite(d.y[n]) || !std::isfinite(d.vx[n]) ||
+          !std::isfinite(d.vy[n]) || !std::isfinite(d.omega[n])) {
+        throw Error("PD blow-up at " + step_text(step_) + ": disc " + std::to_string(n) +
+                    " has a non-finite state");
+      }
+      if (d.y[n] < 0.0 || d.y[n] > derived_.length) {
+        throw Error("PD blow-up at " + step_text(step_) + ": disc " + std::to_string(n) +
+                    " entered a wall (centre y = " + std::to_string(d.y[n]) + ")");
+      }
+    }
+    for (std::size_t m = 0; m < d.count(); ++m) {
+      for (std::size_t n = m + 1; n < d.count(); ++n) {
+        const double dx = box_.minimum_image(d.x[m] - d.x[n]), dy = d.y[m] - d.y[n];
+        if (dx * dx + dy * dy < 4.0 * radius * radius) {
+          throw Error("PD blow-up at " + step_text(step_) + ": discs " + std::to_string(m) + " and " +
+                      std::to_string(n) + " overlap (centre distance " +
+                      std::to_string(std::sqrt(dx * dx + dy * dy) / radius) + " R < 2R)");
+        }
+      }
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------- checkpoint
+namespace {
+std::vector<std::int64_t> to_int64(const std::vector<std::int32_t>& v) { return {v.begin(), v.end()}; }
+std::vector<std::int64_t> kinds_to_int64(const std::vector<Kind>& v) {
+  std::vector<std::int64_t> out;
+  out.reserve(v.size());
+  for (Kind k : v) out.push_back(static_cast<std::int64_t>(k));
+  return out;
+}
+}  // namespace
+
+void ParticleDynamics::write_checkpoint(h5::File& file, const std::string& group) const {
+  const auto& p = particles_;
+  const std::string g = group + "/";
+  file.create_group(group);
+  file.set_attribute(group, "method", "pd");
+  file.set_attribute(group, "step", static_cast<std::int64_t>(step_));
+  file.set_attribute(group, "particles", static_cast<std::int64_t>(p.size()));
+  file.set_attribute(group, "discs", static_cast<std::int64_t>(discs_ ? discs_->count() : 0));
+  file.set_attribute(group, "threads", static_cast<std::int64_t>(thread_count(params_)));
+  file.write(g + "x", p.x, "length");
+  file.write(g + "y", p.y, "length");
+  file.write(g + "vx", p.vx, "length/time");
+  file.write(g + "vy", p.vy, "length/time");
+  file.write(g + "fx", p.fx, "force");
+  file.write(g + "fy", p.fy, "force");
+  file.write(g + "kind", kinds_to_int64(p.kind));
+  file.write(g + "body", to_int64(p.body));
+  file.write(g + "tag", to_int64(p.tag));
+  // Positions at the last list build: the list (and so the summation order) is rebuilt
+  // from them on resume, which makes the continuation bit-identical.
+  file.write(g + "list_x", list_.build_x(), "length");
+  file.write(g + "list_y", list_.build_y(), "length");
+  std::vector<std::int64_t> rng;
+  for (std::uint64_t w : random_.state()) rng.push_back(std::bit_cast<std::int64_t>(w));
+  file.write(g + "rng_state", rng);
+  if (discs_) {
+    const auto& d = *discs_;
+    file.write(g + "disc_x", d.x, "length");
+    file.write(g + "disc_y", d.y, "length");
+    file.write(g + "disc_angle", d.angle, "rad");
+    file.write(g + "disc_vx", d.vx, "length/time");
+    file.write(g + "disc_vy", d.vy, "length/time");
+    file.write(g + "disc_omega", d.omega, "rad/time");
+    file.write(g + "disc_fx", d.fx, "force");
+    file.write(g + "disc_fy", d.fy, "force");
+    file.write(g + "disc_torque", d.torque, "force*length");
+  }
+}
+
+void ParticleDynamics::read_checkpoint(const h5::File& file, const std::string& group) {
+  const std::string g = group + "/";
+  const std::string where = file.path().string() + ":" + group;
+  if (!file.exists(group) || file.attribute_string(group, "method") != "pd") {
+    throw Error(where + ": not a PD checkpoint");
+  }
+  const auto n = static_cast<std::size_t>(file.attribute_int(group, "particles"));
+  const auto nd = static_cast<std::size_t>(file.attribute_int(group, "discs"));
+  if (n != particles_.size() || nd != (discs_ ? discs_->count() : 0)) {
+    throw Error(where + ": checkpoint has " + std::to_string(n) + " particles and " + std::to_string(nd) +
+                " discs, the scene builds " + std::to_string(particles_.size()) + " and " +
+                std::to_string(discs_ ? discs_->count() : 0) + " (different scene?)");
+  }
+  auto doubles = [&](const std::string& name, std::size_t size) {
+    auto v = file.read_doubles(g + name);
+    if (v.size() != size) throw Error(where + "/" + name + ": wrong size");
+    return v;
+  };
+  auto ints = [&](const std::string& name, std::size_t size) {
+    auto v = file.read_ints(g + name);
+    if (v.size() != size) throw Error(where + "/" + name + ": wrong size");
+    return v;
+  };
+  auto& p = particles_;
+  p.x = doubles("x", n);
+  p.y = doubles("y", n);
+  p.vx = doubles("vx", n);
+  p.vy = doubles("vy", n);
+  p.fx = doubles("fx", n);
+  p.fy = doubles("fy", n);
+  const auto kind = ints("kind", n), body = ints("body", n), tag = ints("tag", n);
+  for (std::size_t i = 0; i < n; ++i) {
+    p.kind[i] = static_cast<Kind>(kind[i]);
+    p.body[i] = static_cast<std::int32_t>(body[i]);
+    p.tag[i] = static_cast<std::int32_t>(tag[i]);
+  }
+  const auto rng = ints("rng_state", 4);
+  std::array<std::uint64_t, 4> state{};
+  for (std::size_t w = 0; w < 4; ++w) state[w] = std::bit_cast<std::uint64_t>(rng[w]);
+  random_.set_state(state);
+  if (discs_) {
+    auto& d = *discs_;
+    d.x = doubles("disc_x", nd);
+    d.y = doubles("disc_y", nd);
+    d.angle = doubles("disc_angle", nd);
+    d.vx = doubles("disc_vx", nd);
+    d.vy = doubles("disc_vy", nd);
+    d.omega = doubles("disc_omega", nd);
+    d.fx = doubles("disc_fx", nd);
+    d.fy = doubles("disc_fy", nd);
+    d.torque = doubles("disc_torque", nd);
+    d.index_members(p);
+  }
+  step_ = file.attribute_int(group, "step");
+  // Rebuild the list exactly as it was built, from the positions of its build.
+  const auto lx = doubles("list_x", n), ly = doubles("list_y", n);
+  std::vector<double> keep_x = p.x, keep_y = p.y;
+  p.x = lx;
+  p.y = ly;
+  rebuild_list(false);
+  p.x = std::move(keep_x);
+  p.y = std::move(keep_y);
+}
+
+// ---------------------------------------------------------------------------- parameters
+void ParticleDynamics::write_parameters(h5::File& file, const std::string& object) const {
+  const auto& p = params_;
+  const auto& d = derived_;
+  auto put = [&](const std::string& name, double value, const std::string& units) {
+    file.set_attribute(object, name, value);
+    file.set_attribute(object, name + "_units", units);
+  };
+  auto put_int = [&](const std::string& name, std::int64_t value) { file.set_attribute(object, name, value); };
+  file.set_attribute(object, "method", "pd");
+  file.set_attribute(object, "units",
+                     "paper units of the seed paper (Kuzkin et al., section 3): m = 0.09, a = 0.3, f = 0.3 at N0");
+  // Scene parameters (as given).
+  put_int("fluid_particles", p.fluid_particles);
+  put("concentration", p.concentration, "1 (area fraction)");
+  put("radius_over_length", p.radius_over_length, "1");
+  put("density_ratio", p.density_ratio, "1");
+  file.set_attribute(object, "placement", rigid::placement_name(p.placement));
+  file.set_attribute(object, "placement_used", rigid::placement_name(rigid::resolve_placement(p.placement, p.concentration)));
+  put("reference_particles", p.reference_particles, "1");
+  put("reference_mass", p.mass, "mass");
+  put("reference_distance", p.distance, "length");
+  put("reference_force", p.force, "force");
+  put("body_force_ratio", p.body_force, "1 (m g / f at N0, c = 0)");
+  put("lattice_ratio", p.lattice_ratio, "1 (a0 / a)");
+  put("cutoff_ratio", p.cutoff_ratio, "1 (a_cut / a)");
+  put("time_step_ratio", p.time_step, "t*");
+  put("random_velocity_ratio", p.random_velocity, "v_s");
+  put_int("thermostat", p.thermostat_on ? 1 : 0);
+  put("thermostat_strip_width", p.strip_width, "a");
+  put("thermostat_time_constant", p.time_constant, "t*");
+  put("thermostat_temperature", p.temperature, "f a (thermal kinetic energy per particle)");
+  put("initial_viscosity_input", p.initial_viscosity, "mass/time (<= 0: built-in estimate)");
+  put_int("initial_flow", p.initial_flow ? 1 : 0);
+  put_int("wall_rows", p.wall_rows);
+  put("skin", p.skin, "a");
+  put("disc_gap", p.disc_gap, "a");
+  put("wall_clearance", p.wall_clearance, "a");
+  put("fluid_exclusion", p.fluid_exclusion, "a");
+  put_int("seed", static_cast<std::int64_t>(p.seed));
+  put_int("threads", thread_count(p));
+  // Derived at resolution N (eq. 8).
+  put_int("lattice_columns", d.columns);
+  put("distance", d.distance, "length (a)");
+  put("mass", d.mass, "mass (m)");
+  put("force", d.force, "force (f)");
+  put("lattice_spacing", d.spacing, "length (a0)");
+  put("length", d.length, "length (L)");
+  put("sound_speed", d.sound_speed, "length/time (v_s)");
+  put("time_unit", d.time_unit, "time (t*)");
+  put("time_step", d.time_step, "time (dt)");
+  put("cutoff", d.cutoff, "length (a_cut)");
+  put("fluid_density", d.fluid_density, "mass/length^2 (rho_f)");
+  put("suspension_density", density_, "mass/length^2 (rho_s, eq. 5)");
+  put("body_force_c0", d.reference_body_force, "length/time^2 (g at c = 0)");
+  put("body_force", body_force_, "length/time^2 (g(c) = g0 rho_f / rho_s)");
+  put("radius", d.radius, "length (R)");
+  put_int("discs", discs_ ? static_cast<std::int64_t>(discs_->count()) : 0);
+  put_int("fluid_particles_used", static_cast<std::int64_t>(particles_.count(Kind::fluid)));
+  put_int("wall_particles", static_cast<std::int64_t>(particles_.count(Kind::wall)));
+  put("initial_viscosity", d.initial_viscosity, "mass/time (mu0 of the initial profile)");
+  put("temperature", d.temperature, "energy (T0)");
+  if (discs_) {
+    put("disc_mass", discs_->shape().mass, "mass (m_p)");
+    put("disc_inertia", discs_->shape().inertia, "mass*length^2 (Theta_p)");
+    put_int("disc_outer_ring", discs_->shape().outer);
+    put_int("disc_inner_ring", discs_->shape().inner);
+    put_int("disc_members", discs_->shape().members());
+  }
+}
+
+}  // namespace suspension::pd

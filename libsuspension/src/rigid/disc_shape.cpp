@@ -1,0 +1,40 @@
+// Fig. 1 of the seed paper: the ring-particle representation of a proppant disc.
+#include <suspension/common/error.hpp>
+#include <suspension/rigid/disc_shape.hpp>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+namespace suspension::rigid {
+
+DiscShape make_disc_shape(double radius, double spacing, double density) {
+  if (!(spacing > 0) || !(radius > 2 * spacing) || !(density > 0)) {
+    throw Error("disc shape: need spacing a > 0, radius R > 2a and density > 0 (got R = " +
+                std::to_string(radius) + ", a = " + std::to_string(spacing) +
+                ", density = " + std::to_string(density) + ")");
+  }
+  DiscShape shape;
+  shape.radius = radius;
+  shape.mass = density * std::numbers::pi * radius * radius;
+  shape.inertia = 0.5 * shape.mass * radius * radius;
+  const double two_pi = 2 * std::numbers::pi;
+  auto ring = [&](double r) {
+    const int count = static_cast<int>(std::lround(two_pi * r / spacing));
+    for (int k = 0; k < count; ++k) {
+      const double phi = two_pi * k / count;
+      shape.offset_x.push_back(r * std::cos(phi));
+      shape.offset_y.push_back(r * std::sin(phi));
+    }
+    return count;
+  };
+  shape.outer = ring(radius);
+  shape.inner = ring(radius - spacing);
+  for (int k = -1; k <= 1; ++k) {
+    shape.offset_x.push_back(k * spacing);
+    shape.offset_y.push_back(0.0);
+  }
+  return shape;
+}
+
+}  // namespace suspension::rigid
