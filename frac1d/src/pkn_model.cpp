@@ -1,0 +1,320 @@
+// The semi-discrete PKN model (see pkn_model.hpp and frac1d/README.md).
+#include "pkn_model.hpp"
+
+#include <suspension/common/error.hpp>
+#include <suspension/frac1d/nordgren.hpp>
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <numbers>
+
+namespace suspension::frac1d {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+// Tip cell of length S carrying w = W s^(1/3) (s: distance to the tip): mean width
+// (3/4) W S^(1/3); so W = (4/3) w_mean S^(-1/3).
+constexpr double tip_face_factor = 4.0 / 3.0;
+
+// Centre width / mean width of a cell [s_a, s_b] (distances to the tip) on which
+// w ~ s^(1/3): the tip asymptote's shape. 1.058 in the tip cell, 1.004 in the next, and
+// 1 + O((ds/s)^2) further in (where the profile is smooth and any O(ds^2) choice is as good).
+double tip_shape_factor(double s_a, double s_b) {
+  const double mean = 0.75 * (std::pow(s_b, 4.0 / 3.0) - std::pow(s_a, 4.0 / 3.0)) / (s_b - s_a);
+  return std::cbrt(0.5 * (s_a + s_b)) / mean;
+}
+
+double smoothstep(double x) {
+  if (x <= 0.0) return 0.0;
+  if (x >= 1.0) return 1.0;
+  return x * x * (3.0 - 2.0 * x);
+}
+
+}  // namespace
+
+PknModel::PknModel(const Params& params)
+    : p_(params),
+      cells_(params.cells),
+      proppant_(params.has_proppant()),
+      leakoff_(params.has_leakoff()),
+      stride_(proppant_ ? 2 : 1),
+      cell_offset_(proppant_ ? 1 : 0),
+      area_factor_(pi * params.height / 4.0),
+      front_concentration_(params.front_concentration()) {
+  p_.validate();
+  length_index_ = cell_offset_ + stride_ * static_cast<std::size_t>(cells_);
+  size_ = length_index_ + 1 + (leakoff_ ? 1 : 0);
+  // Uniform cells on xi in [0, 1].
+  const auto n = static_cast<std::size_t>(cells_);
+  xi_face_.resize(n + 1);
+  xi_centre_.resize(n);
+  dxi_.resize(n);
+  for (std::size_t f = 0; f <= n; ++f) xi_face_[f] = static_cast<double>(f) / cells_;
+  for (std::size_t i = 0; i < n; ++i) {
+    xi_centre_[i] = 0.5 * (xi_face_[i] + xi_face_[i + 1]);
+    dxi_[i] = xi_face_[i + 1] - xi_face_[i];
+  }
+  shape_factor_.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    shape_factor_[i] = tip_shape_factor(1.0 - xi_face_[i + 1], 1.0 - xi_face_[i]);
+  packed_.assign(n, 0);
+  for (auto* v : {&mean_width_, &centre_width_, &conc_, &mu_, &leak_}) v->assign(n, 0.0);
+  for (auto* v : {&face_flux_, &face_width_, &prop_flux_, &faces_x_}) v->assign(n + 1, 0.0);
+  stage_ = p_.schedule.front();
+}
+
+void PknModel::initial_state(double t0, std::vector<double>& y) {
+  y.assign(size_, 0.0);
+  const Stage& first = p_.schedule.front();
+  const double c0 = proppant_ ? first.concentration : 0.0;
+  const double mu = p_.viscosity * p_.closure->relative_viscosity(c0);
+  const NordgrenSimilarity similarity;
+  const auto scale = similarity.scales(p_.plane_strain_modulus, first.rate, mu, p_.height, t0);
+  const double l0 = scale.length;
+  double total = 0.0;
+  for (int i = 0; i < cells_; ++i) {
+    const double v = area_factor_ * scale.width_scale * l0 *
+                     (similarity.tail_integral(xi_face_[i]) - similarity.tail_integral(xi_face_[i + 1]));
+    y[volume_index(i)] = v;
+    total += v;
+  }
+  // Exactly the injected volume (the similarity integral is good to ~1e-10).
+  const double injected = first.rate * t0;
+  for (int i = 0; i < cells_; ++i) {
+    y[volume_index(i)] *= injected / total;
+    if (proppant_) y[proppant_index(i)] = c0 * y[volume_index(i)];
+  }
+  y[length_index_] = l0;
+  if (proppant_) y[entered_index()] = c0 * injected;
+  // The front's path before t0 is the similarity one, l ~ t^(4/5).
+  history_ = FrontHistory{};
+  history_.append(0.0, 0.0);
+  const int points = 48;
+  for (int k = points; k >= 0; --k) {
+    const double t = t0 * std::pow(0.75, k);
+    history_.append(t, l0 * std::pow(t / t0, 0.8));
+  }
+}
+
+double PknModel::cell_concentration(const double* y, int i) const {
+  if (!proppant_) return 0.0;
+  const double v = y[volume_index(i)];
+  if (v <= 0.0) return 0.0;
+  return std::max(y[proppant_index(i)], 0.0) / v;
+}
+
+void PknModel::cell_fields(const double* y) const {
+  const double l = y[length_index_];
+  for (int i = 0; i < cells_; ++i) {
+    const double v = std::max(y[volume_index(i)], 0.0);
+    mean_width_[i] = v / (area_factor_ * l * dxi_[i]);
+    conc_[i] = cell_concentration(y, i);
+    mu_[i] = proppant_ ? p_.viscosity * p_.closure->relative_viscosity(conc_[i]) : p_.viscosity;
+    // Point values at the centres: with the tip asymptote's shape while the front moves.
+    centre_width_[i] = arrested_ ? mean_width_[i] : shape_factor_[i] * mean_width_[i];
+  }
+  // Face widths: w^3 (linear in the distance to a moving tip) interpolated between centres.
+  face_width_[0] = inlet_width(y);
+  for (int f = 1; f < cells_; ++f) {
+    const int i = f - 1, j = f;
+    const double u = (xi_face_[f] - xi_centre_[i]) / (xi_centre_[j] - xi_centre_[i]);
+    const double ci = std::pow(centre_width_[i], 3), cj = std::pow(centre_width_[j], 3);
+    face_width_[f] = std::cbrt(ci + u * (cj - ci));
+  }
+  face_width_[cells_] = 0.0;
+}
+
+double PknModel::front_speed(const double* y) const {
+  if (arrested_) return 0.0;
+  const int tip = cells_ - 1;
+  const double l = y[length_index_];
+  const double tip_length = l * dxi_[tip];
+  const double w_mean = std::max(y[volume_index(tip)], 0.0) / (area_factor_ * tip_length);
+  const double mu =
+      proppant_ ? p_.viscosity * p_.closure->relative_viscosity(cell_concentration(y, tip))
+                : p_.viscosity;
+  const double w_scale = tip_face_factor * w_mean / std::cbrt(tip_length);  // W
+  return p_.plane_strain_modulus * w_scale * w_scale * w_scale / (96.0 * mu * p_.height);
+}
+
+double PknModel::inlet_width(const double* y) const {
+  // The inlet flux condition q(0) = q0 across the half cell in front of the first centre:
+  //   w(0)^4 = w_0^4 + (512 mu q0 / (pi E')) x_0.
+  const double l = y[length_index_];
+  const double w = std::max(y[volume_index(0)], 0.0) / (area_factor_ * l * dxi_[0]) *
+                   (arrested_ ? 1.0 : shape_factor_[0]);
+  const double c = cell_concentration(y, 0);
+  const double mu = proppant_ ? p_.viscosity * p_.closure->relative_viscosity(c) : p_.viscosity;
+  const double w4 = std::pow(w, 4) +
+                    512.0 * mu * stage_.rate * xi_centre_[0] * l / (pi * p_.plane_strain_modulus);
+  return std::pow(std::max(w4, 0.0), 0.25);
+}
+
+double PknModel::blocking(double width) const {
+  const double r = width / (p_.bridging_factor * p_.proppant_diameter);
+  return smoothstep((r - 1.0) / p_.bridging_ramp);
+}
+
+double PknModel::leakoff_factor(double mean_width) const {
+  return smoothstep(mean_width / p_.leakoff_cutoff_width);
+}
+
+void PknModel::rhs(double t, const double* y, double* ydot, double lambda) const {
+  const double l = y[length_index_];
+  const double modulus = p_.plane_strain_modulus;
+  cell_fields(y);
+  // Fluid: relative flux F = q - xi l' A through the moving faces.
+  face_flux_[0] = stage_.rate;
+  face_flux_[cells_] = 0.0;
+  for (int f = 1; f < cells_; ++f) {
+    const int i = f - 1, j = f;
+    if (packed(i) || packed(j)) {
+      face_flux_[f] = 0.0;
+      continue;
+    }
+    const double dxc = xi_centre_[j] - xi_centre_[i];
+    const double u = (xi_face_[f] - xi_centre_[i]) / dxc;
+    // Half cells in series: the resistance int mu dx adds, so mu_face is length-weighted.
+    const double mu_face = u * mu_[i] + (1.0 - u) * mu_[j];
+    // q = -(pi E'/(128 mu)) w^3 w_x = -(pi E'/(384 mu)) w (w^3)_x: w^3 is linear at the
+    // tip, so this two-point flux is exact on the tip asymptote and O(dx^2) inside.
+    const double ci = std::pow(centre_width_[i], 3), cj = std::pow(centre_width_[j], 3);
+    const double q = -(pi * modulus / (384.0 * mu_face)) * face_width_[f] * (cj - ci) / (l * dxc);
+    face_flux_[f] = q - xi_face_[f] * lambda * area_factor_ * face_width_[f];
+  }
+  // Leak-off (Carter), integrated exactly over each cell for the recorded tau(x).
+  double leaked = 0.0;
+  if (leakoff_) {
+    for (int f = 0; f <= cells_; ++f) faces_x_[f] = xi_face_[f] * l;
+    history_.leakoff_integrals(faces_x_, t, l, leak_);
+    const double scale = 2.0 * p_.height * p_.leakoff_coefficient;
+    for (int i = 0; i < cells_; ++i) {
+      leak_[i] = packed(i) ? 0.0 : scale * leak_[i] * leakoff_factor(mean_width_[i]);
+      leaked += leak_[i];
+    }
+  }
+  for (int i = 0; i < cells_; ++i) {
+    ydot[volume_index(i)] =
+        packed(i) ? 0.0 : face_flux_[i] - face_flux_[i + 1] - (leakoff_ ? leak_[i] : 0.0);
+  }
+  // Proppant: upwind in the relative flux with a van Leer limited face value (bounded by
+  // its neighbours, so advection makes no new extrema); blocked where the face is narrow.
+  if (proppant_) {
+    const double c_in = stage_.concentration;
+    prop_flux_[0] = packed(0) ? 0.0 : stage_.rate * c_in * blocking(face_width_[0]);
+    prop_flux_[cells_] = 0.0;
+    for (int f = 1; f < cells_; ++f) {
+      const int i = f - 1, j = f;
+      const double flux = face_flux_[f];
+      if (flux == 0.0 || packed(i) || packed(j)) {
+        prop_flux_[f] = 0.0;
+        continue;
+      }
+      double upwind, centre, downwind;
+      if (flux > 0.0) {
+        centre = conc_[i];
+        upwind = i > 0 ? conc_[i - 1] : c_in;
+        downwind = conc_[j];
+      } else {
+        centre = conc_[j];
+        upwind = j + 1 < cells_ ? conc_[j + 1] : conc_[j];
+        downwind = conc_[i];
+      }
+      const double a = centre - upwind, b = downwind - centre;
+      const double c_face = centre + (a * b > 0.0 ? a * b / (a + b) : 0.0);
+      prop_flux_[f] = flux * c_face * blocking(face_width_[f]);
+    }
+    for (int i = 0; i < cells_; ++i)
+      ydot[proppant_index(i)] = packed(i) ? 0.0 : prop_flux_[i] - prop_flux_[i + 1];
+    ydot[entered_index()] = prop_flux_[0];
+  }
+  ydot[length_index_] = arrested_ ? 0.0 : lambda;
+  if (leakoff_) ydot[leaked_index()] = leaked;
+}
+
+int PknModel::root_count(bool with_bridging) const {
+  if (!proppant_) return 0;
+  return cells_ * (with_bridging ? 2 : 1);
+}
+
+void PknModel::roots(const double* y, double* g, bool with_bridging) const {
+  cell_fields(y);
+  int k = 0;
+  if (with_bridging) {
+    // Bridging: proppant present (c >= c_front on either side) at a face where the passing
+    // factor B has fallen to 1/2, i.e. w <= (1 + ramp/2) k d_p.
+    const double narrow = 1.0 + 0.5 * p_.bridging_ramp;
+    const double dk = p_.bridging_factor * p_.proppant_diameter;
+    for (int f = 0; f < cells_; ++f) {
+      const double present = f == 0 ? std::max(stage_.concentration, conc_[0])
+                                    : std::max(conc_[f - 1], conc_[f]);
+      g[k++] = std::max(face_width_[f] / dk - narrow,
+                        (front_concentration_ - present) / front_concentration_);
+    }
+  }
+  for (int i = 0; i < cells_; ++i)
+    g[k++] = packed(i) ? 1.0 : (p_.max_concentration - conc_[i]) / p_.max_concentration;
+}
+
+double PknModel::fracture_volume(const double* y) const {
+  double v = 0.0;
+  for (int i = 0; i < cells_; ++i) v += y[volume_index(i)];
+  return v;
+}
+
+double PknModel::fracture_proppant(const double* y) const {
+  if (!proppant_) return 0.0;
+  double m = 0.0;
+  for (int i = 0; i < cells_; ++i) m += y[proppant_index(i)];
+  return m;
+}
+
+double PknModel::max_concentration(const double* y) const {
+  double c = 0.0;
+  for (int i = 0; i < cells_; ++i) c = std::max(c, cell_concentration(y, i));
+  return c;
+}
+
+double PknModel::proppant_front(const double* y) const {
+  if (!proppant_) return 0.0;
+  const double l = y[length_index_];
+  for (int i = cells_ - 1; i >= 0; --i) {
+    const double c = cell_concentration(y, i);
+    if (c < front_concentration_) continue;
+    if (i == cells_ - 1) return l;
+    const double cn = cell_concentration(y, i + 1);
+    const double u = (c - front_concentration_) / (c - cn);
+    return l * (xi_centre_[i] + u * (xi_centre_[i + 1] - xi_centre_[i]));
+  }
+  return 0.0;
+}
+
+Profile PknModel::profile(double t, const double* y) const {
+  std::vector<double> ydot(size_);
+  const double lambda = front_speed(y);
+  rhs(t, y, ydot.data(), lambda);  // fills the face fluxes and widths
+  Profile out;
+  out.time = t;
+  out.length = y[length_index_];
+  const auto n = static_cast<std::size_t>(cells_);
+  out.x.resize(n);
+  out.width.resize(n);
+  out.concentration.resize(n);
+  out.net_pressure.resize(n);
+  out.flux.resize(n);
+  std::vector<double> q(n + 1);
+  for (std::size_t f = 0; f <= n; ++f)
+    q[f] = face_flux_[f] + xi_face_[f] * lambda * area_factor_ * face_width_[f];
+  q[0] = stage_.rate;
+  for (std::size_t i = 0; i < n; ++i) {
+    out.x[i] = xi_centre_[i] * out.length;
+    out.width[i] = mean_width_[i];
+    out.concentration[i] = conc_[i];
+    out.net_pressure[i] = p_.plane_strain_modulus * mean_width_[i] / (2.0 * p_.height);
+    out.flux[i] = 0.5 * (q[i] + q[i + 1]);
+  }
+  return out;
+}
+
+}  // namespace suspension::frac1d

@@ -1,0 +1,112 @@
+// The semi-discrete PKN model of frac1d: finite volumes on the scaled coordinate
+// xi = x/l(t) in [0, 1], plus the front position l(t) (issue 4; frac1d/README.md).
+//
+// Equations (SI; one wing, fixed height h, elliptic cross-section of maximum width w):
+//   p = E' w/(2h),  A = pi h w/4,  q = -(pi h w^3/(64 mu_s(c))) dp/dx = -(pi E'/(512 mu_s)) d(w^4)/dx
+//   dA/dt + dq/dx + q_L = 0,         q_L = 2 h C_L / sqrt(t - tau(x))   (Carter)
+//   d(cA)/dt + d(cq)/dx = 0,         mu_s(c) = mu0 mu_r(c)              (closure)
+// On a cell [xi_a, xi_b], V = l int A dxi (slurry volume) and M = l int c A dxi (proppant
+// volume) obey, since the cell faces move with dx/dt = xi l':
+//   dV/dt = -[q - xi l' A]_a^b - int q_L dx,     dM/dt = -[c (q - xi l' A)]_a^b.
+// Tip condition: the tip cell carries the PKN tip asymptote w = W (l - x)^(1/3); its volume
+// gives W, and the front speed is the fluid speed at the tip, l' = q/A|_tip = E' W^3/(96 mu h).
+//
+// State layout (bandwidth kept small; l last so that the tip couples in-band):
+//   [M_in] [V_0 (M_0)] [V_1 (M_1)] ... [V_{N-1} (M_{N-1})] l [V_leak]
+// M_in (proppant that entered) and M_i exist only when the schedule carries proppant;
+// V_leak only when C_L > 0.
+#pragma once
+
+#include <suspension/frac1d/params.hpp>
+#include <suspension/frac1d/solver.hpp>
+
+#include <vector>
+
+#include "front_history.hpp"
+
+namespace suspension::frac1d {
+
+class PknModel {
+ public:
+  explicit PknModel(const Params& params);
+
+  // ---- layout
+  std::size_t size() const { return size_; }
+  int cells() const { return cells_; }
+  bool proppant() const { return proppant_; }
+  bool leakoff() const { return leakoff_; }
+  std::size_t volume_index(int i) const { return cell_offset_ + stride_ * static_cast<std::size_t>(i); }
+  std::size_t proppant_index(int i) const { return volume_index(i) + 1; }
+  std::size_t length_index() const { return length_index_; }
+  std::size_t leaked_index() const { return length_index_ + 1; }
+  std::size_t entered_index() const { return 0; }
+  // Half-bandwidths of the local (frozen l and l') Jacobian.
+  long upper_bandwidth() const { return proppant_ ? 4 : 1; }
+  long lower_bandwidth() const { return proppant_ ? 5 : 2; }
+  // Unknowns perturbed by the coloured finite-difference Jacobian (cell unknowns).
+  std::size_t first_cell_unknown() const { return cell_offset_; }
+  std::size_t end_cell_unknown() const { return length_index_; }
+
+  // ---- mode (changed only between CVODE integrations)
+  void set_stage(const Stage& stage) { stage_ = stage; }
+  const Stage& stage() const { return stage_; }
+  void arrest() { arrested_ = true; }
+  bool arrested() const { return arrested_; }
+  void pack(int cell) { packed_[cell] = 1; }
+  bool packed(int cell) const { return packed_[cell] != 0; }
+  FrontHistory& front_history() { return history_; }
+  const FrontHistory& front_history() const { return history_; }
+
+  // ---- the initial state: Nordgren's similarity solution at t0 for the first stage's
+  // slurry (rate, concentration, viscosity mu0 mu_r(c)); fills y and the front history.
+  void initial_state(double t0, std::vector<double>& y);
+
+  // ---- evaluation
+  // Front speed l' = S(y) from the tip cell [m/s]; 0 once arrested.
+  double front_speed(const double* y) const;
+  // dy/dt at (t, y) with the front speed `lambda` given (the Jacobian freezes it); throws
+  // suspension::Error if mu_r cannot be evaluated.
+  void rhs(double t, const double* y, double* ydot, double lambda) const;
+  void rhs(double t, const double* y, double* ydot) const { rhs(t, y, ydot, front_speed(y)); }
+
+  // Screen-out root functions: faces 0..N-1 (bridging), then cells 0..N-1 (packing).
+  int root_count(bool with_bridging) const;
+  void roots(const double* y, double* g, bool with_bridging) const;
+
+  // ---- diagnostics at a state
+  double length(const double* y) const { return y[length_index_]; }
+  double inlet_width(const double* y) const;
+  double proppant_front(const double* y) const;
+  double fracture_volume(const double* y) const;
+  double fracture_proppant(const double* y) const;
+  double max_concentration(const double* y) const;
+  Profile profile(double t, const double* y) const;
+  double cell_concentration(const double* y, int i) const;
+  double face_position(const double* y, int face) const { return xi_face_[face] * length(y); }
+  double cell_position(const double* y, int i) const { return xi_centre_[i] * length(y); }
+
+ private:
+  // Cell-mean widths and concentrations, viscosities, centre widths (work arrays).
+  void cell_fields(const double* y) const;
+  double blocking(double width) const;  // proppant passing factor B(w/(k d_p)) in [0, 1]
+  double leakoff_factor(double mean_width) const;
+
+  Params p_;
+  int cells_;
+  bool proppant_, leakoff_;
+  std::size_t stride_, cell_offset_, length_index_, size_;
+  std::vector<double> xi_face_, xi_centre_, dxi_;
+  std::vector<double> shape_factor_;  // centre/mean width of each cell on the tip asymptote
+  double area_factor_;  // A = area_factor * w = pi h / 4 * w
+  Stage stage_;
+  bool arrested_ = false;
+  std::vector<char> packed_;
+  FrontHistory history_;
+  double front_concentration_;
+
+  // work arrays (the model is used by one thread)
+  mutable std::vector<double> mean_width_, centre_width_, conc_, mu_, face_flux_, face_width_,
+      prop_flux_, leak_, faces_x_;
+};
+
+}  // namespace suspension::frac1d
