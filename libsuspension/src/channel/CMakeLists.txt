@@ -1,0 +1,53 @@
+# suspension_channel (suspension::channel): the run driver shared by the channel methods
+# (PD, SPH): the method registry, `suspension run` (scene, progress, checkpoints, resume,
+# adaptive stop, result file, H5MD snapshots, PNGs) and `suspension report error-vs-time`.
+# It sees a method only through channel::Simulation (include/suspension/channel/simulation.hpp).
+add_library(suspension_channel STATIC
+  registry.cpp
+  profile_bins.cpp
+  run_options.cpp
+  series.cpp
+  profile_accumulator.cpp
+  estimator.cpp
+  result_file.cpp
+  h5md_writer.cpp
+  pictures.cpp
+  progress.cpp
+  stop_signals.cpp
+  driver.cpp
+  report.cpp)
+add_library(suspension::channel ALIAS suspension_channel)
+set_target_properties(suspension_channel PROPERTIES
+  POSITION_INDEPENDENT_CODE ON
+  EXPORT_NAME channel)
+target_include_directories(suspension_channel PUBLIC
+  $<BUILD_INTERFACE:${SUSPENSION_INCLUDE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# suspension::common is internal (not installed), and HDF5/OpenMP are not found by the
+# package config: all three are build-tree-only link dependencies.
+target_link_libraries(suspension_channel
+  PUBLIC suspension::analysis
+  PRIVATE $<BUILD_INTERFACE:suspension::common> $<BUILD_INTERFACE:hdf5::hdf5>
+          $<BUILD_INTERFACE:OpenMP::OpenMP_CXX>)
+suspension_target_defaults(suspension_channel)
+
+# `suspension run` and `suspension report error-vs-time`. The methods register explicitly
+# in the command file: it needs their libraries.
+set_property(GLOBAL APPEND PROPERTY SUSPENSION_APP_SOURCES
+  ${PROJECT_SOURCE_DIR}/libsuspension/src/app/run_command.cpp)
+set_property(GLOBAL APPEND PROPERTY SUSPENSION_APP_LIBRARIES suspension_channel)
+foreach(method pd sph)
+  if(TARGET suspension_${method} AND EXISTS ${SUSPENSION_INCLUDE_DIR}/suspension/${method}/register.hpp)
+    string(TOUPPER ${method} upper)
+    set_property(GLOBAL APPEND PROPERTY SUSPENSION_APP_LIBRARIES suspension_${method})
+    target_compile_definitions(suspension_channel INTERFACE
+      $<BUILD_INTERFACE:SUSPENSION_CHANNEL_HAVE_${upper}>)
+  endif()
+endforeach()
+
+if(SUSPENSION_INSTALL)
+  install(TARGETS suspension_channel EXPORT suspensionTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY ${SUSPENSION_INCLUDE_DIR}/suspension/channel
+    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/suspension)
+endif()

@@ -1,0 +1,405 @@
+// The run loop of a channel simulation (run.hpp). The method advances in chunks that
+// end on the sample grid (and on the snapshot grid), so that sampling, the health check,
+// signals and checkpoints all happen between chunks at the same steps whether or not a
+// run is interrupted: a resumed run repeats an uninterrupted one bit for bit.
+#include <suspension/channel/run.hpp>
+#include <suspension/channel/simulation.hpp>
+#include <suspension/common/error.hpp>
+#include <suspension/common/hdf5.hpp>
+
+#include <omp.h>
+
+#include <algorithm>
+#include <bit>
+#include <chrono>
+#include <cmath>
+#include <optional>
+
+#include "estimator.hpp"
+#include "h5md_writer.hpp"
+#include "pictures.hpp"
+#include "profile_accumulator.hpp"
+#include "result_file.hpp"
+#include "series.hpp"
+
+namespace suspension::channel {
+
+const char* to_string(RunStatus status) {
+  switch (status) {
+    case RunStatus::finished:
+      return "finished";
+    case RunStatus::stopped:
+      return "stopped";
+    case RunStatus::failed:
+      return "failed";
+  }
+  return "unknown";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+// The running analysis (progress line, adaptive stop) is redone at sample counts that
+// depend only on the count: every 64 samples at first, then about every 1.5% of the
+// series (the stride is the largest power of two <= n/64). Deterministic, so the stop
+// decision is the same after a resume; O(n log n) in total over a run.
+bool analysis_due(std::size_t samples) {
+  if (samples < 16) return false;
+  const std::size_t stride = std::max<std::size_t>(64, std::bit_floor(samples / 64));
+  return samples % stride == 0;
+}
+
+std::int64_t next_multiple(std::int64_t step, std::int64_t interval) {
+  return (step / interval + 1) * interval;
+}
+
+// Snapshot frames held in memory before a checkpoint is forced to write them out.
+constexpr std::size_t max_buffered_snapshot_bytes = std::size_t{256} << 20;
+
+std::filesystem::path default_output(const std::string& scene_name) {
+  const std::filesystem::path scene(scene_name);
+  if (scene_name.empty() || scene_name.front() == '<') return "run.h5";
+  return scene.stem().string() + ".h5";
+}
+
+std::filesystem::path sibling(const std::filesystem::path& output, const std::string& suffix) {
+  return output.parent_path() / (output.stem().string() + suffix);
+}
+
+class Driver {
+ public:
+  explicit Driver(const RunControl& control) : control_(control) {}
+  RunOutcome start(const std::string& scene_text, const std::string& scene_name);
+  RunOutcome resume(const std::filesystem::path& result);
+
+ private:
+  void build(std::optional<int> checkpoint_threads);
+  void open_snapshots(std::int64_t committed_frames);
+  RunOutcome loop();
+  void take_sample();
+  double wall() const { return wall_before_ + seconds_since(segment_start_); }
+  double sample_time() const { return sim_->time_step() * static_cast<double>(options_.sample_interval); }
+  void write(const std::string& status, const std::string& message, Estimates& estimates,
+             std::optional<ProfileEstimate>& profile);
+  RunOutcome outcome(RunStatus status, const std::string& message, const Estimates& estimates) const;
+  RunOutcome finish();
+  RunOutcome fail(const std::string& message);
+  void report_progress();
+  bool target_reached(const Estimates& e) const;
+
+  const RunControl& control_;
+  RunOptions options_;
+  std::string scene_text_, scene_name_;
+  std::filesystem::path output_;
+  int threads_ = 1;
+  std::unique_ptr<Simulation> sim_;
+  ChannelConstants constants_;
+  Series series_;
+  ProfileAccumulator profile_;
+  std::optional<H5mdWriter> snapshots_;
+  double wall_before_ = 0;  // wall seconds of the earlier segments
+  std::int64_t segments_ = 1;
+  Clock::time_point segment_start_ = Clock::now(), last_checkpoint_ = Clock::now(),
+                    last_progress_ = Clock::now();
+  std::int64_t progress_step_ = 0;
+  double rate_ = 0;
+  Estimates running_;  // the last scheduled (deterministic) analysis
+  bool target_reached_ = false;
+};
+
+void Driver::build(std::optional<int> checkpoint_threads) {
+  auto scene = yaml::Reader::load_string(scene_text_, scene_name_);
+  options_ = read_run_options(scene);
+  threads_ = control_.threads ? *control_.threads : checkpoint_threads ? *checkpoint_threads : options_.threads;
+  if (threads_ <= 0) threads_ = omp_get_num_procs();
+  omp_set_num_threads(threads_);
+  CommonOptions common;
+  common.seed = options_.seed;
+  common.threads = threads_;
+  sim_ = make_simulation(options_.method, scene, common);
+  scene.finish();  // unknown keys: errors, after both the driver and the method have read theirs
+  constants_ = sim_->constants();
+  if (!(constants_.length > 0)) throw Error("method '" + options_.method + "' reports a channel width L <= 0");
+}
+
+void Driver::open_snapshots(std::int64_t committed_frames) {
+  if (options_.snapshot_interval <= 0) return;
+  auto file = options_.snapshot_file.empty() ? sibling(output_, ".h5md") : options_.snapshot_file;
+  if (file.is_relative() && !options_.snapshot_file.empty()) file = output_.parent_path() / file;
+  options_.snapshot_file = file;
+  snapshots_.emplace(file, committed_frames);
+}
+
+RunOutcome Driver::start(const std::string& scene_text, const std::string& scene_name) {
+  scene_text_ = scene_text;
+  scene_name_ = scene_name;
+  build(std::nullopt);
+  output_ = control_.output ? *control_.output
+                            : !options_.output.empty() ? options_.output : default_output(scene_name_);
+  if (std::filesystem::exists(output_) && !control_.force) {
+    std::string status;
+    try {
+      status = h5::File::open_read(output_).read_string("/status");
+    } catch (const Error&) {
+      // not a result file: replaced
+    }
+    if (status == "running" || status == "stopped") {
+      throw Error(output_.string() + " holds an unfinished run (status " + status +
+                  "); continue it with 'suspension run --resume " + output_.string() +
+                  "', or replace it with --force");
+    }
+  }
+  open_snapshots(0);
+  segment_start_ = Clock::now();
+  take_sample();  // the initial state, t = 0
+  if (snapshots_ && options_.snapshot_interval > 0) snapshots_->add(0, sim_->time(), sim_->snapshot());
+  Estimates e;
+  std::optional<ProfileEstimate> p;
+  write("running", "", e, p);  // a resumable file from the start; a bad output path fails now
+  return loop();
+}
+
+RunOutcome Driver::resume(const std::filesystem::path& result) {
+  output_ = result;
+  std::int64_t frames = 0;
+  {
+    auto f = h5::File::open_read(result);
+    if (!f.has_attribute("/", "format") || f.attribute_string("/", "format") != result_format) {
+      throw Error(result.string() + " is not a result file of 'suspension run'");
+    }
+    const auto status = f.read_string("/status");
+    if (status == "finished") {
+      scene_name_ = f.attribute_string("/scene", "file");
+      RunOutcome done;
+      done.status = RunStatus::finished;
+      done.result = result;
+      done.message = "the run had already finished; nothing to do";
+      done.steps = f.attribute_int("/status", "step");
+      done.estimates.viscosity = f.read_scalar("/result/viscosity");
+      done.estimates.viscosity_stderr = f.read_scalar("/result/viscosity_stderr");
+      return done;
+    }
+    if (status == "failed") {
+      throw Error(result.string() + ": the run failed (" + f.attribute_string("/status", "message") +
+                  "); a resume from its last checkpoint (step " +
+                  std::to_string(f.attribute_int("/checkpoint/driver", "step")) +
+                  ") would fail again the same way");
+    }
+    if (status != "running" && status != "stopped") {
+      throw Error(result.string() + ": unknown /status '" + status + "'");
+    }
+    scene_text_ = f.read_string("/scene");
+    scene_name_ = f.attribute_string("/scene", "file");
+    const std::string d = "/checkpoint/driver";
+    build(static_cast<int>(f.attribute_int(d, "threads")));
+    sim_->read_checkpoint(f, "/checkpoint/simulation");
+    series_ = Series::read(f, "/series");
+    profile_ = ProfileAccumulator::read(f, "/checkpoint/profile");
+    wall_before_ = f.attribute_double(d, "wall_seconds");
+    segments_ = f.attribute_int(d, "segments") + 1;
+    frames = f.attribute_int(d, "snapshot_frames");
+    const auto step = f.attribute_int(d, "step");
+    if (sim_->step_count() != step) {
+      throw Error(result.string() + ": the method's checkpoint is at step " + std::to_string(sim_->step_count()) +
+                  ", the driver's at step " + std::to_string(step));
+    }
+    if (static_cast<std::int64_t>(series_.size()) != f.attribute_int(d, "samples")) {
+      throw Error(result.string() + ": /series does not match the checkpoint");
+    }
+  }
+  open_snapshots(frames);
+  if (series_.size() >= 16) running_ = estimate_from_series(series_, constants_, sample_time());
+  return loop();
+}
+
+void Driver::take_sample() {
+  const auto sample = sim_->sample();
+  series_.append(sim_->step_count(), wall(), sample);
+  if (profile_.bins() == 0) profile_ = ProfileAccumulator(constants_.length, options_.profile_bins);
+  sim_->add_to_profile(profile_.current());
+  profile_.end_sample(static_cast<std::int64_t>(series_.size()) - 1);
+}
+
+bool Driver::target_reached(const Estimates& e) const {
+  return options_.target_error > 0 && sim_->step_count() >= options_.min_steps && e.steady &&
+         e.error_reliable && e.relative_error() <= options_.target_error;
+}
+
+RunOutcome Driver::loop() {
+  segment_start_ = Clock::now();
+  last_checkpoint_ = last_progress_ = segment_start_;
+  progress_step_ = sim_->step_count();
+  omp_set_num_threads(threads_);
+  while (sim_->step_count() < options_.steps) {
+    const auto step = sim_->step_count();
+    auto next = next_multiple(step, options_.sample_interval);
+    if (snapshots_) next = std::min(next, next_multiple(step, options_.snapshot_interval));
+    next = std::min(next, options_.steps);
+    try {
+      sim_->advance(next - step);
+      sim_->check_health();
+    } catch (const Error& e) {
+      return fail(std::string("the simulation broke down between steps ") + std::to_string(step) + " and " +
+                  std::to_string(next) + ": " + e.what());
+    }
+    if (sim_->step_count() != next) {
+      throw Error("method '" + options_.method + "' advanced to step " + std::to_string(sim_->step_count()) +
+                  " instead of " + std::to_string(next));
+    }
+    if (next % options_.sample_interval == 0) {
+      take_sample();
+      if (analysis_due(series_.size())) {
+        running_ = estimate_from_series(series_, constants_, sample_time());
+        if (target_reached(running_)) {
+          target_reached_ = true;
+          break;
+        }
+      }
+    }
+    if (snapshots_ && next % options_.snapshot_interval == 0) {
+      snapshots_->add(next, sim_->time(), sim_->snapshot());
+    }
+    if (control_.stop_requested && control_.stop_requested()) {
+      Estimates e;
+      std::optional<ProfileEstimate> p;
+      write("stopped", "stopped on request at step " + std::to_string(next), e, p);
+      report_progress();
+      return outcome(RunStatus::stopped, "stopped on request at step " + std::to_string(next) +
+                                             "; continue with 'suspension run --resume " + output_.string() + "'",
+                     e);
+    }
+    if (seconds_since(last_checkpoint_) >= options_.checkpoint_interval ||
+        (snapshots_ && snapshots_->buffered_bytes() > max_buffered_snapshot_bytes)) {
+      Estimates e;
+      std::optional<ProfileEstimate> p;
+      write("running", "", e, p);
+    }
+    if (control_.progress && seconds_since(last_progress_) >= control_.progress_interval) report_progress();
+  }
+  return finish();
+}
+
+void Driver::write(const std::string& status, const std::string& message, Estimates& estimates,
+                   std::optional<ProfileEstimate>& profile) {
+  if (snapshots_) snapshots_->flush();
+  estimates = estimate_from_series(series_, constants_, sample_time());
+  const double inefficiency = 2 * estimates.correlation_time / sample_time();
+  profile = estimate_from_profile(estimates, profile_, constants_, options_.profile_fit_margin, inefficiency);
+  const ResultContent content{options_,
+                              scene_text_,
+                              scene_name_,
+                              threads_,
+                              *sim_,
+                              constants_,
+                              series_,
+                              profile_,
+                              estimates,
+                              profile ? &*profile : nullptr,
+                              status,
+                              message,
+                              wall(),
+                              segments_,
+                              snapshots_ ? snapshots_->frames() : 0,
+                              target_reached_};
+  write_result_file(output_, content);
+  last_checkpoint_ = Clock::now();
+}
+
+RunOutcome Driver::outcome(RunStatus status, const std::string& message, const Estimates& estimates) const {
+  RunOutcome o;
+  o.status = status;
+  o.message = message;
+  o.result = output_;
+  o.steps = sim_->step_count();
+  o.wall_seconds = wall();
+  o.particles = constants_.fluid_particles;
+  o.target_reached = target_reached_;
+  o.estimates = estimates;
+  return o;
+}
+
+RunOutcome Driver::finish() {
+  Estimates e;
+  std::optional<ProfileEstimate> p;
+  const std::string message = target_reached_
+                                  ? "target error reached at step " + std::to_string(sim_->step_count())
+                                  : "all " + std::to_string(options_.steps) + " steps done";
+  write("finished", message, e, p);
+  report_progress();
+  std::string warnings;
+  if (options_.plots) {
+    // A missing or failing gnuplot must not lose a finished run: the pictures are extra.
+    try {
+      if (plot::available()) {
+        plot_series(series_, e, sibling(output_, "-series.png"));
+        if (p) plot_profile(*p, e, sibling(output_, "-profile.png"));
+        plot_particles(sim_->snapshot(), scene_name_ + ", step " + std::to_string(sim_->step_count()),
+                       control_.particles_png.empty() ? sibling(output_, "-particles.png") : control_.particles_png);
+      } else {
+        warnings = "; no PNGs: gnuplot with the pngcairo terminal is not available";
+      }
+    } catch (const Error& error) {
+      warnings = std::string("; PNGs not written: ") + error.what();
+    }
+  } else if (!control_.particles_png.empty()) {
+    plot_particles(sim_->snapshot(), scene_name_ + ", step " + std::to_string(sim_->step_count()),
+                   control_.particles_png);
+  }
+  return outcome(RunStatus::finished, message + warnings, e);
+}
+
+RunOutcome Driver::fail(const std::string& message) {
+  mark_result_failed(output_, message, sim_->step_count());
+  report_progress();
+  Estimates e = running_;
+  return outcome(RunStatus::failed, message + " (" + output_.string() + " keeps the last checkpoint)", e);
+}
+
+void Driver::report_progress() {
+  if (!control_.progress) return;
+  const double dt = seconds_since(last_progress_);
+  const auto step = sim_->step_count();
+  if (dt > 0 && step > progress_step_) rate_ = static_cast<double>(step - progress_step_) / dt;
+  last_progress_ = Clock::now();
+  progress_step_ = step;
+  Progress p;
+  p.step = step;
+  p.steps = options_.steps;
+  p.time = sim_->time();
+  p.wall_seconds = wall();
+  p.steps_per_second = rate_;
+  p.particles = constants_.fluid_particles;
+  p.target_error = options_.target_error;
+  p.estimates = running_;
+  if (rate_ > 0) {
+    p.eta_seconds = static_cast<double>(options_.steps - step) / rate_;
+    // With a target error: the steady window must grow by (error/target)^2 (error ~ 1/sqrt(n)).
+    const double rel = running_.relative_error();
+    if (options_.target_error > 0 && running_.steady && std::isfinite(rel) && rel > options_.target_error) {
+      const double more = static_cast<double>(running_.steady_samples) *
+                          ((rel / options_.target_error) * (rel / options_.target_error) - 1.0) *
+                          static_cast<double>(options_.sample_interval);
+      p.eta_seconds = std::min(p.eta_seconds,
+                               std::max(more, static_cast<double>(options_.min_steps - step)) / rate_);
+    }
+  }
+  control_.progress(p);
+}
+
+}  // namespace
+
+RunOutcome run_scene(const std::string& scene_text, const std::string& scene_name, const RunControl& control) {
+  Driver driver(control);
+  return driver.start(scene_text, scene_name);
+}
+
+RunOutcome resume_run(const std::filesystem::path& result, const RunControl& control) {
+  Driver driver(control);
+  return driver.resume(result);
+}
+
+}  // namespace suspension::channel

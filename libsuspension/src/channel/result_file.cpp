@@ -1,0 +1,196 @@
+// Writing the result file (result_file.hpp). Units: the paper's model units, "model ...".
+#include "result_file.hpp"
+
+#include <suspension/common/atomic_file.hpp>
+#include <suspension/common/error.hpp>
+#include <suspension/common/hdf5.hpp>
+
+#include <cmath>
+
+namespace suspension::channel {
+namespace {
+
+// An attribute and its units ("<name>_units") on a parameter group.
+void parameter(h5::File& f, const std::string& group, const std::string& name, double value,
+               const std::string& units) {
+  f.set_attribute(group, name, value);
+  if (!units.empty()) f.set_attribute(group, name + "_units", units);
+}
+void parameter(h5::File& f, const std::string& group, const std::string& name, std::int64_t value,
+               const std::string& units) {
+  f.set_attribute(group, name, value);
+  if (!units.empty()) f.set_attribute(group, name + "_units", units);
+}
+
+void write_parameters(h5::File& f, const ResultContent& c) {
+  const auto& o = c.options;
+  const std::string d = "/parameters/driver";
+  f.create_group(d);
+  f.set_attribute(d, "method", o.method);
+  parameter(f, d, "steps", o.steps, "steps");
+  parameter(f, d, "seed", static_cast<std::int64_t>(o.seed), "");
+  parameter(f, d, "threads", static_cast<std::int64_t>(c.threads), "OpenMP threads");
+  parameter(f, d, "target_error", o.target_error, "1 (relative standard error of mu_s; 0 = off)");
+  parameter(f, d, "min_steps", o.min_steps, "steps");
+  parameter(f, d, "sample_interval", o.sample_interval, "steps");
+  parameter(f, d, "profile_bins", static_cast<std::int64_t>(o.profile_bins), "bins");
+  parameter(f, d, "profile_fit_margin", o.profile_fit_margin, "1 (fraction of L at each wall)");
+  parameter(f, d, "profile_block_samples", ProfileAccumulator::default_block_samples, "samples");
+  parameter(f, d, "checkpoint_interval", o.checkpoint_interval, "s (wall clock)");
+  parameter(f, d, "snapshot_interval", o.snapshot_interval, "steps (0 = no snapshots)");
+  f.set_attribute(d, "snapshot_file", o.snapshot_interval > 0 ? o.snapshot_file.string() : std::string());
+  f.set_attribute(d, "steady_state_method", "max_effective_samples (Chodera 2016)");
+  f.set_attribute(d, "error_method", "blocking (Flyvbjerg-Petersen, Jonsson plateau)");
+
+  const auto& k = c.constants;
+  const std::string ch = "/parameters/channel";
+  f.create_group(ch);
+  parameter(f, ch, "length", k.length, "model length (L)");
+  parameter(f, ch, "body_force", k.body_force, "model length/time^2 (g, per unit mass)");
+  parameter(f, ch, "density", k.density, "model mass/length^2 (rho_s, eq. 5)");
+  parameter(f, ch, "fluid_mass", k.fluid_mass, "model mass (m)");
+  parameter(f, ch, "sound_speed", k.sound_speed, "model length/time (v_s)");
+  parameter(f, ch, "time_unit", k.time_unit, "model time (t* = 2 pi sqrt(m a / 6 f))");
+  parameter(f, ch, "reference_viscosity", k.reference_viscosity,
+            "model mass/time (SPH input viscosity; 0 for PD)");
+  parameter(f, ch, "fluid_particles", k.fluid_particles, "particles (mobile fluid)");
+  parameter(f, ch, "discs", k.discs, "discs (proppant particles)");
+  parameter(f, ch, "time_step", c.simulation.time_step(), "model time");
+
+  const std::string m = "/parameters/" + c.simulation.method();
+  f.create_group(m);
+  c.simulation.write_parameters(f, m);
+}
+
+void write_profile(h5::File& f, const ResultContent& c) {
+  if (!c.profile_estimate) return;
+  const auto& pe = *c.profile_estimate;
+  const auto& p = pe.profile;
+  f.write("/profile/y", p.y, "model length (bin centre; walls at 0 and L)");
+  f.write("/profile/vx", p.vx, "model length/time");
+  f.write("/profile/vx_stderr", p.vx_stderr, "model length/time");
+  f.write("/profile/temperature", p.temperature, "model energy (thermal kinetic energy per particle)");
+  f.write("/profile/temperature_stderr", p.temperature_stderr, "model energy");
+  f.write("/profile/particles", p.particles, "particles per bin per sample");
+  std::vector<std::int64_t> used(pe.used.begin(), pe.used.end());
+  f.write("/profile/used_in_fit", used, "1 = bin used in the curvature fit");
+  f.set_attribute("/profile", "blocks", p.blocks);
+  f.set_attribute("/profile", "samples", p.samples);
+  f.set_attribute("/profile", "first_sample", c.estimates.steady_start_sample);
+  if (pe.fit) {
+    std::vector<double> fitted(p.y.size());
+    for (std::size_t i = 0; i < p.y.size(); ++i) fitted[i] = pe.fit->evaluate(p.y[i]);
+    f.write("/profile/vx_fit", fitted, "model length/time (fitted parabola c0 + c1 y + c2 y^2)");
+    f.set_attribute("/profile", "fit_coefficients",
+                    std::vector<double>{pe.fit->coefficients[0], pe.fit->coefficients[1],
+                                        pe.fit->coefficients[2]});
+    f.set_attribute("/profile", "fit_reduced_chi_squared", pe.fit->reduced_chi_squared);
+    f.set_attribute("/profile", "fit_p_value", pe.fit->p_value);
+    f.set_attribute("/profile", "fit_degrees_of_freedom", static_cast<std::int64_t>(pe.fit->degrees_of_freedom));
+  }
+}
+
+void write_results(h5::File& f, const ResultContent& c) {
+  const auto& e = c.estimates;
+  const std::string r = "/result";
+  f.create_group(r);
+  f.write_scalar(r + "/viscosity", e.viscosity, "model mass/time (eq. 5: rho_s g L^2 / (12 v_av))");
+  f.write_scalar(r + "/viscosity_stderr", e.viscosity_stderr, "model mass/time");
+  f.write_scalar(r + "/viscosity_relative_stderr", e.relative_error(), "1");
+  f.write_scalar(r + "/viscosity_profile", e.viscosity_profile, "model mass/time (-rho_s g / v_x'')");
+  f.write_scalar(r + "/viscosity_profile_stderr", e.viscosity_profile_stderr,
+                 "model mass/time (scaled by max(1, sqrt(chi^2/dof)))");
+  f.write_scalar(r + "/density", e.density, "model mass/length^2 (rho_s, eq. 5)");
+  f.write_scalar(r + "/v_av", e.v_av, "model length/time");
+  f.write_scalar(r + "/v_av_stderr", e.v_av_stderr, "model length/time");
+  f.write_scalar(r + "/temperature", e.temperature, "model energy (thermal kinetic energy per fluid particle)");
+  f.write_scalar(r + "/temperature_stderr", e.temperature_stderr, "model energy");
+  f.write_scalar(r + "/reynolds_number", e.reynolds, "1 (rho_s v_av L / mu_s)");
+  f.write_scalar(r + "/reynolds_number_stderr", e.reynolds_stderr, "1");
+  f.write_scalar(r + "/steady_start_time", e.steady_start_time, "model time");
+  f.write_scalar(r + "/steady_start_wall_time", e.steady_start_wall, "s (wall clock of computing)");
+  f.write_scalar(r + "/relaxation_time", e.relaxation_time,
+                 "model time (tau of v_av = v_inf + A exp(-t/tau))");
+  f.write_scalar(r + "/correlation_time", e.correlation_time, "model time (integrated autocorrelation time of v_av)");
+  f.write_scalar(r + "/effective_samples", e.effective_samples, "1");
+  f.write_scalar(r + "/steady_samples", static_cast<double>(e.steady_samples), "samples");
+  const double reference = c.constants.reference_viscosity;
+  if (reference > 0) {
+    f.write_scalar(r + "/reference_viscosity", reference, "model mass/time (the model's input viscosity)");
+    f.write_scalar(r + "/viscosity_over_reference", e.viscosity / reference, "1");
+    f.write_scalar(r + "/viscosity_over_reference_stderr", e.viscosity_stderr / reference, "1");
+  }
+  f.set_attribute(r, "steady_state_reliable", static_cast<std::int64_t>(e.steady));
+  f.set_attribute(r, "error_reliable", static_cast<std::int64_t>(e.error_reliable));
+  f.set_attribute(r, "relaxation_fit_valid", static_cast<std::int64_t>(e.relaxation_fit_valid));
+  f.set_attribute(r, "target_error", c.options.target_error);
+  f.set_attribute(r, "target_reached", static_cast<std::int64_t>(c.target_reached));
+  f.set_attribute(r, "reynolds_definition", "Re = rho_s v_av L / mu_s (mu_s from eq. 5) = 12 v_av^2 / (g L)");
+
+  const std::string pf = "/performance";
+  f.create_group(pf);
+  const double steps = static_cast<double>(c.simulation.step_count());
+  f.write_scalar(pf + "/wall_seconds", c.wall_seconds, "s (computing, all segments)");
+  const double rate = c.wall_seconds > 0 ? steps / c.wall_seconds : 0.0;
+  f.write_scalar(pf + "/steps_per_second", rate, "steps/s");
+  f.write_scalar(pf + "/particle_steps_per_second", rate * static_cast<double>(c.constants.fluid_particles),
+                 "fluid-particle steps/s");
+  f.set_attribute(pf, "segments", c.segments);
+  f.set_attribute(pf, "threads", static_cast<std::int64_t>(c.threads));
+}
+
+void write_checkpoint(h5::File& f, const ResultContent& c) {
+  const std::string d = "/checkpoint/driver";
+  f.create_group(d);
+  f.set_attribute(d, "step", c.simulation.step_count());
+  f.set_attribute(d, "time", c.simulation.time());
+  f.set_attribute(d, "samples", static_cast<std::int64_t>(c.series.size()));
+  f.set_attribute(d, "wall_seconds", c.wall_seconds);
+  f.set_attribute(d, "segments", c.segments);
+  f.set_attribute(d, "snapshot_frames", c.snapshot_frames);
+  f.set_attribute(d, "threads", static_cast<std::int64_t>(c.threads));
+  c.profile.write(f, "/checkpoint/profile");
+  f.create_group("/checkpoint/simulation");
+  c.simulation.write_checkpoint(f, "/checkpoint/simulation");
+}
+
+}  // namespace
+
+void write_result_file(const std::filesystem::path& path, const ResultContent& c) {
+  AtomicFile out(path);
+  {
+    auto f = h5::File::create(out.temp_path());
+    h5::write_provenance(f, "suspension channel run: series, steady profile, viscosity (eq. 5), checkpoint");
+    f.set_attribute("/", "format", result_format);
+    f.set_attribute("/", "format_version", result_format_version);
+    f.write_string("/status", c.status);
+    f.set_attribute("/status", "message", c.message);
+    f.set_attribute("/status", "step", c.simulation.step_count());
+    f.write_string("/scene", c.scene_text);
+    f.set_attribute("/scene", "file", c.scene_name);
+    write_parameters(f, c);
+    c.series.write(f, "/series");
+    write_profile(f, c);
+    write_results(f, c);
+    write_checkpoint(f, c);
+    f.close();
+  }
+  out.commit();
+}
+
+void mark_result_failed(const std::filesystem::path& path, const std::string& message, std::int64_t step) {
+  if (!std::filesystem::exists(path)) return;
+  AtomicFile out(path);
+  std::filesystem::copy_file(path, out.temp_path(), std::filesystem::copy_options::overwrite_existing);
+  {
+    auto f = h5::File::open_write(out.temp_path());
+    f.write_string("/status", "failed");
+    f.set_attribute("/status", "message", message);
+    f.set_attribute("/status", "step", step);
+    f.set_attribute("/status", "checkpoint_step", f.attribute_int("/checkpoint/driver", "step"));
+    f.close();
+  }
+  out.commit();
+}
+
+}  // namespace suspension::channel

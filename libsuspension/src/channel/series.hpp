@@ -1,0 +1,27 @@
+// The time series a run samples every `sample_interval` steps (/series in the result
+// file): the quantities of channel::Sample, the step, and the wall seconds of computing
+// up to the sample (for the error-against-run-time report).
+#pragma once
+
+#include <suspension/channel/simulation.hpp>
+#include <suspension/common/hdf5.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace suspension::channel {
+
+struct Series {
+  std::vector<std::int64_t> step;
+  std::vector<double> time, wall_time, v_av, kinetic_energy, potential_energy, temperature,
+      momentum_x, momentum_y;
+
+  std::size_t size() const { return step.size(); }
+  void append(std::int64_t step_count, double wall_seconds, const Sample& sample);
+  // Datasets group + "/step", "/time", ... with units attributes.
+  void write(h5::File& file, const std::string& group) const;
+  static Series read(const h5::File& file, const std::string& group);
+};
+
+}  // namespace suspension::channel
