@@ -83,7 +83,15 @@ Value Closure::evaluate(double c) const {
                       (table ? " (the table ends there)" : " (c* is where the law diverges)") +
                       "; regularise it above a cap c_cap < c* to evaluate it past that");
   }
-  return evaluate_law(c);
+  const Value v = evaluate_law(c);
+  if (!std::isfinite(v.relative_viscosity) || !std::isfinite(v.derivative)) {
+    // Only a law that grows faster than any power (mooney) overflows before c*.
+    throw DomainError("closure '" + model() + "': at c = " + detail::format_number(c) +
+                      " mu_r or its derivative overflows double precision (c* = " +
+                      detail::format_number(critical_concentration()) +
+                      "); regularise the law below this c");
+  }
+  return v;
 }
 
 double Closure::domain_end() const {
@@ -98,9 +106,15 @@ std::unique_ptr<Closure> Closure::regularized(double c_cap) const {
                          (table ? "] (the tabulated range)" : ") (below c* of " + model() + ")"),
                      "is not a valid regularisation cap");
   }
+  const Value cap = evaluate_law(c_cap);
+  if (!std::isfinite(cap.relative_viscosity) || !std::isfinite(cap.derivative)) {
+    throw InputError("<arguments>", "c_cap", detail::format_number(c_cap),
+                     "a cap where mu_r and its slope are finite in double precision",
+                     "is too close to c* of " + model() + " (mu_r overflows there)");
+  }
   std::unique_ptr<Closure> copy = clone();
   copy->regularization_ = Regularization{c_cap};
-  copy->cap_ = evaluate_law(c_cap);
+  copy->cap_ = cap;
   return copy;
 }
 
@@ -129,7 +143,13 @@ LawDerivatives law_derivatives(const std::string& model, double c, double c_star
                       " is outside [0, c*) = [0, " +
                       detail::format_number(law.uses_c_star ? c_star : infinity) + ")");
   }
-  return law.evaluate(c, c_star, A);
+  const LawDerivatives d = law.evaluate(c, c_star, A);
+  if (!std::isfinite(d.value) || !std::isfinite(d.d_c) || !std::isfinite(d.d_c_star) ||
+      !std::isfinite(d.d_A)) {
+    throw DomainError("law '" + model + "': at c = " + detail::format_number(c) +
+                      " mu_r or a derivative overflows double precision");
+  }
+  return d;
 }
 
 }  // namespace suspension::closure

@@ -75,6 +75,7 @@ FitStatistics read_fit(yaml::Reader& fit, const std::vector<Parameter>& law_para
 
   auto parameters = fit.child("parameters");
   for (const Parameter& p : law_parameters) {
+    parameters.accept(p.name);
     if (!parameters.has(p.name)) continue;  // a parameter held fixed in the fit
     auto entry = parameters.child(p.name);
     s.parameter_names.push_back(p.name);
@@ -268,19 +269,21 @@ std::string to_yaml(const ClosureFile& file) {
     for (std::size_t i = 0; i < s.parameter_names.size(); ++i) {
       out << YAML::Key << s.parameter_names[i] << YAML::Value << YAML::Flow << YAML::BeginMap;
       out << YAML::Key << "value" << YAML::Value << yaml_number(s.parameter_values[i]);
-      if (i < s.parameter_stderr.size()) {
-        out << YAML::Key << "stderr" << YAML::Value << yaml_number(s.parameter_stderr[i]);
-      }
-      if (i < s.ci_low.size()) {
-        out << YAML::Key << "ci_low" << YAML::Value << yaml_number(s.ci_low[i]);
-      }
-      if (i < s.ci_high.size()) {
-        out << YAML::Key << "ci_high" << YAML::Value << yaml_number(s.ci_high[i]);
-      }
+      // Unknown errors (a singular covariance, no bootstrap) are left out, not written as nan.
+      const auto optional = [&](const char* key, const std::vector<double>& values) {
+        if (i < values.size() && !std::isnan(values[i])) {
+          out << YAML::Key << key << YAML::Value << yaml_number(values[i]);
+        }
+      };
+      optional("stderr", s.parameter_stderr);
+      optional("ci_low", s.ci_low);
+      optional("ci_high", s.ci_high);
       out << YAML::EndMap;
     }
     out << YAML::EndMap;
-    if (!s.covariance.empty()) {
+    bool finite_covariance = !s.covariance.empty();
+    for (double v : s.covariance) finite_covariance = finite_covariance && std::isfinite(v);
+    if (finite_covariance) {
       out << YAML::Key << "covariance" << YAML::Value;
       number_list(out, s.covariance);
     }

@@ -161,7 +161,9 @@ FitData read_table(const std::filesystem::path& path, const std::string& hdf5_gr
     throw InputError(path.string(), "<file>", path.string(), "an existing CSV or HDF5 table",
                      "does not exist");
   }
-  return is_hdf5(path) ? read_hdf5(path, hdf5_group) : read_csv(path);
+  // A pipe or other stream can be read once only: it is taken as CSV.
+  const bool hdf5 = std::filesystem::is_regular_file(path) && is_hdf5(path);
+  return hdf5 ? read_hdf5(path, hdf5_group) : read_csv(path);
 }
 
 }  // namespace suspension::closure
