@@ -68,16 +68,32 @@ int setup(SUNLinearSolver s, SUNMatrix a) {
   return 0;
 }
 
+void close_invariant_rows(const LowRankCoupling* coupling, N_Vector x, N_Vector b) {
+  if (!coupling) return;
+  double* xd = N_VGetArrayPointer(x);
+  const double* bd = N_VGetArrayPointer(b);
+  for (const auto& closed : coupling->closed_rows) {
+    double sum = 0.0;
+    for (long i : closed.sum) sum += xd[i] - bd[i];
+    xd[closed.row] = bd[closed.row] + closed.sign * sum;
+  }
+}
+
 int solve(SUNLinearSolver s, SUNMatrix a, N_Vector x, N_Vector b, realtype tol) {
   Content* c = content(s);
   int flag = SUNLinSolSolve_Band(c->band, a, x, b, tol);  // x = P^-1 b
   c->last_flag = flag;
-  if (flag != 0 || !c->low_rank) return flag;
+  if (flag != 0) return flag;
+  if (!c->low_rank) {
+    close_invariant_rows(c->coupling, x, b);
+    return 0;
+  }
   const double t0 = dot(c->coupling->v[0], x), t1 = dot(c->coupling->v[1], x);
   const double d0 = c->c_inverse[0][0] * t0 + c->c_inverse[0][1] * t1;
   const double d1 = c->c_inverse[1][0] * t0 + c->c_inverse[1][1] * t1;
   N_VLinearSum(d0, c->z[0], 1.0, x, x);
   N_VLinearSum(d1, c->z[1], 1.0, x, x);
+  close_invariant_rows(c->coupling, x, b);
   return 0;
 }
 

@@ -21,6 +21,18 @@ namespace suspension::frac1d {
 struct LowRankCoupling {
   std::vector<double> u[2], v[2];  // filled with the Jacobian, length n each
   bool active = false;             // false: B alone (the `banded` Jacobian mode)
+  // Integrator rows closed exactly: a row k whose unknown obeys dy_k/dt = sign * sum_{i in S}
+  // dy_i/dt + g(t) (the leaked volume against the cell volumes, sign -1; the proppant that
+  // entered against the cell proppant, sign +1) gets, after the solve,
+  //   x_k = b_k + sign * sum_{i in S} (x_i - b_i),
+  // the Newton row consistent with the linear invariant y_k - sign * sum_S y_i. Its true row
+  // is dense (outside the band); with it every Newton iterate keeps the balance exactly.
+  struct ClosedRow {
+    long row = -1;
+    double sign = 1.0;
+    std::vector<long> sum;  // S
+  };
+  std::vector<ClosedRow> closed_rows;
 };
 
 // `coupling` and `cvode_mem` (for gamma) must outlive the solver. The returned solver owns

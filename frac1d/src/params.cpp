@@ -39,14 +39,14 @@ void Params::validate() const {
   if (!closure) fail("no closure");
   if (!(closure->domain_end() > max_concentration))
     fail("the closure must be finite up to max_concentration (regularise it)");
-  if (!(proppant_diameter > 0) || !(bridging_factor > 0) || !(bridging_ramp > 0))
-    fail("proppant diameter, bridging factor and ramp must be > 0");
+  if (!(proppant_diameter > 0) || !(bridging_factor >= 0) || !(bridging_ramp > 0))
+    fail("proppant diameter and bridging ramp must be > 0, the bridging factor >= 0");
   if (!(max_concentration > 0 && max_concentration < 1)) fail("max_concentration in (0, 1)");
   if (cells < 4) fail("at least 4 cells");
   if (!(rtol > 0) || !(atol > 0)) fail("tolerances must be > 0");
   if (!(start_time >= 0 && start_time < schedule.front().until))
     fail("start_time must be in [0, end of the first stage)");
-  if (!(leakoff_cutoff_width > 0)) fail("leakoff_cutoff_width must be > 0");
+  if (!(closed_width > 0)) fail("closed_width must be > 0");
   for (double t : output_times)
     if (!(t > 0 && t <= end_time())) fail("output times must be in (0, end time]");
 }

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace suspension::frac1d {
@@ -38,13 +39,20 @@ PknModel::PknModel(const Params& params)
       cells_(params.cells),
       proppant_(params.has_proppant()),
       leakoff_(params.has_leakoff()),
-      stride_(proppant_ ? 2 : 1),
+      stride_(1 + (proppant_ ? 1 : 0) + (leakoff_ ? 1 : 0)),
       cell_offset_(proppant_ ? 1 : 0),
       area_factor_(pi * params.height / 4.0),
       front_concentration_(params.front_concentration()) {
   p_.validate();
   length_index_ = cell_offset_ + stride_ * static_cast<std::size_t>(cells_);
   size_ = length_index_ + 1 + (leakoff_ ? 1 : 0);
+  // Cell block i couples to blocks i - behind .. i + ahead: widths and viscosities of the
+  // neighbours (1), the limiter's second neighbour (2), theta's one-sided stencil (2 ahead).
+  const long behind = proppant_ ? 2 : 1;
+  const long ahead = (proppant_ || leakoff_) ? 2 : 1;
+  const long block = static_cast<long>(stride_);
+  lower_ = (behind + 1) * block - 1;
+  upper_ = (ahead + 1) * block - 1;
   // Uniform cells on xi in [0, 1].
   const auto n = static_cast<std::size_t>(cells_);
   xi_face_.resize(n + 1);
@@ -60,7 +68,7 @@ PknModel::PknModel(const Params& params)
     shape_factor_[i] = tip_shape_factor(1.0 - xi_face_[i + 1], 1.0 - xi_face_[i]);
   packed_.assign(n, 0);
   for (auto* v : {&mean_width_, &centre_width_, &conc_, &mu_, &leak_}) v->assign(n, 0.0);
-  for (auto* v : {&face_flux_, &face_width_, &prop_flux_, &faces_x_}) v->assign(n + 1, 0.0);
+  for (auto* v : {&face_flux_, &face_width_, &prop_flux_}) v->assign(n + 1, 0.0);
   stage_ = p_.schedule.front();
 }
 
@@ -87,21 +95,18 @@ void PknModel::initial_state(double t0, std::vector<double>& y) {
   }
   y[length_index_] = l0;
   if (proppant_) y[entered_index()] = c0 * injected;
-  // The front's path before t0 is the similarity one, l ~ t^(4/5).
-  history_ = FrontHistory{};
-  history_.append(0.0, 0.0);
-  const int points = 48;
-  for (int k = points; k >= 0; --k) {
-    const double t = t0 * std::pow(0.75, k);
-    history_.append(t, l0 * std::pow(t / t0, 0.8));
-  }
+  // Exposure time of the similarity solution: l ~ t^(4/5), so tau(x) = t0 (x/l0)^(5/4).
+  if (leakoff_)
+    for (int f = 0; f < cells_; ++f)
+      y[exposure_index(f)] = t0 * (1.0 - std::pow(xi_face_[f], 1.25));
 }
 
 double PknModel::cell_concentration(const double* y, int i) const {
   if (!proppant_) return 0.0;
-  const double v = y[volume_index(i)];
-  if (v <= 0.0) return 0.0;
-  return std::max(y[proppant_index(i)], 0.0) / v;
+  // c = M/V, with V floored at the closed width's volume: a drained (closed) cell keeps a
+  // defined concentration instead of 0/0 round-off.
+  const double closed = area_factor_ * p_.closed_width * y[length_index_] * dxi_[i];
+  return std::max(y[proppant_index(i)], 0.0) / std::max(y[volume_index(i)], closed);
 }
 
 void PknModel::cell_fields(const double* y) const {
@@ -152,15 +157,21 @@ double PknModel::inlet_width(const double* y) const {
 }
 
 double PknModel::blocking(double width) const {
+  if (p_.bridging_factor <= 0.0) return 1.0;  // bridging switched off
   const double r = width / (p_.bridging_factor * p_.proppant_diameter);
   return smoothstep((r - 1.0) / p_.bridging_ramp);
 }
 
 double PknModel::leakoff_factor(double mean_width) const {
-  return smoothstep(mean_width / p_.leakoff_cutoff_width);
+  // 1 - exp(-w/w_closed): 1 to within e^-10 once w > 10 w_closed, linear at w -> 0 so a
+  // draining cell empties exponentially, and continued linearly below zero (a restoring
+  // term) so that a Newton iterate or BDF predictor that overshoots below an empty cell is
+  // pushed back, instead of meeting a flat right-hand side.
+  const double x = mean_width / p_.closed_width;
+  return x >= 0.0 ? -std::expm1(-x) : x;
 }
 
-void PknModel::rhs(double t, const double* y, double* ydot, double lambda) const {
+void PknModel::rhs(double /*t*/, const double* y, double* ydot, double lambda) const {
   const double l = y[length_index_];
   const double modulus = p_.plane_strain_modulus;
   cell_fields(y);
@@ -183,15 +194,33 @@ void PknModel::rhs(double t, const double* y, double* ydot, double lambda) const
     const double q = -(pi * modulus / (384.0 * mu_face)) * face_width_[f] * (cj - ci) / (l * dxc);
     face_flux_[f] = q - xi_face_[f] * lambda * area_factor_ * face_width_[f];
   }
-  // Leak-off (Carter), integrated exactly over each cell for the recorded tau(x).
+  // Leak-off (Carter): int 2 h C_L / sqrt(theta) dx over the cell, exact for theta linear
+  // between its faces (theta = 0 at the tip face):  2 h C_L dx 2 / (sqrt(th_a) + sqrt(th_b)).
   double leaked = 0.0;
   if (leakoff_) {
-    for (int f = 0; f <= cells_; ++f) faces_x_[f] = xi_face_[f] * l;
-    history_.leakoff_integrals(faces_x_, t, l, leak_);
     const double scale = 2.0 * p_.height * p_.leakoff_coefficient;
     for (int i = 0; i < cells_; ++i) {
-      leak_[i] = packed(i) ? 0.0 : scale * leak_[i] * leakoff_factor(mean_width_[i]);
+      const double ra = std::sqrt(exposure(y, i)), rb = std::sqrt(exposure(y, i + 1));
+      const double integral = ra + rb > 0.0 ? 2.0 * l * dxi_[i] / (ra + rb) : 0.0;
+      const double signed_width = y[volume_index(i)] / (area_factor_ * l * dxi_[i]);
+      leak_[i] = packed(i) ? 0.0 : scale * integral * leakoff_factor(signed_width);
       leaked += leak_[i];
+    }
+    // Exposure: d theta/dt = 1 + (xi l'/l) d theta/dxi, one-sided (towards the tip, where
+    // the information comes from) second-order differences; first order next to the tip
+    // (theta is linear there).
+    for (int f = 0; f < cells_; ++f) {
+      double slope;
+      if (f + 2 <= cells_) {
+        const double h0 = xi_face_[f + 1] - xi_face_[f], h1 = xi_face_[f + 2] - xi_face_[f + 1];
+        const double a = exposure(y, f), b = exposure(y, f + 1), c = exposure(y, f + 2);
+        // derivative at xi_f of the parabola through the three faces
+        slope = -(2.0 * h0 + h1) / (h0 * (h0 + h1)) * a + (h0 + h1) / (h0 * h1) * b -
+                h0 / (h1 * (h0 + h1)) * c;
+      } else {
+        slope = (exposure(y, f + 1) - exposure(y, f)) / (xi_face_[f + 1] - xi_face_[f]);
+      }
+      ydot[exposure_index(f)] = 1.0 + xi_face_[f] * lambda / l * slope;
     }
   }
   for (int i = 0; i < cells_; ++i) {
@@ -235,11 +264,13 @@ void PknModel::rhs(double t, const double* y, double* ydot, double lambda) const
 
 int PknModel::root_count(bool with_bridging) const {
   if (!proppant_) return 0;
+  if (p_.bridging_factor <= 0.0) with_bridging = false;
   return cells_ * (with_bridging ? 2 : 1);
 }
 
 void PknModel::roots(const double* y, double* g, bool with_bridging) const {
   cell_fields(y);
+  if (p_.bridging_factor <= 0.0) with_bridging = false;
   int k = 0;
   if (with_bridging) {
     // Bridging: proppant present (c >= c_front on either side) at a face where the passing
@@ -268,6 +299,44 @@ double PknModel::fracture_proppant(const double* y) const {
   double m = 0.0;
   for (int i = 0; i < cells_; ++i) m += y[proppant_index(i)];
   return m;
+}
+
+double PknModel::exposure(const double* y, int face) const {
+  return face >= cells_ ? 0.0 : std::max(y[exposure_index(face)], 0.0);
+}
+
+double PknModel::leaked_volume_from_exposure(const double* y) const {
+  if (!leakoff_) return 0.0;
+  // int sqrt(theta) dx for theta linear on a cell: (2/3) dx (a + sqrt(ab) + b)/(sqrt a + sqrt b)
+  const double l = y[length_index_];
+  double total = 0.0;
+  for (int i = 0; i < cells_; ++i) {
+    const double a = exposure(y, i), b = exposure(y, i + 1);
+    const double ra = std::sqrt(a), rb = std::sqrt(b);
+    if (ra + rb > 0.0) total += (2.0 / 3.0) * l * dxi_[i] * (a + ra * rb + b) / (ra + rb);
+  }
+  return 4.0 * p_.height * p_.leakoff_coefficient * total;
+}
+
+double PknModel::min_signed_width(const double* y) const {
+  const double l = y[length_index_];
+  double w = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < cells_; ++i)
+    w = std::min(w, y[volume_index(i)] / (area_factor_ * l * dxi_[i]));
+  return w;
+}
+
+std::pair<double, double> PknModel::signed_concentration_range(const double* y) const {
+  if (!proppant_) return {0.0, 0.0};
+  const double l = y[length_index_];
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (int i = 0; i < cells_; ++i) {
+    const double closed = area_factor_ * p_.closed_width * l * dxi_[i];
+    const double c = y[proppant_index(i)] / std::max(y[volume_index(i)], closed);
+    lo = std::min(lo, c);
+    hi = std::max(hi, c);
+  }
+  return {lo, hi};
 }
 
 double PknModel::max_concentration(const double* y) const {

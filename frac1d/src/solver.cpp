@@ -59,10 +59,9 @@ class Integrator {
     sundials::check(CVodeSetMaxNumSteps(mem, 100000), "CVodeSetMaxNumSteps");
     sundials::check(CVodeSetMaxErrTestFails(mem, 20), "CVodeSetMaxErrTestFails");
     sundials::check(CVodeSetMaxConvFails(mem, 50), "CVodeSetMaxConvFails");
-    // Every unknown is a volume, a length or a leaked volume: all >= 0.
-    constraints_ = sundials::make_vector(n_, ctx_);
-    N_VConst(1.0, constraints_.get());
-    sundials::check(CVodeSetConstraints(mem, constraints_.get()), "CVodeSetConstraints");
+    // No CVODE inequality constraints: their corrections act on single components and would
+    // break the exact volume and proppant balances; positivity comes from the scheme
+    // (README "Positivity"), and the run reports the most negative width it met.
     // Band matrix sized from the stencil, the bordered band solver, our Jacobian.
     const long mu = model.upper_bandwidth(), ml = model.lower_bandwidth();
     band_.reset(SUNBandMatrix(static_cast<sunindextype>(n_), static_cast<sunindextype>(mu),
@@ -70,6 +69,19 @@ class Integrator {
     sundials::check_created(band_.get(), "SUNBandMatrix");
     for (auto& u : coupling_.u) u.assign(static_cast<std::size_t>(n_), 0.0);
     for (auto& v : coupling_.v) v.assign(static_cast<std::size_t>(n_), 0.0);
+    // The two balances, kept by every Newton iterate (bordered_band.hpp).
+    if (model.leakoff()) {
+      LowRankCoupling::ClosedRow leaked{static_cast<long>(model.leaked_index()), -1.0, {}};
+      for (int i = 0; i < model.cells(); ++i)
+        leaked.sum.push_back(static_cast<long>(model.volume_index(i)));
+      coupling_.closed_rows.push_back(leaked);
+    }
+    if (model.proppant()) {
+      LowRankCoupling::ClosedRow entered{static_cast<long>(model.entered_index()), 1.0, {}};
+      for (int i = 0; i < model.cells(); ++i)
+        entered.sum.push_back(static_cast<long>(model.proppant_index(i)));
+      coupling_.closed_rows.push_back(entered);
+    }
     solver_.reset(make_bordered_band_solver(y_.get(), band_.get(), mem, &coupling_, ctx_));
     sundials::check_created(solver_.get(), "SUNLinSolNewEmpty (bordered band solver)");
     sundials::check(CVodeSetLinearSolver(mem, solver_.get(), band_.get()), "CVodeSetLinearSolver");
@@ -224,9 +236,18 @@ class Integrator {
     const double* ewt = N_VGetArrayPointer(tmp1);
     double* yt = N_VGetArrayPointer(tmp2);
     double* ft = N_VGetArrayPointer(tmp3);
-    const double srur = std::sqrt(std::numeric_limits<double>::epsilon());
+    // Increments as CVODE's own difference quotients (cvLsBandDQJac): sqrt(eps)|y_j|, but
+    // at least min_inc/ewt_j with min_inc ~ 1000 |h| eps n ||f||, so that an unknown at 0
+    // next to large fluxes is not perturbed below the round-off of f.
+    const double eps = std::numeric_limits<double>::epsilon();
+    const double srur = std::sqrt(eps);
+    double step = 0.0;
+    sundials::check(CVodeGetCurrentStep(mem(), &step), "CVodeGetCurrentStep");
+    const double fnorm = N_VWrmsNorm(fy, tmp1);
+    const double min_inc =
+        fnorm != 0.0 ? 1000.0 * std::abs(step) * eps * static_cast<double>(n) * fnorm : 1.0;
     const auto increment = [&](std::size_t j) {
-      return srur * std::max(std::abs(yd[j]), 1.0 / ewt[j]);
+      return std::max(srur * std::abs(yd[j]), min_inc / ewt[j]);
     };
     SUNMatZero(jac);
     const long mu = m.upper_bandwidth(), ml = m.lower_bandwidth();
@@ -297,7 +318,7 @@ class Integrator {
   const Params& params_;
   long n_;
   sundials::Context ctx_;
-  sundials::Vector y_, constraints_;
+  sundials::Vector y_;
   std::unique_ptr<sundials::CvodeMemory> mem_;
   sundials::Matrix band_;
   LowRankCoupling coupling_;
@@ -322,10 +343,9 @@ Result run(const Params& params) {
   const auto wall_start = std::chrono::steady_clock::now();
   params.validate();
   PknModel model(params);
-  const double t_end = params.end_time();
   const double t0 = params.start_time > 0.0
                         ? params.start_time
-                        : std::min(1e-6 * t_end, 0.5 * params.schedule.front().until);
+                        : 1e-3 * params.schedule.front().until;
   Result result;
   result.start_time = t0;
   std::vector<double> y0;
@@ -361,6 +381,17 @@ Result run(const Params& params) {
     h.injected_proppant.push_back(entered);
     h.fracture_proppant.push_back(in_fracture);
     h.max_concentration.push_back(model.max_concentration(y));
+    h.leaked_volume_closed_form.push_back(model.leaked_volume_from_exposure(y));
+    const double w_min = model.min_signed_width(y);
+    const auto [c_lo, c_hi] = model.signed_concentration_range(y);
+    if (h.time.size() == 1) {
+      result.min_width = w_min;
+      result.min_concentration = c_lo;
+      result.max_concentration = c_hi;
+    }
+    result.min_width = std::min(result.min_width, w_min);
+    result.min_concentration = std::min(result.min_concentration, c_lo);
+    result.max_concentration = std::max(result.max_concentration, c_hi);
     result.volume_balance_error = std::max(result.volume_balance_error,
                                            std::abs(injected - volume - leaked) / injected);
     if (entered > 0.0)
@@ -407,7 +438,6 @@ Result run(const Params& params) {
         done = true;
       }
       double* y = integrator.y();
-      if (model.leakoff()) model.front_history().append(t, model.length(y));
       while (next_output < outputs.size() && outputs[next_output] <= t) {
         integrator.interpolate(outputs[next_output], y_out);
         result.profiles.push_back(model.profile(outputs[next_output], y_out.data()));
@@ -438,6 +468,13 @@ Result run(const Params& params) {
         model.pack(i);
         model.arrest();
         changed = true;
+      }
+      if (model.packed(0)) {
+        fail(Status::screened_out,
+             "near-wellbore screen-out: the cell at the inlet packed (c = c_max) at t = " +
+                 format_time(t) + "; the injection cannot go on");
+        done = true;
+        break;
       }
       if (params.on_screenout == ScreenoutAction::stop && !what.empty()) {
         fail(Status::screened_out, "screen-out (" + what + ") at t = " + format_time(t) +

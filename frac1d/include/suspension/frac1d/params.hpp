@@ -37,7 +37,7 @@ struct Params {
   std::string closure_label = "einstein";           // for reports
   // proppant
   double proppant_diameter = 6.0e-4;  // d_p [m]
-  double bridging_factor = 3.0;       // k: bridging where width < k d_p [-]
+  double bridging_factor = 3.0;       // k: bridging where width < k d_p [-]; 0: no bridging
   double max_concentration = 0.6;     // c_max: packing [-] (< c* of the closure)
   double bridging_concentration = 0.0;  // proppant counts as present above this [-]; 0 -> half
                                         // the first non-zero stage concentration
@@ -48,10 +48,12 @@ struct Params {
   int cells = 200;             // cells on xi = x/l in [0, 1]
   double rtol = 1.0e-6;        // CVODE relative tolerance [-]
   double atol = 1.0e-10;       // CVODE absolute tolerance [m^3 for volumes, m for l]
-  double start_time = 0.0;     // t0 [s] of the Nordgren initial state; 0 -> 1e-6 * end time
+  double start_time = 0.0;     // t0 [s] of the Nordgren initial state; 0 -> 1e-3 x the end
+                               // of the first stage
   long max_steps = 200000;     // CVODE internal steps over the whole run
   JacobianMode jacobian = JacobianMode::bordered;
-  double leakoff_cutoff_width = 1.0e-7;  // leak-off fades out below this mean width [m]
+  double closed_width = 1.0e-7;  // a cell narrower than this is closed: its leak-off fades
+                                 // out and c is taken as M over this width [m]
   double bridging_ramp = 0.1;  // proppant passes fully for w >= (1 + ramp) k d_p [-]
 
   double end_time() const { return schedule.empty() ? 0.0 : schedule.back().until; }

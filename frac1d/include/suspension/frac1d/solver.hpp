@@ -29,6 +29,9 @@ struct History {
   std::vector<double> injected_proppant;   // proppant that entered at x = 0 [m^3 of solid]
   std::vector<double> fracture_proppant;   // int_0^l c A dx [m^3 of solid]
   std::vector<double> max_concentration;   // max_x c [-]
+  // int_0^l 4 h C_L sqrt(t - tau(x)) dx from the tracked exposure time: the leaked volume in
+  // closed form, a check on the integrated leaked_volume [m^3] (0 without leak-off).
+  std::vector<double> leaked_volume_closed_form;
 };
 
 // A snapshot at one requested output time (cell centres, cell means).
@@ -79,6 +82,11 @@ struct Result {
   //   |injected - fracture - leaked| / injected,  |entered - in fracture| / entered.
   double volume_balance_error = 0;
   double proppant_balance_error = 0;
+  // Raw extremes of the state over all history entries (no clamping): the most negative cell
+  // width [m] and the range of cell concentrations [-]. Positivity is a property of the
+  // scheme, not imposed, so these are reported rather than assumed.
+  double min_width = 0;
+  double min_concentration = 0, max_concentration = 0;
 };
 
 Result run(const Params& params);
