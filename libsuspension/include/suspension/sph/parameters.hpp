@@ -1,0 +1,107 @@
+// Parameters of an SPH channel simulation (§2.2 and §3 of the seed paper) as a plain
+// struct with the paper's values as defaults, and the quantities derived from them at the
+// resolution N by the scaling relations (8). The physics never sees YAML: the scene is
+// read into this struct by sph/scene.cpp (keys and units: src/sph/README.md).
+//
+// Units: the paper's unit system, in which the reference system (N0 = 4e4 particles) has
+// m = 0.09, a = 0.3, f = 0.3 (v_s = sqrt(6 f a / m) = 2.449, t* = 2 pi sqrt(m a / 6 f) =
+// 0.7695, rho0 = m / a0^2 = 1). Ratios marked (a), (t*), (v_s), (K) are in those units of
+// the simulated resolution N.
+#pragma once
+
+#include <suspension/rigid/placement.hpp>
+
+#include <cstdint>
+
+namespace suspension::sph {
+
+enum class WallVelocity {
+  mirror,  // no-slip by the linear extrapolation of Morris et al. (1997) (default)
+  rest     // wall particles at rest in the viscous term (the paper's literal walls)
+};
+
+struct Parameters {
+  // Resolution and suspension (as PD).
+  std::int64_t fluid_particles = 40000;  // N: fluid lattice n x n, n = round(sqrt(N))
+  double concentration = 0.0;            // c = pi R^2 N_p / L^2, in [0, 0.7]
+  double radius_over_length = 0.05;      // R / L (§3: 1/20)
+  double density_ratio = 2.0;            // rho_p / rho_f (§3: 2)
+  rigid::Placement placement = rigid::Placement::automatic;
+
+  // Reference system of §3 at N0 (scaled to N by eq. 8).
+  double reference_particles = 4e4;  // N0
+  double mass = 0.09;                // m at N0
+  double distance = 0.3;             // a at N0
+  double force = 0.3;                // f at N0 (eq. 6 for the discs; the core potential)
+  double body_force = 6e-5;          // m g / f at N0 and c = 0 (g scales as N0/N, eq. 8)
+  bool body_force_on = true;
+
+  // SPH parameters of §3.
+  double stiffness = 1.0 / 7.0;   // B / (rho0 v_s^2)
+  int gamma = 7;                  // Tait exponent
+  double alpha = 0.5;             // viscosity: mu_i = alpha a_cut v_s rho_i / 8
+  double epsilon = 0.001;         // regulariser eps of S_ij (times a^2)
+  double cutoff_ratio = 2.5;      // a_cut / a: Lucy kernel support, and the cut-off of (6)
+  double time_step = 0.02;        // dt / t*
+  double lattice_ratio = 1.0;     // a0 / a
+  double random_velocity = 0.01;  // v0 / v_s: random velocities at the start of the equilibration
+
+  // Core potential (README: the paper's a_core; our choice a_core = a, f_core = f).
+  double core_force = 1.0;   // f_core / f
+  double core_cutoff = 1.0;  // a_core / a
+
+  // Walls: two rows of fixed fluid particles (§2); their pressure is extrapolated from the
+  // fluid (Adami et al. 2012), their velocity in S_ij mirrored (Morris et al. 1997).
+  WallVelocity wall_velocity = WallVelocity::mirror;
+  double mirror_limit = 4.0;  // cap of Morris' beta
+  int wall_rows = 2;
+
+  // Equilibration of §2.2: rho_ref = compression rho0, held for `hold`, then raised at a
+  // constant rate (reaching rho0 after `ramp`) until the mean pressure reaches
+  // target_pressure K, then held for `settle`; times in acoustic crossing times L / v_s.
+  bool equilibrate = true;
+  double compression = 0.8;
+  double target_pressure = 0.01;  // (K)
+  double hold = 1.0, ramp = 4.0, settle = 1.0;  // (L / v_s)
+
+  // Initial flow after the equilibration: the Poiseuille profile of the pure fluid,
+  // u = g0 y (L - y) / (2 nu).
+  bool initial_flow = true;
+
+  // Construction details (as PD, see README).
+  double skin = 0.3;             // (a): Verlet-list skin
+  double disc_gap = 1.0;         // (a): minimum gap between disc surfaces at placement
+  double wall_clearance = 1.0;   // (a): minimum gap between a disc surface and a wall
+  double fluid_exclusion = 1.0;  // (a): fluid sites within R + this of a disc centre are removed
+
+  std::uint64_t seed = 1;
+  int threads = 1;
+};
+
+// Quantities at the resolution N (eq. 8) and of the constructed system.
+struct Derived {
+  int columns = 0;                  // n: fluid lattice n x n
+  std::int64_t lattice_sites = 0;   // n^2 (= N in eq. 8)
+  double scale = 1;                 // N0 / N
+  double distance = 0, mass = 0, force = 0;  // a, m, f at N (eq. 8)
+  double spacing = 0;               // a0
+  double length = 0;                // L = n a0
+  double sound_speed = 0;           // v_s = sqrt(6 f a / m) (independent of N)
+  double time_unit = 0;             // t* = 2 pi sqrt(m a / 6 f)
+  double time_step = 0;             // dt
+  double cutoff = 0;                // a_cut (kernel support h)
+  double fluid_density = 0;         // rho0 = m / a0^2 (nominal)
+  double eos_coefficient = 0;       // B
+  double bulk_modulus = 0;          // K = gamma B = rho0 v_s^2
+  double kinematic_viscosity = 0;   // nu = alpha a_cut v_s / 8 (continuum limit, README)
+  double reference_body_force = 0;  // g0 at c = 0: (N0/N) (mg/f)_0 f0 / m0
+  double radius = 0;                // R
+  std::int64_t discs = 0;           // N_p = round(c L^2 / (pi R^2))
+  double core_force = 0, core_cutoff = 0;  // f_core, a_core
+  double acoustic_time = 0;         // L / v_s
+};
+
+// Throws suspension::Error if N gives fewer than 3 columns.
+Derived derive(const Parameters& p);
+
+}  // namespace suspension::sph

@@ -1,0 +1,151 @@
+// The SPH channel simulation of the seed paper (§2.2): fluid particles with the Lucy
+// kernel, the Tait equation of state and the Monaghan viscous term (9), the repulsive core
+// potential, walls of two rows of fixed fluid particles, rigid proppant discs of ring
+// particles (Fig. 1, eq. 7) coupled to the fluid and to each other by the pair force (6)
+// (disc-disc truncated at r = a), body force g along x on every mobile particle, the
+// equilibration procedure of §2.2, then the Poiseuille profile. Implements
+// channel::Simulation, so the run driver (src/channel) measures mu_s from v_av by eq. (5).
+// An SPH scene builds no thermostat (the viscous heat has nowhere to go: the barotropic
+// EOS has no energy equation); a pure-fluid scene builds no rigid bodies.
+//
+// One step (kick-drift-kick, as PD):
+//   v += (F/m + g) dt/2;  x += v dt          (fluid; discs: V, omega, centre, angle)
+//   members placed rigidly; Verlet list rebuilt (spatial sort) if a particle moved more
+//   than skin/2; u = v + (F/m + g) dt/2 (the velocity estimate at the force time, for S_ij)
+//   phases: density -> equation of state -> wall extrapolation -> forces (pair_loops.hpp,
+//   eq. 6 via pd::SplinePair / pd::RepulsivePair); disc force and torque;
+//   v += (F/m + g) dt/2.
+// Pair classes of the Verlet list: 0 fluid-fluid (SPH + core), 1 fluid-wall (SPH + core,
+// wall values extrapolated), 2 fluid-member and wall-member (eq. 6; members also add
+// their mass to the fluid density sum, README), 3 member-member of different discs
+// (eq. 6 truncated at r = a).
+//
+// The equilibration runs lazily, before the first step or measurement (not in the
+// constructor), so that a resumed run, whose state comes from its checkpoint, does not
+// repeat it.
+#pragma once
+
+#include <suspension/channel/simulation.hpp>
+#include <suspension/particles/channel_box.hpp>
+#include <suspension/particles/pair_forces.hpp>
+#include <suspension/particles/particle_arrays.hpp>
+#include <suspension/particles/random.hpp>
+#include <suspension/particles/verlet_list.hpp>
+#include <suspension/pd/spline_pair.hpp>
+#include <suspension/rigid/rigid_discs.hpp>
+#include <suspension/sph/accumulator.hpp>
+#include <suspension/sph/pair_loops.hpp>
+#include <suspension/sph/parameters.hpp>
+#include <suspension/sph/tait_equation_of_state.hpp>
+
+#include <optional>
+
+namespace suspension::sph {
+
+// What the equilibration did and the state it left (README: "equilibration").
+struct EquilibrationReport {
+  bool done = false;
+  std::int64_t steps = 0;          // steps of the procedure (not counted in step_count())
+  double wall_seconds = 0;
+  double reference_density = 0;    // rho_ref at the end / rho0
+  double mean_pressure = 0;        // mean fluid pressure at the end / K
+  double density_mean = 0;         // mean summation density of the fluid / rho0
+  double density_spread = 0;       // standard deviation of rho_i / mean
+  double density_max_deviation = 0;  // max |rho_i / mean - 1|
+  double minimum_pair_distance = 0;  // smallest fluid-fluid distance / a
+};
+
+// Neighbour-list counters (diagnostics, benchmark).
+struct ListStats {
+  std::int64_t rebuilds = 0;
+  std::size_t pairs = 0;  // listed pairs at the last build (all classes)
+};
+
+class SphSimulation final : public channel::Simulation {
+ public:
+  // Builds the initial state (lattice, walls, discs); throws suspension::Error if the
+  // discs cannot be placed.
+  explicit SphSimulation(const Parameters& params);
+
+  // channel::Simulation
+  std::string method() const override { return "sph"; }
+  void advance(std::int64_t steps) override;
+  std::int64_t step_count() const override { return step_; }
+  double time() const override { return static_cast<double>(step_) * derived_.time_step; }
+  double time_step() const override { return derived_.time_step; }
+  channel::Sample sample() const override;
+  void add_to_profile(channel::ProfileBins& bins) const override;
+  channel::ChannelConstants constants() const override;
+  channel::Snapshot snapshot() const override;
+  void check_health() const override;
+  void write_checkpoint(h5::File& file, const std::string& group) const override;
+  void read_checkpoint(const h5::File& file, const std::string& group) override;
+  void write_parameters(h5::File& file, const std::string& object) const override;
+
+  // Run the equilibration now if it has not run (a no-op after read_checkpoint).
+  void prepare();
+
+  // For tests, tools and diagnostics.
+  const Parameters& params() const { return params_; }
+  const Derived& derived() const { return derived_; }
+  const particles::ChannelBox& box() const { return box_; }
+  const particles::ParticleArrays& particles() const { return particles_; }
+  particles::ParticleArrays& mutable_particles() { return particles_; }
+  const rigid::RigidDiscs* discs() const { return discs_ ? &*discs_ : nullptr; }
+  const std::vector<double>& density() const { return density_; }     // per particle (fluid, wall)
+  const std::vector<double>& pressure() const { return pressure_; }
+  const TaitEquationOfState& equation_of_state() const { return eos_; }
+  const SphPairLaw& law() const { return law_; }
+  const EquilibrationReport& equilibration() const { return report_; }
+  const ListStats& list_stats() const { return stats_; }
+  double body_force() const { return body_force_; }          // g(c) = g0 rho0 / rho_s
+  double suspension_density() const { return density_s_; }   // rho_s, eq. (5)
+  // The dynamic viscosity of the model fluid, nu rho0 (the "known SPH viscosity").
+  double model_viscosity() const { return derived_.kinematic_viscosity * derived_.fluid_density; }
+  double kinetic_energy() const;
+  double potential_energy() const;  // EOS internal energy + core + eq. (6) energies
+  double mean_fluid_pressure() const;
+  double minimum_fluid_distance() const;  // smallest fluid-fluid (and fluid-wall) distance
+  // After editing positions/velocities by hand (tests): rebuild the list and the forces.
+  void refresh();
+  // Set the fluid and disc velocities to the Poiseuille profile of the pure fluid.
+  void set_poiseuille_velocities();
+  // Move the reference density of the EOS (tests; the equilibration does it itself).
+  void set_reference_density(double rho_ref) { eos_.set_reference_density(rho_ref); }
+
+ private:
+  void build_initial_state();
+  void equilibrate();
+  void rebuild_list(bool sort);
+  void compute_fields();                    // phases 1-3: density, EOS, wall extrapolation
+  void compute_forces();                    // phases 1-4, with velocities ux_, uy_
+  void estimate_velocities(double half_dt, double g);
+  void kick(double dt, double g);
+  void drift(double dt);
+  void step(double g);
+  void ensure_ready() const;  // lazily equilibrate (see the class comment)
+  std::string step_text() const;
+
+  Parameters params_;
+  Derived derived_;
+  particles::ChannelBox box_;
+  particles::ParticleArrays particles_;
+  std::optional<rigid::RigidDiscs> discs_;  // absent for c = 0
+  SphPairLaw law_;
+  TaitEquationOfState eos_;
+  WallPlanes walls_;
+  pd::SplinePair disc_law_;        // eq. (6), fluid/wall - member
+  pd::RepulsivePair contact_law_;  // eq. (6) truncated at r = a, member - member
+  particles::VerletList list_;
+  particles::ForceAccumulator forces_;
+  ScalarAccumulator density_acc_, wall_acc_;
+  std::vector<double> density_, pressure_, pressure_term_, ux_, uy_;
+  particles::Random random_;
+  double body_force_ = 0;  // g(c)
+  double density_s_ = 0;   // rho_s
+  std::int64_t step_ = 0;
+  EquilibrationReport report_;
+  ListStats stats_;
+};
+
+}  // namespace suspension::sph

@@ -1,0 +1,28 @@
+# suspension::sph: the smoothed-particle-hydrodynamics method of the seed paper (§2.2):
+# Lucy kernel, Tait equation of state and Monaghan viscosity (9), the core potential,
+# proppant discs coupled by (6), the equilibration procedure, the SPH channel simulation
+# and its scene factory ("method: sph"). Builds on suspension::particles, suspension::rigid
+# and the pair law (6) of suspension::pd. README.md has the equations and the choices.
+add_library(suspension_sph STATIC
+  accumulator.cpp
+  tait_equation_of_state.cpp
+  periodic_box.cpp
+  periodic_fluid.cpp
+  parameters.cpp
+  sph_simulation.cpp
+  sph_checkpoint.cpp
+  scene.cpp)
+add_library(suspension::sph ALIAS suspension_sph)
+set_target_properties(suspension_sph PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME sph)
+target_include_directories(suspension_sph PUBLIC
+  $<BUILD_INTERFACE:${SUSPENSION_INCLUDE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# suspension_channel comes after sph in libsuspension/CMakeLists.txt: named by generator
+# expression (as src/pd does); suspension_common is internal (build tree only).
+target_link_libraries(suspension_sph
+  PUBLIC suspension_particles suspension_rigid suspension_pd OpenMP::OpenMP_CXX
+  PRIVATE $<BUILD_INTERFACE:suspension_common>
+          $<BUILD_INTERFACE:$<TARGET_NAME_IF_EXISTS:suspension_channel>>)
+suspension_target_defaults(suspension_sph)
+if(SUSPENSION_INSTALL)
+  install(TARGETS suspension_sph EXPORT suspensionTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+endif()

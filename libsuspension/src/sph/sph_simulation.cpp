@@ -1,0 +1,640 @@
+// The SPH channel simulation (see sph_simulation.hpp): construction (§2), the
+// equilibration of §2.2, the step, measurements, health checks and checkpoints.
+#include <suspension/common/error.hpp>
+#include <suspension/particles/channel_lattice.hpp>
+#include <suspension/pd/strip_thermostat.hpp>
+#include <suspension/rigid/placement.hpp>
+#include <suspension/sph/sph_simulation.hpp>
+
+#include <algorithm>
+#include <bit>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace suspension::sph {
+
+using particles::Kind;
+
+namespace {
+int thread_count(const Parameters& p) { return p.threads < 1 ? 1 : p.threads; }
+
+enum PairClass : int { fluid_fluid = 0, fluid_wall = 1, with_member = 2, member_member = 3 };
+}  // namespace
+
+SphSimulation::SphSimulation(const Parameters& params)
+    : params_(params),
+      derived_(derive(params)),
+      disc_law_(pd::SplinePair::make(derived_.distance, derived_.force, params.cutoff_ratio)),
+      contact_law_(pd::RepulsivePair::make(derived_.distance, derived_.force)),
+      random_(params.seed) {
+  const Derived& d = derived_;
+  law_.kernel = SmoothingKernel(d.cutoff);
+  law_.viscosity = MonaghanViscosity(params_.alpha, d.cutoff, d.sound_speed, params_.epsilon, d.distance);
+  law_.core = CorePotential(d.core_force, d.core_cutoff);
+  law_.mass = d.mass;
+  eos_ = TaitEquationOfState(d.eos_coefficient, d.fluid_density, params_.gamma);
+  build_initial_state();
+}
+
+std::string SphSimulation::step_text() const {
+  return report_.done ? "step " + std::to_string(step_) : "equilibration step " + std::to_string(report_.steps);
+}
+
+void SphSimulation::build_initial_state() {
+  const Derived& d = derived_;
+  const double a = d.distance;
+  const auto lattice = particles::make_channel_lattice(d.columns, d.spacing, params_.wall_rows);
+  box_ = lattice.box;
+  walls_.length = d.length;
+  walls_.mirror = params_.wall_velocity == WallVelocity::mirror;
+  walls_.mirror_limit = params_.mirror_limit;
+  walls_.min_distance = 0.05 * d.spacing;
+
+  // Discs first: the fluid lattice sites they cover are removed (the voids this leaves
+  // are what the equilibration closes).
+  std::vector<rigid::DiscCentre> centres;
+  if (d.discs > 0) {
+    rigid::PlacementRule rule;
+    rule.radius = d.radius;
+    rule.gap = params_.disc_gap * a;
+    rule.wall_clearance = params_.wall_clearance * a;
+    const auto count = static_cast<std::size_t>(d.discs);
+    centres = rigid::resolve_placement(params_.placement, params_.concentration) == rigid::Placement::random
+                  ? rigid::place_random(box_, count, rule, random_)
+                  : rigid::place_lattice(box_, count, rule, random_);
+  }
+  const double exclusion = d.radius + params_.fluid_exclusion * a;
+  std::int32_t tag = 0;
+  for (const auto& site : lattice.fluid) {
+    const bool covered = std::any_of(centres.begin(), centres.end(), [&](const rigid::DiscCentre& c) {
+      const double dx = box_.minimum_image(site.x - c.x), dy = site.y - c.y;
+      return dx * dx + dy * dy < exclusion * exclusion;
+    });
+    if (!covered) particles_.add(site.x, site.y, Kind::fluid, -1, tag++);
+  }
+  for (const auto& site : lattice.walls) particles_.add(site.x, site.y, Kind::wall, -1, tag++);
+  const auto fluid_count = static_cast<double>(particles_.count(Kind::fluid));
+
+  double disc_mass = 0.0;
+  if (!centres.empty()) {
+    discs_.emplace(rigid::make_disc_shape(d.radius, a, params_.density_ratio * d.fluid_density));
+    for (const auto& c : centres) discs_->add(c.x, c.y, random_.uniform(0.0, 2 * std::numbers::pi), 0, 0, 0);
+    disc_mass = discs_->shape().mass * static_cast<double>(discs_->count());
+    discs_->add_members(particles_);
+  }
+  // Eq. (5): rho_s; the body force is renormalised so that rho_s g = rho0 g0 (§2).
+  density_s_ = (d.mass * fluid_count + disc_mass) / (d.length * d.length);
+  body_force_ = d.reference_body_force * d.fluid_density / density_s_;
+
+  // One list for all classes: the kernel support and the cut-off of (6) are both a_cut.
+  list_ = particles::VerletList(std::max(d.cutoff, std::sqrt(disc_law_.cutoff2())), params_.skin * a, 4);
+  rebuild_list(true);
+  ux_ = particles_.vx;
+  uy_ = particles_.vy;
+  if (!params_.equilibrate) {
+    // No equilibration: rho_ref such that the perfect lattice is at the target pressure.
+    eos_.set_reference_density(d.fluid_density);
+    compute_fields();
+    double mean = 0.0, n = 0.0;
+    for (std::size_t i = 0; i < particles_.size(); ++i) {
+      if (particles_.kind[i] == Kind::fluid) {
+        mean += density_[i];
+        n += 1.0;
+      }
+    }
+    mean /= n;
+    const double target = params_.target_pressure * eos_.bulk_modulus();
+    eos_.set_reference_density(mean / std::pow(1.0 + target / eos_.coefficient(), 1.0 / params_.gamma));
+    if (params_.initial_flow) set_poiseuille_velocities();
+    ux_ = particles_.vx;
+    uy_ = particles_.vy;
+    compute_forces();
+    report_.done = true;
+    report_.reference_density = eos_.reference_density() / d.fluid_density;
+  }
+}
+
+void SphSimulation::rebuild_list(bool sort) {
+  auto& p = particles_;
+  if (sort) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.kind[i] == Kind::fluid) p.x[i] = box_.wrap(p.x[i]);
+    }
+    if (discs_) {
+      discs_->wrap(box_);
+      discs_->place_members(p);
+    }
+    p.permute(particles::spatial_order(box_, list_.cutoff() + list_.skin(), p.x, p.y));
+    if (discs_) discs_->index_members(p);
+  }
+  const auto* kind = p.kind.data();
+  const auto* body = p.body.data();
+  auto classify = [kind, body](std::size_t i, std::size_t j) -> int {
+    const Kind ki = kind[i], kj = kind[j];
+    if (ki == Kind::member || kj == Kind::member) {
+      if (ki == Kind::member && kj == Kind::member) return body[i] == body[j] ? -1 : member_member;
+      return with_member;
+    }
+    if (ki == Kind::wall && kj == Kind::wall) return -1;
+    return ki == Kind::fluid && kj == Kind::fluid ? fluid_fluid : fluid_wall;
+  };
+  list_.build(box_, p.x, p.y, classify, thread_count(params_));
+  ++stats_.rebuilds;
+  stats_.pairs = 0;
+  for (int c = 0; c < list_.classes(); ++c) stats_.pairs += list_.pairs(c).pair_count();
+}
+
+void SphSimulation::compute_fields() {
+  auto& p = particles_;
+  const std::size_t n = p.size();
+  const int chunks = thread_count(params_);
+  const ChannelImage image{box_};
+  const double m = derived_.mass;
+  // 1. Density by summation (self term included): fluid-fluid both ends; fluid-wall and
+  //    fluid-member: the fluid end (walls get theirs in 3; members have none).
+  density_acc_.reset(n, 1, chunks);
+  add_density(list_.pairs(fluid_fluid), image, p.x.data(), p.y.data(), p.kind.data(), DensitySides::both,
+              law_.kernel, m, density_acc_, 0);
+  add_density(list_.pairs(fluid_wall), image, p.x.data(), p.y.data(), p.kind.data(), DensitySides::fluid_only,
+              law_.kernel, m, density_acc_, 0);
+  add_density(list_.pairs(with_member), image, p.x.data(), p.y.data(), p.kind.data(), DensitySides::fluid_only,
+              law_.kernel, m, density_acc_, 0);
+  density_acc_.reduce(0, density_, chunks);
+  // 2. Equation of state (fluid).
+  pressure_.assign(n, 0.0);
+  pressure_term_.assign(n, 0.0);
+  const double self = m * law_.kernel.self_value();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p.kind[i] != Kind::fluid) continue;
+    density_[i] += self;
+    pressure_[i] = eos_.pressure(density_[i]);
+    pressure_term_[i] = pressure_[i] / (density_[i] * density_[i]);
+  }
+  // 3. Wall particles: pressure extrapolated from the fluid (Shepard average), density
+  //    from the inverse EOS.
+  wall_acc_.reset(n, 2, chunks);
+  add_wall_sums(list_.pairs(fluid_wall), image, p.x.data(), p.y.data(), p.kind.data(), pressure_.data(),
+                law_.kernel, wall_acc_);
+  std::vector<double> weight, weighted;
+  wall_acc_.reduce(0, weight, chunks);
+  wall_acc_.reduce(1, weighted, chunks);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p.kind[i] != Kind::wall) continue;
+    const double pw = weight[i] > 0 ? weighted[i] / weight[i] : 0.0;
+    pressure_[i] = pw;
+    density_[i] = eos_.density(pw);
+    pressure_term_[i] = pw / (density_[i] * density_[i]);
+  }
+}
+
+void SphSimulation::compute_forces() {
+  auto& p = particles_;
+  compute_fields();
+  // 4. Forces.
+  const ChannelImage image{box_};
+  forces_.reset(p.size(), thread_count(params_));
+  const FluidView view{p.x.data(), p.y.data(), ux_.data(), uy_.data(), density_.data(), pressure_term_.data()};
+  add_fluid_forces(list_.pairs(fluid_fluid), image, view, law_, forces_);
+  add_wall_forces(list_.pairs(fluid_wall), image, view, p.kind.data(), walls_, law_, forces_);
+  if (discs_) {
+    particles::add_pair_forces(list_, with_member, box_, p.x, p.y, disc_law_, forces_);
+    particles::add_pair_forces(list_, member_member, box_, p.x, p.y, contact_law_, forces_);
+  }
+  forces_.reduce(p.fx, p.fy);
+  // Frozen walls take no force (their reaction goes into the walls, as in PD).
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] == Kind::wall) p.fx[i] = p.fy[i] = 0.0;
+  }
+  if (discs_) discs_->gather_forces(p);
+}
+
+void SphSimulation::estimate_velocities(double half_dt, double g) {
+  const auto& p = particles_;
+  const std::size_t n = p.size();
+  ux_.resize(n);
+  uy_.resize(n);
+  const double inv_m = 1.0 / derived_.mass;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p.kind[i] == Kind::fluid) {
+      ux_[i] = p.vx[i] + (p.fx[i] * inv_m + g) * half_dt;
+      uy_[i] = p.vy[i] + p.fy[i] * inv_m * half_dt;
+    } else {
+      ux_[i] = p.vx[i];  // walls: 0; members: the rigid-body velocity (unused by eq. 6)
+      uy_[i] = p.vy[i];
+    }
+  }
+}
+
+void SphSimulation::kick(double dt, double g) {
+  auto& p = particles_;
+  const double inv_m = 1.0 / derived_.mass;
+  const long n = static_cast<long>(p.size());
+  double* vx = p.vx.data();
+  double* vy = p.vy.data();
+  const double* fx = p.fx.data();
+  const double* fy = p.fy.data();
+  const Kind* kind = p.kind.data();
+#pragma omp parallel for schedule(static) num_threads(thread_count(params_))
+  for (long i = 0; i < n; ++i) {
+    if (kind[i] != Kind::fluid) continue;
+    vx[i] += (fx[i] * inv_m + g) * dt;
+    vy[i] += fy[i] * inv_m * dt;
+  }
+  if (discs_) {
+    discs_->kick(dt, g, 0.0);
+    discs_->place_members(p);
+  }
+}
+
+void SphSimulation::drift(double dt) {
+  auto& p = particles_;
+  const long n = static_cast<long>(p.size());
+  double* x = p.x.data();
+  double* y = p.y.data();
+  const double* vx = p.vx.data();
+  const double* vy = p.vy.data();
+  const Kind* kind = p.kind.data();
+#pragma omp parallel for schedule(static) num_threads(thread_count(params_))
+  for (long i = 0; i < n; ++i) {
+    if (kind[i] != Kind::fluid) continue;
+    x[i] += vx[i] * dt;
+    y[i] += vy[i] * dt;
+  }
+  if (discs_) {
+    discs_->drift(dt);
+    discs_->place_members(p);
+  }
+}
+
+void SphSimulation::step(double g) {
+  const double dt = derived_.time_step;
+  kick(0.5 * dt, g);
+  drift(dt);
+  if (list_.needs_rebuild(particles_.x, particles_.y, thread_count(params_))) rebuild_list(true);
+  estimate_velocities(0.5 * dt, g);
+  compute_forces();
+  kick(0.5 * dt, g);
+}
+
+void SphSimulation::advance(std::int64_t steps) {
+  ensure_ready();
+  for (std::int64_t s = 0; s < steps; ++s) {
+    step(body_force_);
+    ++step_;
+  }
+}
+
+void SphSimulation::refresh() {
+  if (discs_) discs_->place_members(particles_);
+  rebuild_list(true);
+  ux_ = particles_.vx;
+  uy_ = particles_.vy;
+  compute_forces();
+}
+
+void SphSimulation::ensure_ready() const {
+  // Lazy equilibration: the object is never const at its origin (the driver owns it
+  // through a non-const pointer), so removing const here is well-defined.
+  if (!report_.done) const_cast<SphSimulation*>(this)->prepare();
+}
+
+void SphSimulation::prepare() {
+  if (!report_.done) equilibrate();
+}
+
+// ---------------------------------------------------------------------------- equilibration
+void SphSimulation::equilibrate() {
+  const auto start = std::chrono::steady_clock::now();
+  const Derived& d = derived_;
+  auto& p = particles_;
+  // Random velocities of amplitude v0 in random directions (fluid), zero net momentum:
+  // they break the symmetry of the lattice while the voids close.
+  const double v0 = params_.random_velocity * d.sound_speed;
+  double mx = 0.0, my = 0.0, count = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::fluid) continue;
+    const double theta = random_.uniform(0.0, 2 * std::numbers::pi);
+    p.vx[i] = v0 * std::cos(theta);
+    p.vy[i] = v0 * std::sin(theta);
+    mx += p.vx[i];
+    my += p.vy[i];
+    count += 1.0;
+  }
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::fluid) continue;
+    p.vx[i] -= mx / count;
+    p.vy[i] -= my / count;
+  }
+  const double rho0 = d.fluid_density;
+  double rho_ref = params_.compression * rho0;
+  eos_.set_reference_density(rho_ref);
+  ux_ = p.vx;
+  uy_ = p.vy;
+  compute_forces();
+
+  const double dt = d.time_step;
+  const auto steps_of = [&](double crossings) {
+    return static_cast<std::int64_t>(std::ceil(crossings * d.acoustic_time / dt));
+  };
+  const double rate = (1.0 - params_.compression) * rho0 / (std::max(params_.ramp, 1e-12) * d.acoustic_time);
+  const double target = params_.target_pressure * eos_.bulk_modulus();
+  // Hold, then raise rho_ref until the mean pressure falls to the target, then settle.
+  auto run = [&](std::int64_t steps, bool ramping) {
+    for (std::int64_t s = 0; s < steps; ++s) {
+      step(0.0);
+      ++report_.steps;
+      if (ramping) {
+        if (mean_fluid_pressure() <= target) return true;
+        rho_ref += rate * dt;
+        eos_.set_reference_density(rho_ref);
+      }
+      if (report_.steps % 200 == 0) check_health();
+    }
+    return false;
+  };
+  run(steps_of(params_.hold), false);
+  // The ramp is allowed to overshoot rho0 by 50% of the compression before giving up.
+  const std::int64_t ramp_limit = steps_of(1.5 * std::max(params_.ramp, 1e-12)) + 1;
+  if (mean_fluid_pressure() > target && !run(ramp_limit, true)) {
+    throw Error("SPH equilibration: the mean pressure " + std::to_string(mean_fluid_pressure() / eos_.bulk_modulus()) +
+                " K did not fall to the target " + std::to_string(params_.target_pressure) + " K while rho_ref rose to " +
+                std::to_string(rho_ref / rho0) + " rho0; the fluid has holes or the scene is broken");
+  }
+  run(steps_of(params_.settle), false);
+  check_health();
+
+  // The state the procedure leaves (README: uniform within the stated tolerance).
+  double sum = 0.0, sum2 = 0.0, n = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::fluid) continue;
+    sum += density_[i];
+    sum2 += density_[i] * density_[i];
+    n += 1.0;
+  }
+  const double mean = sum / n;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] == Kind::fluid) worst = std::max(worst, std::abs(density_[i] / mean - 1.0));
+  }
+  report_.reference_density = eos_.reference_density() / rho0;
+  report_.mean_pressure = mean_fluid_pressure() / eos_.bulk_modulus();
+  report_.density_mean = mean / rho0;
+  report_.density_spread = std::sqrt(std::max(0.0, sum2 / n - mean * mean)) / mean;
+  report_.density_max_deviation = worst;
+  report_.minimum_pair_distance = minimum_fluid_distance() / d.distance;
+  report_.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report_.done = true;
+
+  // §2.2: "After the equilibration, the particle velocities are set in accordance with
+  // parabolic velocity profile corresponding to the Poiseuille flow."
+  if (params_.initial_flow) {
+    set_poiseuille_velocities();
+  } else {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.kind[i] == Kind::fluid) p.vx[i] = p.vy[i] = 0.0;
+    }
+    if (discs_) {
+      std::fill(discs_->vx.begin(), discs_->vx.end(), 0.0);
+      std::fill(discs_->vy.begin(), discs_->vy.end(), 0.0);
+      std::fill(discs_->omega.begin(), discs_->omega.end(), 0.0);
+      discs_->place_members(p);
+    }
+  }
+  ux_ = p.vx;
+  uy_ = p.vy;
+  compute_forces();
+  step_ = 0;
+}
+
+void SphSimulation::set_poiseuille_velocities() {
+  const Derived& d = derived_;
+  auto& p = particles_;
+  // u(y) = g0 y (L - y) / (2 nu): the pure fluid under the same rho_s g = rho0 g0.
+  const double curvature = d.reference_body_force / (2.0 * d.kinematic_viscosity);
+  auto profile = [&](double yy) { return curvature * yy * (d.length - yy); };
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::fluid) continue;
+    p.vx[i] = profile(p.y[i]);
+    p.vy[i] = 0.0;
+  }
+  if (discs_) {
+    for (std::size_t n = 0; n < discs_->count(); ++n) {
+      discs_->vx[n] = profile(discs_->y[n]);
+      discs_->vy[n] = 0.0;
+      discs_->omega[n] = -0.5 * curvature * (d.length - 2.0 * discs_->y[n]);  // half the vorticity
+    }
+    discs_->place_members(p);
+  }
+}
+
+// ---------------------------------------------------------------------------- measurements
+double SphSimulation::mean_fluid_pressure() const {
+  double sum = 0.0, n = 0.0;
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    if (particles_.kind[i] != Kind::fluid) continue;
+    sum += pressure_[i];
+    n += 1.0;
+  }
+  return n > 0 ? sum / n : 0.0;
+}
+
+double SphSimulation::minimum_fluid_distance() const {
+  double best = std::numeric_limits<double>::infinity();
+  const ChannelImage image{box_};
+  const auto& p = particles_;
+  for (int c : {static_cast<int>(fluid_fluid), static_cast<int>(fluid_wall)}) {
+    const auto& list = list_.pairs(c);
+    for (std::size_t i = 0; i + 1 < list.offsets.size(); ++i) {
+      for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+        const auto j = static_cast<std::size_t>(list.neighbours[k]);
+        const double dx = image.dx(p.x[i] - p.x[j]), dy = p.y[i] - p.y[j];
+        best = std::min(best, dx * dx + dy * dy);
+      }
+    }
+  }
+  return std::sqrt(best);
+}
+
+double SphSimulation::kinetic_energy() const {
+  const auto& p = particles_;
+  double e = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] == Kind::fluid) e += p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i];
+  }
+  e *= 0.5 * derived_.mass;
+  if (discs_) e += discs_->kinetic_energy();
+  return e;
+}
+
+double SphSimulation::potential_energy() const {
+  // Internal energy of the barotropic fluid, u(rho) = int_rho_ref^rho p/rho'^2 drho'
+  //   = B [ (rho^(g-1) - rho_ref^(g-1)) / ((g-1) rho_ref^g) + 1/rho - 1/rho_ref ],
+  // summed as m u(rho_i); plus the core and eq. (6) pair energies.
+  const auto& p = particles_;
+  const double b = eos_.coefficient(), rr = eos_.reference_density();
+  const double g = params_.gamma;
+  double e = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::fluid) continue;
+    const double rho = density_[i];
+    e += b * ((std::pow(rho / rr, g - 1.0) - 1.0) / ((g - 1.0) * rr) + 1.0 / rho - 1.0 / rr);
+  }
+  e *= derived_.mass;
+  const int threads = thread_count(params_);
+  e += particles::pair_energy(list_, fluid_fluid, box_, p.x, p.y, law_.core, threads);
+  e += particles::pair_energy(list_, fluid_wall, box_, p.x, p.y, law_.core, threads);
+  if (discs_) {
+    e += particles::pair_energy(list_, with_member, box_, p.x, p.y, disc_law_, threads);
+    e += particles::pair_energy(list_, member_member, box_, p.x, p.y, contact_law_, threads);
+  }
+  return e;
+}
+
+channel::Sample SphSimulation::sample() const {
+  ensure_ready();
+  const auto& p = particles_;
+  channel::Sample s;
+  s.time = time();
+  double px = 0.0, py = 0.0, fluid = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::fluid) continue;
+    px += p.vx[i];
+    py += p.vy[i];
+    fluid += 1.0;
+  }
+  px *= derived_.mass;
+  py *= derived_.mass;
+  double mass = derived_.mass * fluid;
+  if (discs_) {
+    px += discs_->momentum_x();
+    py += discs_->momentum_y();
+    mass += discs_->shape().mass * static_cast<double>(discs_->count());
+  }
+  s.momentum_x = px;
+  s.momentum_y = py;
+  s.v_av = mass > 0 ? px / mass : 0.0;
+  s.kinetic_energy = kinetic_energy();
+  s.potential_energy = potential_energy();
+  const int bins = std::max(1, static_cast<int>(std::lround(derived_.length / (5.0 * derived_.distance))));
+  s.temperature = pd::thermal_temperature(p, box_, box_.length, bins, derived_.length, derived_.mass);
+  return s;
+}
+
+void SphSimulation::add_to_profile(channel::ProfileBins& bins) const {
+  ensure_ready();
+  const auto& p = particles_;
+  const int nb = std::max(1, bins.bins);
+  const double length = derived_.length;
+  std::vector<double> count(static_cast<std::size_t>(nb), 0.0), mean_x(count), mean_y(count);
+  auto bin_of = [&](double yy) {
+    return static_cast<std::size_t>(std::clamp(static_cast<int>(std::floor(yy / length * nb)), 0, nb - 1));
+  };
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::fluid) continue;
+    const auto b = bin_of(p.y[i]);
+    count[b] += 1.0;
+    mean_x[b] += p.vx[i];
+    mean_y[b] += p.vy[i];
+  }
+  for (std::size_t b = 0; b < count.size(); ++b) {
+    if (count[b] > 0) {
+      mean_x[b] /= count[b];
+      mean_y[b] /= count[b];
+    }
+  }
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::fluid) continue;
+    const auto b = bin_of(p.y[i]);
+    const double ex = p.vx[i] - mean_x[b], ey = p.vy[i] - mean_y[b];
+    const double unbias = count[b] > 1 ? count[b] / (count[b] - 1.0) : 0.0;  // the bin mean took one sample
+    bins.add(p.y[i], p.vx[i], 0.5 * derived_.mass * (ex * ex + ey * ey) * unbias);
+  }
+}
+
+channel::ChannelConstants SphSimulation::constants() const {
+  channel::ChannelConstants c;
+  c.length = derived_.length;
+  c.body_force = body_force_;
+  c.density = density_s_;
+  c.fluid_mass = derived_.mass;
+  c.sound_speed = derived_.sound_speed;
+  c.time_unit = derived_.time_unit;
+  c.reference_viscosity = model_viscosity();
+  c.fluid_particles = static_cast<std::int64_t>(particles_.count(Kind::fluid));
+  c.discs = discs_ ? static_cast<std::int64_t>(discs_->count()) : 0;
+  return c;
+}
+
+channel::Snapshot SphSimulation::snapshot() const {
+  ensure_ready();
+  const auto& p = particles_;
+  channel::Snapshot s;
+  s.length = derived_.length;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    s.x.push_back(box_.wrap(p.x[i]));
+    s.y.push_back(p.y[i]);
+    s.kind.push_back(static_cast<int>(p.kind[i]));
+  }
+  if (discs_) {
+    for (std::size_t n = 0; n < discs_->count(); ++n) {
+      s.disc_x.push_back(box_.wrap(discs_->x[n]));
+      s.disc_y.push_back(discs_->y[n]);
+      s.disc_angle.push_back(discs_->angle[n]);
+      s.disc_radius.push_back(discs_->shape().radius);
+    }
+  }
+  return s;
+}
+
+void SphSimulation::check_health() const {
+  const auto& p = particles_;
+  const double vs = derived_.sound_speed, vmax = 5.0 * vs;
+  const double margin = derived_.distance, rho_ref = eos_.reference_density();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::fluid) continue;
+    const std::string who = "SPH blow-up at " + step_text() + ": fluid particle " + std::to_string(p.tag[i]);
+    const double v2 = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i];
+    if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i]) || !std::isfinite(v2) || !std::isfinite(density_[i])) {
+      throw Error(who + " has a non-finite position, velocity or density");
+    }
+    if (v2 > vmax * vmax) {
+      throw Error(who + " moves at " + std::to_string(std::sqrt(v2) / vs) +
+                  " v_s (limit 5 v_s); the time step is too large or the state is broken");
+    }
+    if (!(density_[i] > 0.5 * rho_ref && density_[i] < 1.5 * rho_ref)) {
+      throw Error(who + " has density " + std::to_string(density_[i] / rho_ref) +
+                  " rho_ref (allowed (0.5, 1.5)): the fluid is tearing apart or collapsing");
+    }
+    if (p.y[i] < box_.y_min - margin || p.y[i] > box_.y_max + margin) {
+      throw Error(who + " left the channel through a wall (y = " + std::to_string(p.y[i]) + ")");
+    }
+  }
+  if (discs_) {
+    const auto& d = *discs_;
+    const double radius = d.shape().radius;
+    for (std::size_t n = 0; n < d.count(); ++n) {
+      if (!std::isfinite(d.x[n]) || !std::isfinite(d.y[n]) || !std::isfinite(d.vx[n]) ||
+          !std::isfinite(d.vy[n]) || !std::isfinite(d.omega[n])) {
+        throw Error("SPH blow-up at " + step_text() + ": disc " + std::to_string(n) + " has a non-finite state");
+      }
+      if (d.y[n] < 0.0 || d.y[n] > derived_.length) {
+        throw Error("SPH blow-up at " + step_text() + ": disc " + std::to_string(n) +
+                    " entered a wall (centre y = " + std::to_string(d.y[n]) + ")");
+      }
+    }
+    for (std::size_t m = 0; m < d.count(); ++m) {
+      for (std::size_t n = m + 1; n < d.count(); ++n) {
+        const double dx = box_.minimum_image(d.x[m] - d.x[n]), dy = d.y[m] - d.y[n];
+        if (dx * dx + dy * dy < 4.0 * radius * radius) {
+          throw Error("SPH blow-up at " + step_text() + ": discs " + std::to_string(m) + " and " +
+                      std::to_string(n) + " overlap (centre distance " +
+                      std::to_string(std::sqrt(dx * dx + dy * dy) / radius) + " R < 2R)");
+        }
+      }
+    }
+  }
+}
+
+}  // namespace suspension::sph
