@@ -67,7 +67,8 @@ SUSPENSION_CLOSURE_API int suspension_closure_eval(const suspension_closure *clo
                                                    double *derivative);
 
 /* The same for n concentrations at once (Fortran arrays); stops at the first bad c and
- * reports its index in the message. Either output array may be NULL. */
+ * reports its index in the message (the entries before it are written). Either output
+ * array may be NULL. */
 SUSPENSION_CLOSURE_API int suspension_closure_eval_n(const suspension_closure *closure,
                                                      const double *c, size_t n,
                                                      double *relative_viscosity,
