@@ -9,6 +9,8 @@
 // as LAMMPS's integrated group.
 #include <suspension/pd/particle_dynamics.hpp>
 
+#include <sys/resource.h>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -25,18 +27,26 @@ int main(int argc, char** argv) {
   p.threads = std::atoi(argv[3]);
   const long warmup = argc > 4 ? std::atol(argv[4]) : 200;
   p.seed = 7;
+  if (const char* skin = std::getenv("PD_SKIN")) p.skin = std::atof(skin);  // tuning only
   suspension::pd::ParticleDynamics sim(p);
   sim.advance(warmup);
   const auto builds0 = sim.list_stats().rebuilds;
+  auto cpu_seconds = [] {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return static_cast<double>(u.ru_utime.tv_sec) + 1e-6 * static_cast<double>(u.ru_utime.tv_usec);
+  };
+  const double c0 = cpu_seconds();
   const auto t0 = std::chrono::steady_clock::now();
   sim.advance(steps);
   const auto t1 = std::chrono::steady_clock::now();
   const double seconds = std::chrono::duration<double>(t1 - t0).count();
+  const double cpu = cpu_seconds() - c0;
   const auto fluid = sim.constants().fluid_particles;
   const auto s = sim.sample();
-  std::printf("pd N=%lld particles=%zu threads=%d steps=%ld seconds=%.4f particle_steps_per_s=%.6e rebuilds=%lld "
+  std::printf("pd N=%lld particles=%zu threads=%d steps=%ld seconds=%.4f cpu_seconds=%.4f particle_steps_per_s=%.6e rebuilds=%lld "
               "pairs=%zu T/fa=%.4f v_av=%.5f\n",
-              static_cast<long long>(fluid), sim.particles().size(), p.threads, steps, seconds,
+              static_cast<long long>(fluid), sim.particles().size(), p.threads, steps, seconds, cpu,
               static_cast<double>(fluid) * static_cast<double>(steps) / seconds,
               static_cast<long long>(sim.list_stats().rebuilds - builds0), sim.list_stats().pairs,
               s.temperature / (sim.derived().force * sim.derived().distance), s.v_av);

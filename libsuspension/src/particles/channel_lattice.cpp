@@ -7,8 +7,8 @@
 namespace suspension::particles {
 
 ChannelLattice make_channel_lattice(int columns, double spacing, int wall_rows) {
-  if (columns < 3 || !(spacing > 0) || wall_rows < 1) {
-    throw Error("channel lattice: need columns >= 3, spacing > 0, wall rows >= 1 (got " +
+  if (columns < 3 || !(spacing > 0) || wall_rows < 0) {
+    throw Error("channel lattice: need columns >= 3, spacing > 0, wall rows >= 0 (got " +
                 std::to_string(columns) + ", " + std::to_string(spacing) + ", " + std::to_string(wall_rows) + ")");
   }
   ChannelLattice lattice;
@@ -16,8 +16,9 @@ ChannelLattice make_channel_lattice(int columns, double spacing, int wall_rows) 
   lattice.columns = columns;
   const double length = columns * spacing;
   lattice.box.length = length;
-  lattice.box.y_min = -(wall_rows - 0.5) * spacing;
-  lattice.box.y_max = length + (wall_rows - 0.5) * spacing;
+  // Without walls (tests of conservation laws) the grid spans the fluid only.
+  lattice.box.y_min = wall_rows > 0 ? -(wall_rows - 0.5) * spacing : 0.0;
+  lattice.box.y_max = wall_rows > 0 ? length + (wall_rows - 0.5) * spacing : length;
   const auto n = static_cast<std::size_t>(columns);
   lattice.fluid.reserve(n * n);
   for (int j = 0; j < columns; ++j) {

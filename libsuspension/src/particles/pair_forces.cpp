@@ -10,7 +10,7 @@ void ForceAccumulator::reset(std::size_t n, int chunks) {
   n_ = n;
   fx_.resize(static_cast<std::size_t>(chunks_));
   fy_.resize(static_cast<std::size_t>(chunks_));
-#pragma omp parallel num_threads(chunks_)
+#pragma omp parallel num_threads(chunks_) if (chunks_ > 1)
   {
     for (int t = omp_get_thread_num(); t < chunks_; t += omp_get_num_threads()) {
       auto& bx = fx_[static_cast<std::size_t>(t)];
@@ -26,20 +26,24 @@ void ForceAccumulator::reset(std::size_t n, int chunks) {
   }
 }
 
+void ForceAccumulator::resize(std::size_t n) {
+  if (fx_.size() != static_cast<std::size_t>(chunks_)) {
+    fx_.resize(static_cast<std::size_t>(chunks_));
+    fy_.resize(static_cast<std::size_t>(chunks_));
+  }
+  n_ = n;
+  for (auto& b : fx_) b.resize(n);
+  for (auto& b : fy_) b.resize(n);
+}
+
 void ForceAccumulator::reduce(std::vector<double>& fx, std::vector<double>& fy) const {
   fx.resize(n_);
   fy.resize(n_);
   const long n = static_cast<long>(n_);
-#pragma omp parallel for schedule(static) num_threads(chunks_)
+#pragma omp parallel for schedule(static) num_threads(chunks_) if (chunks_ > 1)
   for (long i = 0; i < n; ++i) {
     const auto u = static_cast<std::size_t>(i);
-    double sx = fx_[0][u], sy = fy_[0][u];
-    for (std::size_t t = 1; t < fx_.size(); ++t) {
-      sx += fx_[t][u];
-      sy += fy_[t][u];
-    }
-    fx[u] = sx;
-    fy[u] = sy;
+    reduce_one(u, fx[u], fy[u]);
   }
 }
 

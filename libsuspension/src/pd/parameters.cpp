@@ -14,6 +14,7 @@ double estimated_viscosity(const Parameters& p) {
   Parameters ref = p;
   ref.fluid_particles = static_cast<std::int64_t>(p.reference_particles);
   ref.initial_viscosity = 1.0;  // avoid recursion
+  ref.body_force_on = true;     // the estimate is of the driven reference channel
   const Derived d0 = derive(ref);
   const double reynolds = 30.0;
   const double mu0 = d0.fluid_density * d0.length *

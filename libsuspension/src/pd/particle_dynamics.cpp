@@ -43,7 +43,9 @@ void ParticleDynamics::build_initial_state() {
     rigid::PlacementRule rule;
     rule.radius = d.radius;
     rule.gap = params_.disc_gap * a;
-    rule.wall_clearance = params_.wall_clearance * a;
+    // The clearance is measured from the innermost wall row (y = -a0/2, L + a0/2), the
+    // placement rule from the planes y = 0 and y = L.
+    rule.wall_clearance = params_.wall_clearance * a - 0.5 * d.spacing;
     const auto count = static_cast<std::size_t>(d.discs);
     centres = rigid::resolve_placement(params_.placement, params_.concentration) == rigid::Placement::random
                   ? rigid::place_random(box_, count, rule, random_)
@@ -74,7 +76,7 @@ void ParticleDynamics::build_initial_state() {
   // Initial velocities: Poiseuille profile of the pure fluid plus random velocities of
   // amplitude v0 in a uniformly random direction (fluid only), zero net random momentum.
   const double drive = params_.initial_flow ? d.fluid_density * d.reference_body_force : 0.0;
-  const double curvature = drive / (2.0 * d.initial_viscosity);  // u = curvature y (L - y)
+  const double curvature = drive > 0 ? drive / (2.0 * d.initial_viscosity) : 0.0;  // u = curvature y (L - y)
   auto profile = [&](double yy) { return curvature * yy * (d.length - yy); };
   const double v0 = params_.random_velocity * d.sound_speed;
   std::vector<double> rx, ry;
@@ -152,62 +154,90 @@ void ParticleDynamics::rebuild_list(bool sort) {
 
 void ParticleDynamics::compute_forces() {
   auto& p = particles_;
-  forces_.reset(p.size(), thread_count(params_));
-  particles::add_pair_forces(list_, 0, box_, p.x, p.y, fluid_law_, forces_);
-  if (discs_) particles::add_pair_forces(list_, 1, box_, p.x, p.y, contact_law_, forces_);
+  const int threads = thread_count(params_);
+  if (forces_.chunks() != threads || forces_.size() != p.size()) forces_.reset(p.size(), threads);
+  if (discs_) {
+    particles::compute_pair_forces(list_, box_, p.x, p.y, forces_, fluid_law_, contact_law_);
+  } else {
+    particles::compute_pair_forces(list_, box_, p.x, p.y, forces_, fluid_law_);
+  }
   forces_.reduce(p.fx, p.fy);
   if (discs_) discs_->gather_forces(p);
 }
 
-void ParticleDynamics::kick(double dt) {
+// The leap-frog step in kick-drift-kick form, with the loops fused so that a step has
+// three parallel loops: (kick + drift + displacement check), (pair forces), and
+// (reduction + kick). Discs (at most a few hundred bodies) are integrated serially.
+void ParticleDynamics::step() {
   auto& p = particles_;
+  const double dt = derived_.time_step, half = 0.5 * dt;
   const double inv_mass = 1.0 / derived_.mass, g = body_force_;
+  const int threads = thread_count(params_);
   const long n = static_cast<long>(p.size());
-  double* vx = p.vx.data();
-  double* vy = p.vy.data();
-  const double* fx = p.fx.data();
-  const double* fy = p.fy.data();
-  const Kind* kind = p.kind.data();
-#pragma omp parallel for schedule(static) num_threads(thread_count(params_))
-  for (long i = 0; i < n; ++i) {
-    if (kind[i] != Kind::fluid) continue;
-    vx[i] += (fx[i] * inv_mass + g) * dt;
-    vy[i] += fy[i] * inv_mass * dt;
-  }
-  if (discs_) {
-    discs_->kick(dt, g, 0.0);
-    discs_->place_members(p);  // member velocities (positions are unchanged)
-  }
-}
 
-void ParticleDynamics::drift(double dt) {
-  auto& p = particles_;
-  const long n = static_cast<long>(p.size());
-  double* x = p.x.data();
-  double* y = p.y.data();
-  const double* vx = p.vx.data();
-  const double* vy = p.vy.data();
-  const Kind* kind = p.kind.data();
-#pragma omp parallel for schedule(static) num_threads(thread_count(params_))
-  for (long i = 0; i < n; ++i) {
-    if (kind[i] != Kind::fluid) continue;
-    x[i] += vx[i] * dt;
-    y[i] += vy[i] * dt;
-  }
+  // First half kick and drift. Discs first: their members' new positions enter the
+  // displacement check below.
   if (discs_) {
+    discs_->kick(half, g, 0.0);
     discs_->drift(dt);
     discs_->place_members(p);
   }
-}
+  {
+    double* x = p.x.data();
+    double* y = p.y.data();
+    double* vx = p.vx.data();
+    double* vy = p.vy.data();
+    const double* fx = p.fx.data();
+    const double* fy = p.fy.data();
+    const Kind* kind = p.kind.data();
+    const double* x0 = list_.build_x().data();
+    const double* y0 = list_.build_y().data();
+    double moved2 = 0.0;  // max is exact and order-independent: deterministic
+#pragma omp parallel for schedule(static) reduction(max : moved2) num_threads(threads) if (threads > 1)
+    for (long i = 0; i < n; ++i) {
+      if (kind[i] == Kind::fluid) {
+        vx[i] += (fx[i] * inv_mass + g) * half;
+        vy[i] += fy[i] * inv_mass * half;
+        x[i] += vx[i] * dt;
+        y[i] += vy[i] * dt;
+      }
+      const double dx = x[i] - x0[i], dy = y[i] - y0[i];
+      moved2 = std::max(moved2, dx * dx + dy * dy);
+    }
+    // Rebuild (and re-sort) when a particle may have crossed the skin.
+    if (moved2 > 0.25 * list_.skin() * list_.skin()) rebuild_list(true);
+  }
 
-void ParticleDynamics::step() {
-  const double dt = derived_.time_step;
-  kick(0.5 * dt);
-  drift(dt);
-  if (list_.needs_rebuild(particles_.x, particles_.y, thread_count(params_))) rebuild_list(true);
-  compute_forces();
-  kick(0.5 * dt);
-  if (thermostat_) thermostat_->apply(particles_, box_, dt);
+  // Pair forces, then the reduction fused with the second half kick.
+  if (forces_.chunks() != threads || forces_.size() != p.size()) forces_.reset(p.size(), threads);
+  if (discs_) {
+    particles::compute_pair_forces(list_, box_, p.x, p.y, forces_, fluid_law_, contact_law_);
+  } else {
+    particles::compute_pair_forces(list_, box_, p.x, p.y, forces_, fluid_law_);
+  }
+  {
+    const particles::ForceAccumulator& acc = forces_;
+    double* vx = p.vx.data();
+    double* vy = p.vy.data();
+    double* fx = p.fx.data();
+    double* fy = p.fy.data();
+    const Kind* kind = p.kind.data();
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
+    for (long i = 0; i < n; ++i) {
+      const auto u = static_cast<std::size_t>(i);
+      acc.reduce_one(u, fx[u], fy[u]);
+      if (kind[i] == Kind::fluid) {
+        vx[i] += (fx[i] * inv_mass + g) * half;
+        vy[i] += fy[i] * inv_mass * half;
+      }
+    }
+  }
+  if (discs_) {
+    discs_->gather_forces(p);
+    discs_->kick(half, g, 0.0);
+    discs_->place_members(p);  // member velocities (positions unchanged)
+  }
+  if (thermostat_) thermostat_->apply(p, box_, dt);
   ++step_;
 }
 
@@ -219,6 +249,21 @@ void ParticleDynamics::refresh() {
   if (discs_) discs_->place_members(particles_);
   rebuild_list(true);
   compute_forces();
+}
+
+void ParticleDynamics::keep_fluid_if(const std::function<bool(double, double)>& keep) {
+  auto& p = particles_;
+  std::vector<std::int32_t> order;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::fluid || keep(p.x[i], p.y[i])) order.push_back(static_cast<std::int32_t>(i));
+  }
+  p.permute(order);  // a selection is a permutation onto fewer elements
+  double disc_mass = discs_ ? discs_->shape().mass * static_cast<double>(discs_->count()) : 0.0;
+  density_ = (derived_.mass * static_cast<double>(p.count(Kind::fluid)) + disc_mass) /
+             (derived_.length * derived_.length);
+  body_force_ = derived_.reference_body_force * derived_.fluid_density / density_;
+  if (discs_) discs_->index_members(p);
+  refresh();
 }
 
 double ParticleDynamics::potential_energy() const {

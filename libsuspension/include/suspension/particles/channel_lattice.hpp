@@ -24,7 +24,8 @@ struct ChannelLattice {
   std::vector<LatticeSite> walls;   // 2 * wall_rows * n sites
 };
 
-// n = columns (>= 3), spacing a0 > 0, wall_rows >= 1 on each side.
+// n = columns (>= 3), spacing a0 > 0, wall_rows >= 0 on each side (0: no walls, for
+// tests of conservation laws only).
 ChannelLattice make_channel_lattice(int columns, double spacing, int wall_rows);
 
 }  // namespace suspension::particles

@@ -18,6 +18,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -28,12 +29,24 @@ class ForceAccumulator {
  public:
   // Size for n particles and `chunks` chunks; all buffers zero.
   void reset(std::size_t n, int chunks);
+  // Size for n particles (contents unspecified; compute_pair_forces zeroes them).
+  void resize(std::size_t n);
   int chunks() const { return chunks_; }
   std::size_t size() const { return n_; }
   double* fx(int chunk) { return fx_[static_cast<std::size_t>(chunk)].data(); }
   double* fy(int chunk) { return fy_[static_cast<std::size_t>(chunk)].data(); }
   // fx = sum over chunks in order 0..chunks-1 (overwrites fx, fy).
   void reduce(std::vector<double>& fx, std::vector<double>& fy) const;
+  // The same for particle i only (to fuse the reduction into another loop).
+  void reduce_one(std::size_t i, double& fx, double& fy) const {
+    double sx = fx_[0][i], sy = fy_[0][i];
+    for (std::size_t t = 1; t < fx_.size(); ++t) {
+      sx += fx_[t][i];
+      sy += fy_[t][i];
+    }
+    fx = sx;
+    fy = sy;
+  }
 
  private:
   int chunks_ = 1;
@@ -41,7 +54,62 @@ class ForceAccumulator {
   std::vector<std::vector<double>> fx_, fy_;
 };
 
-// Add the forces of one pair class of `list`, evaluated by `pair`, into `acc`.
+// Forces of one pair class over the rows of chunk t (accumulated into buffer t). The
+// building block of add_pair_forces; callable inside an enclosing parallel region.
+template <class Evaluator>
+void add_chunk_forces(const PairList& pl, int t, int chunks, const ChannelBox& box, const double* px,
+                      const double* py, const Evaluator& pair, double* fx, double* fy) {
+  const std::size_t* offsets = pl.offsets.data();
+  const std::int32_t* neighbours = pl.neighbours.data();
+  const auto [first, last] = pl.chunk(t, chunks);
+  // (A blocked gather / vectorised evaluate / scatter variant was measured 15% slower
+  // with SSE2: the half-list rows are short, ~9 pairs.)
+  for (std::size_t i = first; i < last; ++i) {
+    const double xi = px[i], yi = py[i];
+    double fxi = 0.0, fyi = 0.0;
+    for (std::size_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+      const auto j = static_cast<std::size_t>(neighbours[k]);
+      const double dx = box.minimum_image(xi - px[j]);
+      const double dy = yi - py[j];
+      // The evaluator vanishes beyond its cut-off: skin candidates need no branch.
+      const double s = pair.force_over_r(dx * dx + dy * dy);
+      fxi += s * dx;
+      fyi += s * dy;
+      fx[j] -= s * dx;
+      fy[j] -= s * dy;
+    }
+    fx[i] += fxi;
+    fy[i] += fyi;
+  }
+}
+
+// Zero `acc` (sized for x.size() particles) and add the forces of every pair class:
+// class k is evaluated by the k-th evaluator. One parallel region for all classes;
+// each chunk only writes its own buffer, so zeroing and the classes need no barrier.
+template <class... Evaluators>
+void compute_pair_forces(const VerletList& list, const ChannelBox& box, const std::vector<double>& x,
+                         const std::vector<double>& y, ForceAccumulator& acc, const Evaluators&... laws) {
+  const int chunks = acc.chunks();
+  const std::size_t n = x.size();
+  acc.resize(n);
+  const double* px = x.data();
+  const double* py = y.data();
+#pragma omp parallel num_threads(chunks) if (chunks > 1)
+  {
+    // A chunk belongs to a buffer, not to a thread: correct even if OpenMP gives fewer threads.
+    for (int t = omp_get_thread_num(); t < chunks; t += omp_get_num_threads()) {
+      double* fx = acc.fx(t);
+      double* fy = acc.fy(t);
+      std::fill(fx, fx + n, 0.0);
+      std::fill(fy, fy + n, 0.0);
+      int k = 0;
+      (add_chunk_forces(list.pairs(k++), t, chunks, box, px, py, laws, fx, fy), ...);
+    }
+  }
+}
+
+// Add the forces of one pair class of `list`, evaluated by `pair`, into `acc`
+// (which must be sized and zeroed: reset()).
 template <class Evaluator>
 void add_pair_forces(const VerletList& list, int pair_class, const ChannelBox& box,
                      const std::vector<double>& x, const std::vector<double>& y,
@@ -49,33 +117,10 @@ void add_pair_forces(const VerletList& list, int pair_class, const ChannelBox& b
   const PairList& pl = list.pairs(pair_class);
   if (pl.pair_count() == 0) return;
   const int chunks = acc.chunks();
-  const std::size_t* offsets = pl.offsets.data();
-  const std::int32_t* neighbours = pl.neighbours.data();
-  const double* px = x.data();
-  const double* py = y.data();
-#pragma omp parallel num_threads(chunks)
+#pragma omp parallel num_threads(chunks) if (chunks > 1)
   {
-    // A chunk belongs to a buffer, not to a thread: correct even if OpenMP gives fewer threads.
     for (int t = omp_get_thread_num(); t < chunks; t += omp_get_num_threads()) {
-      double* fx = acc.fx(t);
-      double* fy = acc.fy(t);
-      const auto [first, last] = pl.chunk(t, chunks);
-      for (std::size_t i = first; i < last; ++i) {
-        const double xi = px[i], yi = py[i];
-        double fxi = 0.0, fyi = 0.0;
-        for (std::size_t k = offsets[i]; k < offsets[i + 1]; ++k) {
-          const auto j = static_cast<std::size_t>(neighbours[k]);
-          const double dx = box.minimum_image(xi - px[j]);
-          const double dy = yi - py[j];
-          const double s = pair.force_over_r(dx * dx + dy * dy);
-          fxi += s * dx;
-          fyi += s * dy;
-          fx[j] -= s * dx;
-          fy[j] -= s * dy;
-        }
-        fx[i] += fxi;
-        fy[i] += fyi;
-      }
+      add_chunk_forces(pl, t, chunks, box, x.data(), y.data(), pair, acc.fx(t), acc.fy(t));
     }
   }
 }
@@ -91,7 +136,7 @@ double pair_energy(const VerletList& list, int pair_class, const ChannelBox& box
   if (chunks < 1) chunks = 1;
   std::vector<double> partial(static_cast<std::size_t>(chunks), 0.0);
   const double cutoff2 = list.cutoff() * list.cutoff();
-#pragma omp parallel num_threads(chunks)
+#pragma omp parallel num_threads(chunks) if (chunks > 1)
   {
     for (int t = omp_get_thread_num(); t < chunks; t += omp_get_num_threads()) {
       const auto [first, last] = pl.chunk(t, chunks);

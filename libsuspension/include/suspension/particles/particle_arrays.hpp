@@ -33,10 +33,11 @@ struct ParticleArrays {
   std::size_t count(Kind k) const;
 };
 
-// Reorder `values` so that new element p is old element order[p].
+// Reorder `values` so that new element p is old element order[p] (order may also be a
+// selection: fewer, distinct indices).
 template <class T>
 void apply_permutation(const std::vector<std::int32_t>& order, std::vector<T>& values) {
-  std::vector<T> out(values.size());
+  std::vector<T> out(order.size());  // order may select fewer elements
   for (std::size_t p = 0; p < order.size(); ++p) out[p] = values[static_cast<std::size_t>(order[p])];
   values.swap(out);
 }

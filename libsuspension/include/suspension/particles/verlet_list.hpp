@@ -34,7 +34,9 @@ struct PairList {
 
 class VerletList {
  public:
+  static constexpr std::size_t max_classes = 8;
   VerletList() = default;
+  // classes in [1, max_classes].
   VerletList(double cutoff, double skin, int classes);
 
   double cutoff() const { return cutoff_; }
@@ -88,46 +90,71 @@ void VerletList::build(const ChannelBox& box, const std::vector<double>& x, cons
       cell[static_cast<std::size_t>(sorted[s])] = c;
     }
   }
-  const int classes = static_cast<int>(lists_.size());
+  const auto classes = lists_.size();
   const int chunks = threads < 1 ? 1 : threads;
-  // Per chunk of rows: per class the row lengths and the neighbours, concatenated below.
+  // Per chunk of rows and per class: the neighbours (flat, with spare room) and their count.
   std::vector<std::vector<std::vector<std::int32_t>>> local(
-      static_cast<std::size_t>(chunks), std::vector<std::vector<std::int32_t>>(static_cast<std::size_t>(classes)));
+      static_cast<std::size_t>(chunks), std::vector<std::vector<std::int32_t>>(classes));
+  std::vector<std::vector<std::size_t>> used(static_cast<std::size_t>(chunks), std::vector<std::size_t>(classes, 0));
   for (auto& list : lists_) list.offsets.assign(n + 1, 0);
-#pragma omp parallel for schedule(static, 1) num_threads(chunks)
+#pragma omp parallel for schedule(static, 1) num_threads(chunks) if (chunks > 1)
   for (int t = 0; t < chunks; ++t) {
     const std::size_t first = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(chunks);
     const std::size_t last = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(chunks);
-    auto& mine = local[static_cast<std::size_t>(t)];
+    auto& out = local[static_cast<std::size_t>(t)];
+    auto& count = used[static_cast<std::size_t>(t)];
     int forward[4];
     for (std::size_t i = first; i < last; ++i) {
       const double xi = x[i], yi = y[i];
-      auto consider = [&](std::int32_t js) {
-        const auto j = static_cast<std::size_t>(js);
-        const double dx = box.minimum_image(xi - x[j]);
-        const double dy = yi - y[j];
-        if (dx * dx + dy * dy >= range2) return;
-        const int k = classify(i, j);
-        if (k < 0) return;
-        mine[static_cast<std::size_t>(k)].push_back(js);
-        ++lists_[static_cast<std::size_t>(k)].offsets[i + 1];
-      };
       const int c = cell[i];
-      for (int s = slot[i] + 1; s < start[c + 1]; ++s) consider(sorted[s]);
-      const int count = grid_.forward_neighbours(c, forward);
-      for (int m = 0; m < count; ++m) {
-        for (int s = start[forward[m]]; s < start[forward[m] + 1]; ++s) consider(sorted[s]);
+      const int nf = grid_.forward_neighbours(c, forward);
+      // Candidate ranges in the cell order: the rest of the own cell, the forward cells.
+      int lo[5], hi[5];
+      lo[0] = slot[i] + 1;
+      hi[0] = start[c + 1];
+      std::size_t candidates = static_cast<std::size_t>(hi[0] - lo[0]);
+      for (int m = 0; m < nf; ++m) {
+        lo[m + 1] = start[forward[m]];
+        hi[m + 1] = start[forward[m] + 1];
+        candidates += static_cast<std::size_t>(hi[m + 1] - lo[m + 1]);
+      }
+      for (std::size_t k = 0; k < classes; ++k) {
+        if (out[k].size() < count[k] + candidates) out[k].resize(2 * (count[k] + candidates) + 64);
+      }
+      std::size_t before[max_classes];
+      for (std::size_t k = 0; k < classes; ++k) before[k] = count[k];
+      for (int r = 0; r <= nf; ++r) {
+        for (int s = lo[r]; s < hi[r]; ++s) {
+          const std::int32_t js = sorted[s];
+          const auto j = static_cast<std::size_t>(js);
+          const double dx = box.minimum_image(xi - x[j]);
+          const double dy = yi - y[j];
+          // Branch-free stream compaction: write the candidate, keep it by advancing
+          // the count (about half of the candidates are beyond the range: a branch on
+          // the distance would be mispredicted half of the time).
+          const int near = static_cast<int>(dx * dx + dy * dy < range2);  // setcc, no jump
+          const int k = classify(i, j) | (near - 1);  // -1 unless near (classify >= -1)
+          for (std::size_t q = 0; q < classes; ++q) {
+            out[q][count[q]] = js;
+            count[q] += static_cast<std::size_t>(k == static_cast<int>(q));
+          }
+        }
+      }
+      for (std::size_t k = 0; k < classes; ++k) {
+        lists_[k].offsets[i + 1] = count[k] - before[k];
       }
     }
   }
-  for (int k = 0; k < classes; ++k) {
-    auto& list = lists_[static_cast<std::size_t>(k)];
+  for (std::size_t k = 0; k < classes; ++k) {
+    auto& list = lists_[k];
     for (std::size_t i = 0; i < n; ++i) list.offsets[i + 1] += list.offsets[i];
-    list.neighbours.clear();
-    list.neighbours.reserve(list.offsets[n]);
+    list.neighbours.resize(list.offsets[n]);
+    std::size_t at = 0;
     for (int t = 0; t < chunks; ++t) {
-      const auto& part = local[static_cast<std::size_t>(t)][static_cast<std::size_t>(k)];
-      list.neighbours.insert(list.neighbours.end(), part.begin(), part.end());
+      const auto& part = local[static_cast<std::size_t>(t)][k];
+      const std::size_t m = used[static_cast<std::size_t>(t)][k];
+      std::copy(part.begin(), part.begin() + static_cast<std::ptrdiff_t>(m), list.neighbours.begin() + static_cast<std::ptrdiff_t>(at));
+      at += m;
     }
   }
   x_build_ = x;

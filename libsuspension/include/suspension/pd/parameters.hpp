@@ -53,7 +53,7 @@ struct Parameters {
   int wall_rows = 2;               // rows of frozen fluid particles per wall (§2: two)
   double skin = 0.3;               // (a): Verlet-list skin
   double disc_gap = 1.0;           // (a): minimum gap between disc surfaces at placement
-  double wall_clearance = 1.0;     // (a): minimum gap between a disc surface and a wall
+  double wall_clearance = 1.0;     // (a): minimum gap between a disc's outer ring and the innermost wall row
   double fluid_exclusion = 1.0;    // (a): fluid sites within R + this of a disc centre are removed
 
   std::uint64_t seed = 1;

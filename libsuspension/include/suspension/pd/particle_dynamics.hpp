@@ -24,6 +24,7 @@
 #include <suspension/pd/strip_thermostat.hpp>
 #include <suspension/rigid/rigid_discs.hpp>
 
+#include <functional>
 #include <optional>
 
 namespace suspension::pd {
@@ -71,13 +72,14 @@ class ParticleDynamics final : public channel::Simulation {
   double kinetic_energy() const;
   // After editing positions/velocities by hand (tests): rebuild the list and forces.
   void refresh();
+  // Remove the fluid particles for which keep(x, y) is false, then refresh() (tests:
+  // e.g. a free droplet for angular-momentum conservation).
+  void keep_fluid_if(const std::function<bool(double, double)>& keep);
 
  private:
   void build_initial_state();
   void rebuild_list(bool sort);
   void compute_forces();
-  void kick(double dt);
-  void drift(double dt);
   void step();
 
   Parameters params_;

@@ -1,0 +1,13 @@
+# Tests of the PD engine: pair laws (6), neighbour structures, rigid discs, thermostat,
+# whole-simulation conservation laws, determinism, checkpoints, scene errors.
+# Tolerances and their reasons are stated next to each check.
+set(pd_libs suspension_pd suspension_common $<TARGET_NAME_IF_EXISTS:suspension_channel>)
+suspension_add_test(pd_unit_tests
+  SOURCES test_pair_laws.cpp test_neighbours.cpp test_rigid.cpp test_thermostat.cpp
+  LIBRARIES ${pd_libs}
+  TIMEOUT 120)
+suspension_add_test(pd_simulation_tests
+  SOURCES test_simulation.cpp test_scene.cpp
+  LIBRARIES ${pd_libs}
+  LABELS slow no-sanitize
+  TIMEOUT 300)

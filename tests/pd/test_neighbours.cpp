@@ -1,0 +1,235 @@
+// Neighbour structures against brute force O(N^2): the cell grid's half-stencil pair
+// loop, the Verlet list (also after moves within the skin), the threaded force loop,
+// and the spatial sort. Configurations: random, lattice, and particles crowded at the
+// periodic seam and at the walls.
+#include <suspension/common/error.hpp>
+#include <suspension/particles/cell_grid.hpp>
+#include <suspension/particles/channel_lattice.hpp>
+#include <suspension/particles/pair_forces.hpp>
+#include <suspension/particles/random.hpp>
+#include <suspension/particles/verlet_list.hpp>
+#include <suspension/pd/spline_pair.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <utility>
+
+using namespace suspension::particles;
+
+namespace {
+using PairSet = std::set<std::pair<std::size_t, std::size_t>>;
+
+std::pair<std::size_t, std::size_t> ordered(std::size_t i, std::size_t j) { return {std::min(i, j), std::max(i, j)}; }
+
+PairSet brute_force(const ChannelBox& box, const std::vector<double>& x, const std::vector<double>& y, double cutoff) {
+  PairSet pairs;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    for (std::size_t j = i + 1; j < x.size(); ++j) {
+      const double dx = box.minimum_image(x[i] - x[j]), dy = y[i] - y[j];
+      if (dx * dx + dy * dy < cutoff * cutoff) pairs.insert({i, j});
+    }
+  }
+  return pairs;
+}
+
+struct Config {
+  ChannelBox box;
+  std::vector<double> x, y;
+};
+
+// Random positions over the whole box incl. the wall region; a third of them crowded
+// within one cut-off of the seam x = 0 = L or of the walls.
+Config random_config(std::size_t n, std::uint64_t seed) {
+  Config c;
+  c.box.length = 12.0;
+  c.box.y_min = -0.5;
+  c.box.y_max = 12.5;
+  Random rng(seed);
+  for (std::size_t i = 0; i < n; ++i) {
+    double px = rng.uniform(0.0, c.box.length), py = rng.uniform(c.box.y_min, c.box.y_max);
+    if (i % 3 == 1) px = rng.uniform(-0.6, 0.6);            // at the seam (some x < 0: unwrapped)
+    if (i % 6 == 2) py = rng.uniform(c.box.y_min, 0.8);     // at the lower wall
+    if (i % 6 == 5) py = rng.uniform(11.2, c.box.y_max);    // at the upper wall
+    c.x.push_back(px);
+    c.y.push_back(py);
+  }
+  return c;
+}
+
+Config lattice_config() {
+  const auto lattice = make_channel_lattice(20, 0.6, 2);
+  Config c;
+  c.box = lattice.box;
+  for (const auto& s : lattice.fluid) {
+    c.x.push_back(s.x);
+    c.y.push_back(s.y);
+  }
+  for (const auto& s : lattice.walls) {
+    c.x.push_back(s.x);
+    c.y.push_back(s.y);
+  }
+  return c;
+}
+}  // namespace
+
+TEST(CellGrid, PairsEqualBruteForce) {
+  const double cutoff = 1.3;
+  for (const Config& c : {random_config(700, 1), random_config(300, 2), lattice_config()}) {
+    CellGrid grid;
+    grid.build(c.box, cutoff, c.x, c.y);
+    PairSet found;
+    std::size_t visits = 0;
+    grid.for_each_pair(c.box, c.x, c.y, cutoff * cutoff,
+                       [&](std::size_t i, std::size_t j, double dx, double dy, double r2) {
+                         ++visits;
+                         found.insert(ordered(i, j));
+                         // dx is the minimum image of x_i - x_j, r2 consistent.
+                         EXPECT_NEAR(dx, c.box.minimum_image(c.x[i] - c.x[j]), 1e-12);
+                         EXPECT_NEAR(r2, dx * dx + dy * dy, 1e-12);
+                       });
+    const PairSet expected = brute_force(c.box, c.x, c.y, cutoff);
+    EXPECT_EQ(visits, found.size()) << "a pair was visited twice";
+    EXPECT_EQ(found, expected);
+    EXPECT_FALSE(expected.empty());
+  }
+}
+
+TEST(CellGrid, RejectsBoxNarrowerThanThreeCells) {
+  ChannelBox box{2.0, 0.0, 2.0};
+  CellGrid grid;
+  EXPECT_THROW(grid.build(box, 1.0, {0.5}, {0.5}), suspension::Error);
+}
+
+TEST(SpatialOrder, IsAPermutationSortedByCell) {
+  const Config c = random_config(500, 3);
+  const auto order = spatial_order(c.box, 1.0, c.x, c.y);
+  std::vector<std::int32_t> sorted = order;
+  std::sort(sorted.begin(), sorted.end());
+  for (std::size_t i = 0; i < sorted.size(); ++i) ASSERT_EQ(sorted[i], static_cast<std::int32_t>(i));
+  CellGrid grid;
+  grid.build(c.box, 1.0, c.x, c.y);
+  for (std::size_t p = 1; p < order.size(); ++p) {
+    const auto i = static_cast<std::size_t>(order[p - 1]), j = static_cast<std::size_t>(order[p]);
+    EXPECT_LE(grid.cell_of(c.x[i], c.y[i]), grid.cell_of(c.x[j], c.y[j]));
+  }
+}
+
+TEST(VerletList, EqualsBruteForceAndStaysValidWithinTheSkin) {
+  const double cutoff = 1.3, skin = 0.4;
+  for (std::uint64_t seed : {4u, 5u}) {
+    Config c = random_config(600, seed);
+    VerletList list(cutoff, skin, 1);
+    list.build(c.box, c.x, c.y, [](std::size_t, std::size_t) { return 0; }, 2);
+    PairSet found;
+    list.for_each_pair(0, c.box, c.x, c.y, [&](std::size_t i, std::size_t j, double, double, double) {
+      found.insert(ordered(i, j));
+    });
+    EXPECT_EQ(found, brute_force(c.box, c.x, c.y, cutoff));
+    EXPECT_FALSE(list.needs_rebuild(c.x, c.y, 1));
+    // Move every particle by less than skin/2 in a random direction: still complete.
+    Random rng(seed + 100);
+    for (std::size_t i = 0; i < c.x.size(); ++i) {
+      const double phi = rng.uniform(0.0, 6.283185307179586), d = rng.uniform(0.0, 0.49 * skin);
+      c.x[i] += d * std::cos(phi);
+      c.y[i] += d * std::sin(phi);
+    }
+    EXPECT_FALSE(list.needs_rebuild(c.x, c.y, 2));
+    found.clear();
+    list.for_each_pair(0, c.box, c.x, c.y, [&](std::size_t i, std::size_t j, double, double, double) {
+      found.insert(ordered(i, j));
+    });
+    EXPECT_EQ(found, brute_force(c.box, c.x, c.y, cutoff));
+    // One particle moving more than skin/2 triggers a rebuild.
+    c.x[7] += 0.51 * skin;
+    EXPECT_TRUE(list.needs_rebuild(c.x, c.y, 2));
+  }
+}
+
+TEST(VerletList, ClassesAndExclusions) {
+  const Config c = random_config(400, 6);
+  VerletList list(1.2, 0.3, 2);
+  // Class by parity of i + j; skip pairs where both are multiples of 5.
+  auto classify = [](std::size_t i, std::size_t j) -> int {
+    if (i % 5 == 0 && j % 5 == 0) return -1;
+    return static_cast<int>((i + j) % 2);
+  };
+  list.build(c.box, c.x, c.y, classify, 1);
+  PairSet found[2];
+  for (int k = 0; k < 2; ++k) {
+    list.for_each_pair(k, c.box, c.x, c.y, [&](std::size_t i, std::size_t j, double, double, double) {
+      EXPECT_EQ(classify(i, j), k);
+      found[k].insert(ordered(i, j));
+    });
+  }
+  PairSet expected[2];
+  for (const auto& pr : brute_force(c.box, c.x, c.y, 1.2)) {
+    const int k = classify(pr.first, pr.second);
+    if (k >= 0) expected[k].insert(pr);
+  }
+  EXPECT_EQ(found[0], expected[0]);
+  EXPECT_EQ(found[1], expected[1]);
+}
+
+TEST(VerletList, BuildIsIndependentOfThreadCount) {
+  const Config c = random_config(900, 7);
+  VerletList one(1.3, 0.3, 1), two(1.3, 0.3, 1);
+  auto all = [](std::size_t, std::size_t) { return 0; };
+  one.build(c.box, c.x, c.y, all, 1);
+  two.build(c.box, c.x, c.y, all, 2);
+  EXPECT_EQ(one.pairs(0).offsets, two.pairs(0).offsets);
+  EXPECT_EQ(one.pairs(0).neighbours, two.pairs(0).neighbours);
+}
+
+// The threaded pair loop gives the brute-force force sum (to rounding: 1e-12 of the
+// largest force), obeys Newton's third law (total force 0 to rounding), and is
+// bit-identical between repeated runs at the same chunk count.
+TEST(PairForces, MatchBruteForceAndNewtonsThirdLaw) {
+  const double a = 0.3, f = 0.3;
+  const suspension::pd::SplinePair pair(suspension::pd::SplinePair::make(a, f, 2.1));
+  // A jittered lattice of spacing 0.98 a (no overlaps closer than ~0.8 a).
+  Config c;
+  const auto lattice = make_channel_lattice(24, 0.98 * a, 2);
+  c.box = lattice.box;
+  Random rng(11);
+  for (const auto& s : lattice.fluid) {
+    c.x.push_back(s.x + rng.uniform(-0.08, 0.08) * a);
+    c.y.push_back(s.y + rng.uniform(-0.08, 0.08) * a);
+  }
+  const std::size_t n = c.x.size();
+  std::vector<double> bx(n, 0.0), by(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < n; ++j) {
+      if (i == j) continue;
+      const double dx = c.box.minimum_image(c.x[i] - c.x[j]), dy = c.y[i] - c.y[j];
+      const double s = pair.force_over_r(dx * dx + dy * dy);
+      bx[i] += s * dx;
+      by[i] += s * dy;
+    }
+  }
+  for (int chunks : {1, 2, 3}) {
+    VerletList list(2.1 * a, 0.3 * a, 1);
+    list.build(c.box, c.x, c.y, [](std::size_t, std::size_t) { return 0; }, chunks);
+    ForceAccumulator acc;
+    std::vector<double> fx, fy, gx, gy;
+    for (int repeat = 0; repeat < 2; ++repeat) {
+      acc.reset(n, chunks);
+      add_pair_forces(list, 0, c.box, c.x, c.y, pair, acc);
+      acc.reduce(repeat == 0 ? fx : gx, repeat == 0 ? fy : gy);
+    }
+    EXPECT_EQ(fx, gx);
+    EXPECT_EQ(fy, gy);
+    double scale = 0.0, sum_x = 0.0, sum_y = 0.0;
+    for (std::size_t i = 0; i < n; ++i) scale = std::max({scale, std::abs(bx[i]), std::abs(by[i])});
+    for (std::size_t i = 0; i < n; ++i) {
+      EXPECT_NEAR(fx[i], bx[i], 1e-12 * scale);
+      EXPECT_NEAR(fy[i], by[i], 1e-12 * scale);
+      sum_x += fx[i];
+      sum_y += fy[i];
+    }
+    EXPECT_LT(std::abs(sum_x), 1e-12 * scale * static_cast<double>(n));
+    EXPECT_LT(std::abs(sum_y), 1e-12 * scale * static_cast<double>(n));
+  }
+}

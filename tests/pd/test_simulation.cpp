@@ -1,0 +1,342 @@
+// The whole PD simulation: conservation laws, determinism, checkpoints, high
+// concentration, blow-up detection, initial state and the channel interface.
+#include <suspension/common/error.hpp>
+#include <suspension/common/hdf5.hpp>
+#include <suspension/pd/particle_dynamics.hpp>
+#include <suspension/rigid/placement.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+using namespace suspension;
+using particles::Kind;
+
+namespace {
+// Equilibrium (NVE) parameters: no thermostat, no body force, start at rest + random.
+pd::Parameters nve(std::int64_t n, double c) {
+  pd::Parameters p;
+  p.fluid_particles = n;
+  p.concentration = c;
+  p.thermostat_on = false;
+  p.body_force_on = false;
+  p.initial_flow = false;
+  p.placement = rigid::Placement::lattice;
+  return p;
+}
+
+double total_energy(const pd::ParticleDynamics& sim) { return sim.kinetic_energy() + sim.potential_energy(); }
+
+std::filesystem::path temp_file(const std::string& name) {
+  return std::filesystem::temp_directory_path() / ("suspension_pd_" + std::to_string(::getpid()) + "_" + name);
+}
+}  // namespace
+
+// Leap-frog is symplectic: without thermostat and body force the total energy (kinetic
+// + pair potential incl. the walls' static field) oscillates at O(dt^2) without drift.
+// Measured on this system (400 fluid particles, 1e5 steps = 1000 t*): max |E - E0| =
+// 7e-5 N fa (0.1% of the kinetic energy). Bounds: max deviation 5e-4 N fa (7x margin),
+// drift between the first and last tenth of the run 1e-4 N fa.
+TEST(PdSimulation, EnergyBoundedOverHundredThousandStepsNve) {
+  pd::ParticleDynamics sim(nve(400, 0.0));
+  const double fa = sim.derived().force * sim.derived().distance;
+  const double n = static_cast<double>(sim.constants().fluid_particles);
+  const double e0 = total_energy(sim);
+  double worst = 0.0, first = 0.0, last = 0.0;
+  const int blocks = 1000;
+  for (int b = 0; b < blocks; ++b) {
+    sim.advance(100);
+    const double de = total_energy(sim) - e0;
+    worst = std::max(worst, std::abs(de));
+    if (b < blocks / 10) first += de / (blocks / 10);
+    if (b >= blocks - blocks / 10) last += de / (blocks / 10);
+  }
+  EXPECT_EQ(sim.step_count(), 100000);
+  EXPECT_LT(worst / (n * fa), 5e-4);
+  EXPECT_LT(std::abs(last - first) / (n * fa), 1e-4);
+  // The run is not trivially frozen: the fluid has a temperature of order 0.05 fa.
+  EXPECT_GT(sim.sample().temperature / fa, 0.02);
+}
+
+// Newton's third law in the full channel: the pair forces on all particles (fluid,
+// walls, members) sum to zero to rounding, so the mobile particles' momentum changes
+// only by the walls' reaction: P(n) - P(0) = -dt sum_k (F_wall(k) + F_wall(k+1))/2.
+TEST(PdSimulation, MomentumChangesOnlyByTheWallReaction) {
+  pd::Parameters p = nve(3600, 0.05);  // discs need R > 2a: N >= 3600 at R = L/20
+  p.placement = rigid::Placement::random;
+  pd::ParticleDynamics sim(p);
+  auto wall_force = [&] {
+    double fx = 0, fy = 0, all = 0, scale = 0;
+    const auto& q = sim.particles();
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      all += q.fx[i] + q.fy[i];
+      scale += std::abs(q.fx[i]) + std::abs(q.fy[i]);
+      if (q.kind[i] == Kind::wall) {
+        fx += q.fx[i];
+        fy += q.fy[i];
+      }
+    }
+    EXPECT_LT(std::abs(all), 1e-12 * scale);
+    return std::pair{fx, fy};
+  };
+  const auto s0 = sim.sample();
+  double ix = 0, iy = 0;
+  auto [wx, wy] = wall_force();
+  const double dt = sim.time_step();
+  for (int k = 0; k < 500; ++k) {
+    sim.advance(1);
+    const auto [nx, ny] = wall_force();
+    ix += 0.5 * dt * (wx + nx);
+    iy += 0.5 * dt * (wy + ny);
+    wx = nx;
+    wy = ny;
+  }
+  const auto s1 = sim.sample();
+  // Scale of the momentum bookkeeping: the thermal momentum sum |p| ~ N m v0.
+  const double scale = 3600 * sim.derived().mass * 0.14 * sim.derived().sound_speed;
+  EXPECT_NEAR(s1.momentum_x - s0.momentum_x, -ix, 1e-11 * scale);
+  EXPECT_NEAR(s1.momentum_y - s0.momentum_y, -iy, 1e-11 * scale);
+  EXPECT_GT(std::abs(iy), 1e-6 * scale);  // the walls did push
+}
+
+// A free droplet (no walls, away from the periodic seam) of fluid holding 4 discs:
+// linear and angular momentum of the whole system are conserved to rounding (the
+// leap-frog conserves both exactly for central pair forces and rigid bodies).
+TEST(PdSimulation, DropletWithDiscsConservesLinearAndAngularMomentum) {
+  pd::Parameters p = nve(3600, 4 * std::numbers::pi / 400);  // 4 discs on a 2 x 2 lattice
+  p.wall_rows = 0;
+  p.random_velocity = 0.05;
+  pd::ParticleDynamics sim(p);
+  ASSERT_EQ(sim.constants().discs, 4);
+  const double length = sim.derived().length, centre = 0.5 * length;
+  sim.keep_fluid_if([&](double x, double y) { return std::hypot(x - centre, y - centre) < 0.44 * length; });
+  // Give the discs some spin and drift so that the test exercises rotation.
+  auto* discs = sim.mutable_discs();
+  for (std::size_t d = 0; d < discs->count(); ++d) {
+    discs->omega[d] = 0.02 * (d % 2 == 0 ? 1 : -3);
+    discs->vx[d] = 0.05 * static_cast<double>(d);
+  }
+  sim.refresh();
+  auto momenta = [&](double& px, double& py, double& l, double& scale) {
+    const auto& q = sim.particles();
+    const double m = sim.derived().mass;
+    px = py = l = scale = 0.0;
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      if (q.kind[i] != Kind::fluid) continue;
+      px += m * q.vx[i];
+      py += m * q.vy[i];
+      l += m * ((q.x[i] - centre) * q.vy[i] - (q.y[i] - centre) * q.vx[i]);
+      scale += m * std::hypot(q.vx[i], q.vy[i]) * length;
+    }
+    const auto& d = *sim.discs();
+    const double mp = d.shape().mass;
+    for (std::size_t k = 0; k < d.count(); ++k) {
+      px += mp * d.vx[k];
+      py += mp * d.vy[k];
+      l += mp * ((d.x[k] - centre) * d.vy[k] - (d.y[k] - centre) * d.vx[k]) + d.shape().inertia * d.omega[k];
+    }
+  };
+  double px0, py0, l0, scale;
+  momenta(px0, py0, l0, scale);
+  for (int k = 0; k < 20; ++k) {
+    sim.advance(100);
+    // Validity: nothing near the seam (no periodic image pairs), discs intact.
+    for (std::size_t i = 0; i < sim.particles().size(); ++i) {
+      ASSERT_GT(sim.particles().x[i], sim.derived().cutoff);
+      ASSERT_LT(sim.particles().x[i], length - sim.derived().cutoff);
+    }
+  }
+  double px, py, l, unused;
+  momenta(px, py, l, unused);
+  // Rounding: ~1e4 particles x 2000 steps of sums of O(scale) terms: 1e-11 relative.
+  EXPECT_NEAR(px, px0, 1e-11 * scale / length);
+  EXPECT_NEAR(py, py0, 1e-11 * scale / length);
+  EXPECT_NEAR(l, l0, 1e-11 * scale);
+  EXPECT_GT(std::abs(sim.discs()->omega[1] - (-0.06)), 1e-4);  // torques acted on the discs
+  EXPECT_NO_THROW(sim.check_health());
+}
+
+// Same seed and thread count: bit-identical trajectories (fixed chunked reductions).
+TEST(PdSimulation, DeterministicForSeedAndThreads) {
+  pd::Parameters p;
+  p.fluid_particles = 3600;
+  p.concentration = 0.1;
+  p.threads = 2;
+  p.seed = 5;
+  pd::ParticleDynamics a(p), b(p);
+  a.advance(300);
+  b.advance(300);
+  EXPECT_EQ(a.particles().x, b.particles().x);
+  EXPECT_EQ(a.particles().vy, b.particles().vy);
+  EXPECT_EQ(a.discs()->omega, b.discs()->omega);
+  // Another seed gives another realisation.
+  p.seed = 6;
+  pd::ParticleDynamics c(p);
+  EXPECT_NE(c.discs()->x, a.discs()->x);
+}
+
+// Checkpoint after 150 steps, continue 150 steps; a fresh simulation resumed from the
+// checkpoint and run 150 steps ends in the bit-identical state.
+TEST(PdSimulation, CheckpointRoundTripIsBitExact) {
+  pd::Parameters p;
+  p.fluid_particles = 3600;
+  p.concentration = 0.15;
+  p.threads = 2;
+  p.seed = 3;
+  pd::ParticleDynamics a(p);
+  a.advance(150);
+  const auto path = temp_file("checkpoint.h5");
+  {
+    auto file = h5::File::create(path);
+    a.write_checkpoint(file, "/checkpoint/pd");
+    a.write_parameters(file, "/checkpoint/pd");
+    file.close();
+  }
+  a.advance(150);
+  pd::ParticleDynamics b(p);
+  {
+    const auto file = h5::File::open_read(path);
+    b.read_checkpoint(file, "/checkpoint/pd");
+  }
+  EXPECT_EQ(b.step_count(), 150);
+  b.advance(150);
+  EXPECT_EQ(a.step_count(), b.step_count());
+  EXPECT_EQ(a.time(), b.time());
+  EXPECT_EQ(a.particles().x, b.particles().x);
+  EXPECT_EQ(a.particles().y, b.particles().y);
+  EXPECT_EQ(a.particles().vx, b.particles().vx);
+  EXPECT_EQ(a.particles().fy, b.particles().fy);
+  EXPECT_EQ(a.discs()->angle, b.discs()->angle);
+  EXPECT_EQ(a.discs()->omega, b.discs()->omega);
+  EXPECT_EQ(a.sample().v_av, b.sample().v_av);
+  // A checkpoint of another scene is refused with a clear message.
+  p.concentration = 0.0;
+  pd::ParticleDynamics c(p);
+  const auto file = h5::File::open_read(path);
+  EXPECT_THROW(c.read_checkpoint(file, "/checkpoint/pd"), Error);
+  std::filesystem::remove(path);
+}
+
+// c = 0.6 on the square lattice (76 discs, the paper's highest concentration), driven
+// and thermostatted: runs without overlap or blow-up.
+TEST(PdSimulation, ConcentrationPointSixLatticeRunsWithoutOverlap) {
+  pd::Parameters p;
+  p.fluid_particles = 10000;
+  p.concentration = 0.6;
+  p.threads = 2;
+  pd::ParticleDynamics sim(p);
+  ASSERT_EQ(sim.constants().discs, 76);
+  EXPECT_EQ(rigid::resolve_placement(p.placement, p.concentration), rigid::Placement::lattice);
+  const double radius = sim.discs()->shape().radius;
+  double closest = 1e300;
+  for (int k = 0; k < 15; ++k) {
+    sim.advance(100);
+    ASSERT_NO_THROW(sim.check_health()) << "step " << sim.step_count();
+    closest = std::min(closest, rigid::minimum_centre_distance(sim.box(), sim.discs()->x, sim.discs()->y));
+  }
+  EXPECT_GT(closest, 2 * radius);
+}
+
+TEST(PdSimulation, BlowUpsAreDetectedNamingTheStep) {
+  pd::Parameters p;
+  p.fluid_particles = 3600;
+  p.concentration = 0.1;
+  {
+    pd::ParticleDynamics sim(p);
+    sim.advance(3);
+    EXPECT_NO_THROW(sim.check_health());
+    auto& q = sim.mutable_particles();
+    std::size_t i = 0;
+    while (q.kind[i] != Kind::fluid) ++i;
+    q.vx[i] = std::nan("");
+    try {
+      sim.check_health();
+      FAIL() << "NaN not detected";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("step 3"), std::string::npos) << e.what();
+    }
+  }
+  {
+    pd::ParticleDynamics sim(p);
+    auto* d = sim.mutable_discs();
+    d->x[1] = d->x[0] + 1.5 * d->shape().radius;  // push a disc into another
+    d->y[1] = d->y[0];
+    sim.refresh();
+    try {
+      sim.check_health();
+      FAIL() << "overlap not detected";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("overlap"), std::string::npos) << e.what();
+    }
+  }
+  {
+    // A time step 15 times the paper's: the run blows up and is stopped.
+    p.time_step = 0.15;
+    pd::ParticleDynamics sim(p);
+    bool caught = false;
+    for (int k = 0; k < 200 && !caught; ++k) {
+      sim.advance(10);
+      try {
+        sim.check_health();
+      } catch (const Error& e) {
+        caught = std::string(e.what()).find("PD blow-up at step") != std::string::npos;
+      }
+    }
+    EXPECT_TRUE(caught);
+  }
+}
+
+// The initial state of §2/§3: the Poiseuille profile of the pure fluid plus random
+// velocities of amplitude v0 = 0.14 v_s with zero net momentum; rho_s g independent of c.
+TEST(PdSimulation, InitialStateAndChannelConstants) {
+  pd::Parameters p;
+  p.fluid_particles = 10000;
+  p.concentration = 0.0;
+  pd::ParticleDynamics pure(p);
+  EXPECT_EQ(pure.discs(), nullptr);  // c = 0 builds no rigid bodies
+  EXPECT_EQ(pure.particles().count(Kind::member), 0u);
+  const auto& d = pure.derived();
+  const auto c0 = pure.constants();
+  EXPECT_EQ(c0.fluid_particles, 10000);
+  EXPECT_NEAR(c0.length, 200 * 0.98 * 0.3, 1e-12);  // L is the same at every N (eq. 8)
+  EXPECT_NEAR(c0.sound_speed, std::sqrt(6 * 0.3 * 0.3 / 0.09), 1e-12);
+  EXPECT_NEAR(d.mass, 0.36, 1e-12);
+  EXPECT_NEAR(d.distance, 0.6, 1e-12);
+  // mg/f = 2.58e-5 at N0; g1 = (N0/N1) g0.
+  EXPECT_NEAR(c0.body_force, 4.0 * 2.58e-5 * 0.3 / 0.09, 1e-15);
+  // Profile: the binned mean of vx - u(y) is the random part's mean (zero) within noise.
+  const double curvature = d.fluid_density * d.reference_body_force / (2 * d.initial_viscosity);
+  double sum = 0.0, speed2 = 0.0, count = 0.0;
+  const auto& q = pure.particles();
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    if (q.kind[i] != Kind::fluid) continue;
+    const double random_x = q.vx[i] - curvature * q.y[i] * (d.length - q.y[i]);
+    sum += random_x;
+    speed2 += random_x * random_x + q.vy[i] * q.vy[i];
+    count += 1;
+  }
+  EXPECT_NEAR(sum / count, 0.0, 1e-12);
+  EXPECT_NEAR(std::sqrt(speed2 / count), 0.14 * d.sound_speed, 1e-3);
+  // With discs: rho_s g = rho_f g0 (the body force renormalised, §2).
+  p.concentration = 0.3;
+  pd::ParticleDynamics mixed(p);
+  const auto c3 = mixed.constants();
+  EXPECT_NEAR(c3.density * c3.body_force, d.fluid_density * d.reference_body_force, 1e-12 * c0.body_force);
+  EXPECT_GT(c3.density, c0.density);
+  EXPECT_EQ(c3.discs, static_cast<std::int64_t>(std::llround(0.3 * 400 / std::numbers::pi)));
+  EXPECT_LT(c3.fluid_particles, 10000);
+  // v_av is the centre-of-mass velocity of all mobile particles, discs included.
+  const auto s = mixed.sample();
+  double px = 0, mass = 0;
+  for (std::size_t i = 0; i < mixed.particles().size(); ++i) {
+    if (mixed.particles().kind[i] != Kind::fluid) continue;
+    px += mixed.derived().mass * mixed.particles().vx[i];
+    mass += mixed.derived().mass;
+  }
+  for (double v : mixed.discs()->vx) px += mixed.discs()->shape().mass * v;
+  mass += mixed.discs()->shape().mass * static_cast<double>(mixed.discs()->count());
+  EXPECT_NEAR(s.v_av, px / mass, 1e-13 * std::abs(s.v_av));  // summation order differs
+  EXPECT_NEAR(mass / (c3.length * c3.length), c3.density, 1e-12);
+}
