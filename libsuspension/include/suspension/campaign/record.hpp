@@ -1,0 +1,61 @@
+// What a campaign keeps of one finished run: its values and the summaries of its series,
+// read from the run's own result file (layout: src/channel/README.md). The run files in
+// NAME.runs/ are the truth; NAME.h5 is rebuilt from them after every finished run.
+// Units: the paper's model units of the run's resolution ("model mass/time" for mu_s).
+#pragma once
+
+#include <suspension/campaign/scene.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace suspension::campaign {
+
+struct RunRecord {
+  std::size_t index = 0;          // in the plan
+  std::string group, method, file, label;
+  double concentration = 0;
+  int realization = 1;
+  std::uint64_t seed = 0;
+  std::string status;             // finished | failed
+  std::string message;
+  // Eq. (5) and the profile curvature; within-run standard errors (blocking).
+  double viscosity = 0, viscosity_stderr = 0;
+  double viscosity_profile = 0, viscosity_profile_stderr = 0;
+  double v_av = 0, v_av_stderr = 0;
+  double density = 0, body_force = 0, length = 0;
+  double temperature = 0, temperature_stderr = 0;
+  double reynolds = 0;
+  bool steady = false, error_reliable = false;
+  double steady_start_time = 0, steady_start_wall = 0;
+  double relaxation_time = 0, correlation_time = 0, effective_samples = 0;
+  std::int64_t steady_samples = 0;
+  std::int64_t steps = 0, fluid_particles = 0, discs = 0;
+  double time_step = 0;
+  // Series summary over the steady window: v_av mean, standard deviation, extremes.
+  double v_av_std = 0, v_av_min = 0, v_av_max = 0;
+  double simulated_time = 0;      // of the whole run (model time)
+  // Compute: wall seconds of computing (all segments) x OpenMP threads.
+  double wall_seconds = 0;
+  int threads = 1;
+  std::int64_t segments = 1;      // 1 + number of resumes
+  double cpu_seconds() const { return wall_seconds * threads; }
+};
+
+// Read the record of a run from its result file. Throws suspension::Error when the file
+// is not a result file of `suspension run`.
+RunRecord read_run_record(const std::filesystem::path& result, const RunSpec& spec);
+
+// The steady part of a run's v_av series and the cost of each sample, for the analysis of
+// error against run time (error_vs_cost.hpp).
+struct SteadySeries {
+  std::vector<double> v_av;          // steady window, in order
+  double wall_before = 0;            // wall seconds up to the start of the steady window
+  double wall_per_sample = 0;        // wall seconds per steady sample
+  double density = 0, body_force = 0, length = 0;  // eq. (5)
+};
+SteadySeries read_steady_series(const std::filesystem::path& result);
+
+}  // namespace suspension::campaign

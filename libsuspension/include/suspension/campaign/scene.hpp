@@ -1,0 +1,97 @@
+// A campaign scene (issue 6, "The campaign"): the ensembles over concentration that make
+// the mu_s(c) table of the seed paper (Fig. 3, §4: five realizations per concentration,
+// c = 0 ... 0.6, both methods), read at the edge into plain structs, and the list of runs
+// it expands to. Every run is one ordinary scene of `suspension run` (src/channel), made
+// from the campaign's `base` map plus the keys the campaign owns (method, fluid_particles,
+// concentration, seed, steps or target_error, threads), so a run's result is fixed by
+// the campaign alone: not by the machine, the number of MPI ranks or the scheduling.
+//
+//   name: demo                     # products NAME.h5, NAME.csv, ... (default: file stem)
+//   methods: [pd]                  # pd | sph | both
+//   fluid_particles: 3600          # resolution N (eq. 8 scales a, m, f, g to it)
+//   concentrations: [0, 0.2, 0.4]  # default 0, 0.05, ..., 0.6; 0 (mu0) is always added
+//   realizations: 5                # placements per concentration (different seeds)
+//   steps: 2000000                 # per run; or target_error (+ min_steps), steps = cap
+//   base: {thermostat: {time_constant: 1}}   # any method keys, for every run
+//   per_method: {pd: {...}, sph: {...}}      # keys for one method only
+// All keys, defaults and units: src/campaign/README.md.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace suspension::campaign {
+
+// The fitting of the closures to the table (closure/fit.hpp).
+struct FitSettings {
+  std::vector<std::string> models = {"mooney", "maron-pierce", "krieger-dougherty", "einstein",
+                                     "eilers"};
+  std::string criterion = "aicc";     // aicc | aic | bic: the ranking
+  int bootstrap_samples = 1000;       // parametric bootstrap of the 95% interval
+  bool scale_errors = false;          // covariance x chi2/dof
+  std::uint64_t seed = 20131010;      // of the bootstrap
+};
+
+struct CampaignScene {
+  std::string file;                  // where it was read from (error messages, provenance)
+  std::string text;                  // the scene as written (stored in NAME.h5)
+  std::string name;                  // products NAME.h5, NAME.csv, NAME-closure.yaml, NAME.png
+  std::vector<std::string> methods;  // "pd", "sph"
+  std::int64_t fluid_particles = 0;  // N of every run
+  std::vector<double> concentrations;  // sorted, unique, starting with 0
+  int realizations = 5;
+  std::uint64_t seed = 1;            // first seed (run seeds: run_seed())
+  std::int64_t steps = 2000000;      // per run (the cap when target_error > 0)
+  double target_error = 0;           // relative stderr of mu_s at which a run stops (0: off)
+  std::int64_t min_steps = 0;        // with target_error
+  int threads_per_run = 1;           // OpenMP threads of each run (fixed: reproducibility)
+  double checkpoint_interval = 300;  // wall seconds between a run's checkpoints
+  bool run_plots = false;            // per-run PNGs (series, profile, particles)
+  std::filesystem::path output_directory;  // products; NAME.runs/ holds the run files
+  std::string base_yaml;             // the `base` map (YAML text, may be empty)
+  std::vector<std::pair<std::string, std::string>> per_method_yaml;  // method -> map text
+  FitSettings fit;
+};
+
+// Read a campaign scene. `file` names it in errors; relative `output_directory` is taken
+// from `relative_to` (the scene file's folder; "" = the current directory). Throws
+// InputError naming the file, the key, the value and the allowed range.
+CampaignScene read_campaign_scene(const std::string& text, const std::string& file,
+                                  const std::filesystem::path& relative_to = {});
+CampaignScene load_campaign_scene(const std::filesystem::path& path);
+
+// The concentrations used when a scene gives none: 0, 0.05, ..., 0.6 (§4, Fig. 3).
+std::vector<double> default_concentrations();
+
+// One run of a campaign.
+struct RunSpec {
+  std::size_t index = 0;       // position in the plan (the order runs are started)
+  std::string group;           // the table it belongs to: the method ("pd"), or a case name
+  std::string method;          // "pd", "sph"
+  double concentration = 0;
+  int realization = 1;         // 1 ... realizations
+  std::uint64_t seed = 1;
+  std::string file;            // result file name inside the runs folder
+  std::string scene_text;      // the complete scene of `suspension run` (no output key)
+  std::string label;           // "pd c=0.300 #2" for progress lines and messages
+};
+
+// The seed of realization r (1-based) at concentration c: seed + (r - 1) + 100 round(1000 c).
+// A function of c itself (not of its position in the list), so that adding concentrations
+// or realizations to a campaign keeps every run already done; realizations <= 100.
+std::uint64_t run_seed(std::uint64_t first_seed, double concentration, int realization);
+
+// Every run of the campaign, realization-major (all concentrations of realization 1,
+// then of 2, ...), so that an interrupted campaign has a table over the whole c range
+// early; methods interleaved.
+std::vector<RunSpec> plan_runs(const CampaignScene& scene);
+
+// The folder of the run result files: OUTPUT/NAME.runs.
+std::filesystem::path runs_directory(const CampaignScene& scene);
+
+// Keys of a run scene that the campaign owns (rejected in base / per_method).
+const std::vector<std::string>& campaign_owned_run_keys();
+
+}  // namespace suspension::campaign

@@ -1,0 +1,90 @@
+// The mu_s(c) table of a campaign (Fig. 3 of the seed paper) and the closures fitted to it.
+//
+// Per method and concentration, over the realizations (different placements):
+//   mu_s      mean of eq. (5) over the runs; its standard deviation s (the paper's Fig. 3
+//             bars are mean +- s) and standard error s/sqrt(n); the two sources of scatter
+//             apart (analysis/ensemble.hpp): the within-run error (blocking error of each
+//             run's time average) and the placement spread sqrt(max(0, s^2 - mean se_i^2)).
+//   mu_r      mu_s(c) / mu0, mu0 = mean mu_s at c = 0 of the same method and resolution;
+//             stderr(mu_r) = mu_r sqrt((se_c/mu_c)^2 + (se_0/mu0)^2) (first-order propagation
+//             of two independent means); std(mu_r) = s_c / mu0 (the spread of single runs).
+//             At c = 0, mu_r = 1 exactly with stderr 0 (the normalisation point).
+// With one realization there is no spread: stderr falls back to the run's within-run error.
+// The fits (closure/fit.hpp) use (c, mu_r, stderr(mu_r)) of every method together (the
+// paper fits PD and SPH results together) and of each method alone.
+#pragma once
+
+#include <suspension/analysis/ensemble.hpp>
+#include <suspension/campaign/record.hpp>
+#include <suspension/campaign/scene.hpp>
+#include <suspension/fit.hpp>
+
+#include <string>
+#include <vector>
+
+namespace suspension::campaign {
+
+struct ConcentrationRow {
+  double concentration = 0;
+  std::vector<std::size_t> runs;          // indices into the records
+  analysis::EnsembleStatistics mu_s;      // of eq. (5) over the realizations
+  double mu_s_profile = 0, mu_s_profile_stderr = 0;  // mean of the profile estimates
+  double mu_r = 0, mu_r_std = 0, mu_r_stderr = 0;
+  double mu_r_within_run = 0;             // within-run share of stderr(mu_r)
+  double mu_r_placement = 0;              // placement share of stderr(mu_r)
+  double reynolds = 0, temperature = 0;   // means over the runs
+  double cpu_seconds = 0;                 // of these runs
+};
+
+struct MethodTable {
+  std::string method;
+  std::vector<ConcentrationRow> rows;     // sorted by c; rows[0] is c = 0 when measured
+  double mu0 = 0, mu0_stderr = 0;         // mean mu_s at c = 0 (NaN when not yet measured)
+  // The (c, mu_r, stderr) points for the fits: c > 0 rows with a finite mu_r and stderr > 0.
+  closure::FitData fit_data() const;
+};
+
+struct FitSet {
+  std::string name;                       // "all", or a method
+  closure::FitData data;
+  std::vector<closure::ModelFit> fits;    // ranked, best first (empty: too few points)
+  std::string problem;                    // why there are no fits
+};
+
+struct CampaignTable {
+  std::vector<MethodTable> methods;
+  std::vector<FitSet> fit_sets;           // "all" first (when more than one method), then each
+  std::size_t runs_planned = 0, runs_finished = 0, runs_failed = 0;
+  double cpu_seconds = 0;                 // of every finished run
+  const FitSet* best_set() const;         // the set the closure file comes from ("all", else the one)
+};
+
+// Statistics of the finished records (status "finished" with a finite viscosity), fits
+// with the scene's settings. Records of failed runs count in runs_failed only.
+CampaignTable build_table(const CampaignScene& scene, const std::vector<RunRecord>& records,
+                          std::size_t runs_planned);
+
+// Paths of the products of campaign NAME in its output directory.
+struct CampaignProducts {
+  std::filesystem::path h5, csv, closure, png, fits, error_vs_cost_csv, error_vs_cost_png, runs;
+};
+CampaignProducts products_of(const CampaignScene& scene);
+
+// NAME.h5: provenance (commit, date, host, compute), the scene and every parameter, the
+// per-run records and series summaries, the per-c statistics per method, /table (the
+// combined fit input, readable by `suspension closure fit NAME.h5`), every model's fit.
+// Atomic (temporary file + rename). `complete` = every planned run has ended.
+void write_campaign_file(const CampaignScene& scene, const std::vector<RunRecord>& records,
+                         const CampaignTable& table, bool complete, const std::filesystem::path& path);
+// NAME.csv: one row per method and concentration (columns: README), '#' provenance lines.
+std::string table_csv(const CampaignScene& scene, const CampaignTable& table);
+// NAME-closure.yaml: the best-ranked model of the best set, with its fit statistics; mu0
+// is the method's measured pure-fluid viscosity in model units. Throws when nothing fitted.
+void write_closure_file(const CampaignScene& scene, const CampaignTable& table, const std::filesystem::path& path);
+// NAME.png (Fig. 3): mu_r against c per method with error bars (mean +- std, as the
+// paper's), Einstein 2D, and the fitted Mooney, Maron-Pierce, Krieger-Dougherty curves.
+void plot_figure3(const CampaignScene& scene, const CampaignTable& table, const std::filesystem::path& png);
+// A text report: the table and every fit, for the terminal and NAME-fits.txt.
+std::string table_report(const CampaignScene& scene, const CampaignTable& table);
+
+}  // namespace suspension::campaign

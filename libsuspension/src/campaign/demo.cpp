@@ -1,0 +1,31 @@
+// The embedded demo campaign (campaign.hpp): the first stage of `suspension demo`.
+#include <suspension/campaign/campaign.hpp>
+
+namespace suspension::campaign {
+
+std::string demo_campaign_scene() {
+  // PD only, small N, four concentrations, two placements each: a real campaign end to
+  // end (runs in parallel, mu0 at the same N, mu_r with errors, fits, Fig. 3) in about
+  // 2-3 minutes on 2 cores. Its numbers are indicative only: at N = 2500 a disc of
+  // R = L/20 has about 16 particles on its outer ring and the runs are short (README).
+  return R"(# suspension demo campaign (embedded): PD, N = 2500, c = 0 ... 0.5, 2 realizations
+name: demo-campaign
+methods: [pd]
+fluid_particles: 2500
+concentrations: [0, 0.2, 0.4, 0.5]
+realizations: 2
+steps: 40000
+threads_per_run: 1
+checkpoint_interval: 30
+fit:
+  bootstrap_samples: 400
+)";
+}
+
+CampaignOutcome run_demo_campaign(const std::filesystem::path& out_dir, const CampaignControl& control) {
+  auto scene = read_campaign_scene(demo_campaign_scene(), "<embedded demo campaign>");
+  scene.output_directory = out_dir;
+  return run_campaign(scene, control);
+}
+
+}  // namespace suspension::campaign

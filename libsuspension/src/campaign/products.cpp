@@ -1,0 +1,469 @@
+// The products of a campaign: NAME.h5, NAME.csv, NAME-closure.yaml, NAME.png (table.hpp).
+#include <suspension/campaign/table.hpp>
+#include <suspension/closure.hpp>
+#include <suspension/common/atomic_file.hpp>
+#include <suspension/common/error.hpp>
+#include <suspension/common/hdf5.hpp>
+#include <suspension/common/plot.hpp>
+#include <suspension/version.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <sstream>
+
+namespace suspension::campaign {
+namespace {
+
+const char* viscosity_units = "model mass/time (2D dynamic viscosity, paper units at the campaign's N)";
+
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char text[64];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return text;
+}
+
+std::string g(double v, int precision = 6) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*g", precision, v);
+  return buffer;
+}
+
+template <class F>
+std::vector<double> column(const MethodTable& mt, F f) {
+  std::vector<double> out;
+  for (const auto& row : mt.rows) out.push_back(f(row));
+  return out;
+}
+
+void write_scene_parameters(h5::File& f, const CampaignScene& s) {
+  const std::string p = "/campaign";
+  f.create_group(p);
+  f.write_string(p + "/scene", s.text);
+  f.set_attribute(p + "/scene", "file", s.file);
+  f.set_attribute(p, "name", s.name);
+  std::string methods;
+  for (const auto& m : s.methods) methods += (methods.empty() ? "" : ",") + m;
+  f.set_attribute(p, "methods", methods);
+  f.set_attribute(p, "fluid_particles", s.fluid_particles);
+  f.set_attribute(p, "fluid_particles_units", "particles (N of every run; eq. 8 scales a, m, f, g to it)");
+  f.set_attribute(p, "concentrations", s.concentrations);
+  f.set_attribute(p, "concentrations_units", "1 (area fraction c = pi R^2 N_p / L^2)");
+  f.set_attribute(p, "realizations", static_cast<std::int64_t>(s.realizations));
+  f.set_attribute(p, "seed", static_cast<std::int64_t>(s.seed));
+  f.set_attribute(p, "seed_rule", "seed + (r - 1) + 100 round(1000 c), realization r = 1 ...");
+  f.set_attribute(p, "steps", s.steps);
+  f.set_attribute(p, "steps_units", "steps per run (the cap when target_error > 0)");
+  f.set_attribute(p, "target_error", s.target_error);
+  f.set_attribute(p, "target_error_units", "1 (relative standard error of mu_s per run; 0 = off)");
+  f.set_attribute(p, "min_steps", s.min_steps);
+  f.set_attribute(p, "threads_per_run", static_cast<std::int64_t>(s.threads_per_run));
+  f.set_attribute(p, "checkpoint_interval", s.checkpoint_interval);
+  f.set_attribute(p, "checkpoint_interval_units", "s (wall clock)");
+  f.set_attribute(p, "base", s.base_yaml);
+  for (const auto& [m, text] : s.per_method_yaml) f.set_attribute(p, "per_method_" + m, text);
+  std::string models;
+  for (const auto& m : s.fit.models) models += (models.empty() ? "" : ",") + m;
+  f.set_attribute(p, "fit_models", models);
+  f.set_attribute(p, "fit_criterion", s.fit.criterion);
+  f.set_attribute(p, "fit_bootstrap_samples", static_cast<std::int64_t>(s.fit.bootstrap_samples));
+  f.set_attribute(p, "fit_scale_errors", static_cast<std::int64_t>(s.fit.scale_errors));
+  f.set_attribute(p, "fit_seed", static_cast<std::int64_t>(s.fit.seed));
+}
+
+void write_runs(h5::File& f, const std::vector<RunRecord>& records) {
+  f.create_group("/runs");
+  std::vector<double> c, mu, mu_err, mu_prof, mu_prof_err, cpu, wall, temperature, reynolds, relax, corr, neff;
+  std::vector<std::int64_t> realization, seed, steps, finished, discs, threads, steady;
+  std::string files;
+  for (const auto& r : records) {
+    const std::string g_ = "/runs/" + std::filesystem::path(r.file).stem().string();
+    f.create_group(g_);
+    f.set_attribute(g_, "file", r.file);
+    f.set_attribute(g_, "method", r.method);
+    f.set_attribute(g_, "status", r.status);
+    f.set_attribute(g_, "message", r.message);
+    f.set_attribute(g_, "concentration", r.concentration);
+    f.set_attribute(g_, "realization", static_cast<std::int64_t>(r.realization));
+    f.set_attribute(g_, "seed", static_cast<std::int64_t>(r.seed));
+    if (r.status != "finished") continue;
+    const auto put = [&](const std::string& name, double v, const std::string& units) {
+      f.set_attribute(g_, name, v);
+      f.set_attribute(g_, name + "_units", units);
+    };
+    put("viscosity", r.viscosity, viscosity_units);
+    put("viscosity_stderr", r.viscosity_stderr, "model mass/time (within-run, blocking)");
+    put("viscosity_profile", r.viscosity_profile, "model mass/time (profile curvature)");
+    put("viscosity_profile_stderr", r.viscosity_profile_stderr, "model mass/time");
+    put("v_av", r.v_av, "model length/time (steady mean)");
+    put("v_av_stderr", r.v_av_stderr, "model length/time");
+    put("v_av_std", r.v_av_std, "model length/time (standard deviation of the steady series)");
+    put("v_av_min", r.v_av_min, "model length/time");
+    put("v_av_max", r.v_av_max, "model length/time");
+    put("density", r.density, "model mass/length^2 (rho_s)");
+    put("body_force", r.body_force, "model length/time^2 (g)");
+    put("length", r.length, "model length (L)");
+    put("temperature", r.temperature, "model energy");
+    put("reynolds_number", r.reynolds, "1");
+    put("steady_start_time", r.steady_start_time, "model time");
+    put("relaxation_time", r.relaxation_time, "model time");
+    put("correlation_time", r.correlation_time, "model time");
+    put("effective_samples", r.effective_samples, "1");
+    put("simulated_time", r.simulated_time, "model time");
+    put("time_step", r.time_step, "model time");
+    put("wall_seconds", r.wall_seconds, "s (wall clock of computing, all segments)");
+    put("cpu_seconds", r.cpu_seconds(), "s (wall x OpenMP threads)");
+    f.set_attribute(g_, "steps", r.steps);
+    f.set_attribute(g_, "steady_samples", r.steady_samples);
+    f.set_attribute(g_, "fluid_particles", r.fluid_particles);
+    f.set_attribute(g_, "discs", r.discs);
+    f.set_attribute(g_, "threads", static_cast<std::int64_t>(r.threads));
+    f.set_attribute(g_, "segments", r.segments);
+    f.set_attribute(g_, "steady_state_reliable", static_cast<std::int64_t>(r.steady));
+    f.set_attribute(g_, "error_reliable", static_cast<std::int64_t>(r.error_reliable));
+  }
+  // The same as columns, for plotting and spreadsheets (finished runs, in plan order).
+  for (const auto& r : records) {
+    if (r.status != "finished") continue;
+    c.push_back(r.concentration);
+    mu.push_back(r.viscosity);
+    mu_err.push_back(r.viscosity_stderr);
+    mu_prof.push_back(r.viscosity_profile);
+    mu_prof_err.push_back(r.viscosity_profile_stderr);
+    cpu.push_back(r.cpu_seconds());
+    wall.push_back(r.wall_seconds);
+    temperature.push_back(r.temperature);
+    reynolds.push_back(r.reynolds);
+    relax.push_back(r.relaxation_time);
+    corr.push_back(r.correlation_time);
+    neff.push_back(r.effective_samples);
+    realization.push_back(r.realization);
+    seed.push_back(static_cast<std::int64_t>(r.seed));
+    steps.push_back(r.steps);
+    discs.push_back(r.discs);
+    threads.push_back(r.threads);
+    steady.push_back(r.steady ? 1 : 0);
+    files += (files.empty() ? "" : "\n") + r.method + " " + r.file;
+  }
+  const std::string t = "/runs_table";
+  f.write(t + "/concentration", c, "1");
+  f.write(t + "/viscosity", mu, viscosity_units);
+  f.write(t + "/viscosity_stderr", mu_err, "model mass/time (within-run)");
+  f.write(t + "/viscosity_profile", mu_prof, "model mass/time");
+  f.write(t + "/viscosity_profile_stderr", mu_prof_err, "model mass/time");
+  f.write(t + "/cpu_seconds", cpu, "s");
+  f.write(t + "/wall_seconds", wall, "s");
+  f.write(t + "/temperature", temperature, "model energy");
+  f.write(t + "/reynolds_number", reynolds, "1");
+  f.write(t + "/relaxation_time", relax, "model time");
+  f.write(t + "/correlation_time", corr, "model time");
+  f.write(t + "/effective_samples", neff, "1");
+  f.write(t + "/realization", realization, "1");
+  f.write(t + "/seed", seed, "1");
+  f.write(t + "/steps", steps, "steps");
+  f.write(t + "/discs", discs, "discs");
+  f.write(t + "/threads", threads, "OpenMP threads");
+  f.write(t + "/steady_state_reliable", steady, "1 = yes");
+  f.write_string(t + "/runs", files);
+}
+
+void write_method_table(h5::File& f, const MethodTable& mt) {
+  const std::string t = "/methods/" + mt.method + "/table";
+  f.create_group(t);
+  f.write(t + "/c", column(mt, [](const auto& r) { return r.concentration; }), "1");
+  std::vector<std::int64_t> count;
+  for (const auto& r : mt.rows) count.push_back(static_cast<std::int64_t>(r.mu_s.count));
+  f.write(t + "/count", count, "runs");
+  f.write(t + "/mu_s", column(mt, [](const auto& r) { return r.mu_s.mean; }), viscosity_units);
+  f.write(t + "/mu_s_std", column(mt, [](const auto& r) { return r.mu_s.standard_deviation; }),
+          "model mass/time (between realizations, 1/(n-1))");
+  f.write(t + "/mu_s_stderr", column(mt, [](const auto& r) { return r.mu_s.standard_error; }),
+          "model mass/time (std / sqrt(n); within-run error when n = 1)");
+  f.write(t + "/mu_s_within_run_error", column(mt, [](const auto& r) { return r.mu_s.within_run_error; }),
+          "model mass/time (sqrt(sum se_i^2)/n: share of the error of the mean from the runs' own noise)");
+  f.write(t + "/mu_s_within_run_rms", column(mt, [](const auto& r) { return r.mu_s.within_run_rms; }),
+          "model mass/time (typical within-run error of one run)");
+  f.write(t + "/mu_s_placement_spread", column(mt, [](const auto& r) { return r.mu_s.placement_spread; }),
+          "model mass/time (sqrt(max(0, s^2 - mean se_i^2)): between placements beyond run noise)");
+  f.write(t + "/mu_s_placement_error", column(mt, [](const auto& r) { return r.mu_s.placement_error; }),
+          "model mass/time (placement_spread / sqrt(n))");
+  f.write(t + "/heterogeneity_p_value", column(mt, [](const auto& r) { return r.mu_s.heterogeneity_p_value; }),
+          "1 (Cochran's Q test of no placement spread)");
+  f.write(t + "/mu_s_profile", column(mt, [](const auto& r) { return r.mu_s_profile; }),
+          "model mass/time (mean of the profile-curvature estimates)");
+  f.write(t + "/mu_s_profile_stderr", column(mt, [](const auto& r) { return r.mu_s_profile_stderr; }),
+          "model mass/time");
+  f.write(t + "/mu_r", column(mt, [](const auto& r) { return r.mu_r; }), "1 (mu_s / mu0)");
+  f.write(t + "/mu_r_std", column(mt, [](const auto& r) { return r.mu_r_std; }), "1 (std of mu_s / mu0)");
+  f.write(t + "/mu_r_stderr", column(mt, [](const auto& r) { return r.mu_r_stderr; }),
+          "1 (stderr of the ratio of means, mu0's error propagated)");
+  f.write(t + "/mu_r_within_run_error", column(mt, [](const auto& r) { return r.mu_r_within_run; }), "1");
+  f.write(t + "/mu_r_placement_error", column(mt, [](const auto& r) { return r.mu_r_placement; }), "1");
+  f.write(t + "/reynolds_number", column(mt, [](const auto& r) { return r.reynolds; }), "1 (mean over runs)");
+  f.write(t + "/temperature", column(mt, [](const auto& r) { return r.temperature; }), "model energy");
+  f.write(t + "/cpu_seconds", column(mt, [](const auto& r) { return r.cpu_seconds; }), "s");
+  f.set_attribute("/methods/" + mt.method, "mu0", mt.mu0);
+  f.set_attribute("/methods/" + mt.method, "mu0_stderr", mt.mu0_stderr);
+  f.set_attribute("/methods/" + mt.method, "mu0_units", viscosity_units);
+}
+
+void write_fits(h5::File& f, const FitSet& set) {
+  const std::string base = "/fits/" + set.name;
+  f.create_group(base);
+  f.set_attribute(base, "source", set.data.source);
+  f.set_attribute(base, "problem", set.problem);
+  f.write(base + "/c", set.data.c, "1");
+  f.write(base + "/mu_r", set.data.mu_r, "1");
+  f.write(base + "/sigma", set.data.sigma, "1 (absolute 1-sigma error of mu_r)");
+  for (const auto& fit : set.fits) {
+    const std::string m = base + "/" + fit.model();
+    const auto& s = fit.statistics;
+    f.create_group(m);
+    f.set_attribute(m, "rank", static_cast<std::int64_t>(s.rank));
+    f.set_attribute(m, "criterion", s.criterion);
+    f.set_attribute(m, "chi2", s.chi2);
+    f.set_attribute(m, "chi2_per_dof", s.chi2_per_dof);
+    f.set_attribute(m, "aic", s.aic);
+    f.set_attribute(m, "aicc", s.aicc);
+    f.set_attribute(m, "bic", s.bic);
+    f.set_attribute(m, "points", static_cast<std::int64_t>(s.points));
+    f.set_attribute(m, "dof", static_cast<std::int64_t>(s.dof));
+    f.set_attribute(m, "converged", static_cast<std::int64_t>(fit.converged));
+    f.set_attribute(m, "at_bound", static_cast<std::int64_t>(fit.at_bound));
+    f.set_attribute(m, "bootstrap_samples", static_cast<std::int64_t>(s.bootstrap_samples));
+    f.set_attribute(m, "confidence", s.confidence);
+    for (std::size_t j = 0; j < s.parameter_names.size(); ++j) {
+      const auto& n = s.parameter_names[j];
+      f.set_attribute(m, n, s.parameter_values[j]);
+      f.set_attribute(m, n + "_stderr", s.parameter_stderr[j]);
+      if (j < s.ci_low.size()) {
+        f.set_attribute(m, n + "_ci_low", s.ci_low[j]);
+        f.set_attribute(m, n + "_ci_high", s.ci_high[j]);
+      }
+    }
+    // The fitted curve on a fine grid, for plots.
+    std::vector<double> cs, mus;
+    const double end = std::min(0.65, fit.closure->critical_concentration() * 0.999);
+    for (int i = 0; i <= 130; ++i) {
+      const double c = end * i / 130.0;
+      cs.push_back(c);
+      mus.push_back(fit.closure->relative_viscosity(c));
+    }
+    f.write(m + "/curve_c", cs, "1");
+    f.write(m + "/curve_mu_r", mus, "1");
+  }
+}
+
+}  // namespace
+
+CampaignProducts products_of(const CampaignScene& scene) {
+  CampaignProducts p;
+  const auto& d = scene.output_directory;
+  p.h5 = d / (scene.name + ".h5");
+  p.csv = d / (scene.name + ".csv");
+  p.closure = d / (scene.name + "-closure.yaml");
+  p.png = d / (scene.name + ".png");
+  p.fits = d / (scene.name + "-fits.txt");
+  p.error_vs_cost_csv = d / (scene.name + "-error-vs-cost.csv");
+  p.error_vs_cost_png = d / (scene.name + "-error-vs-cost.png");
+  p.runs = runs_directory(scene);
+  return p;
+}
+
+void write_campaign_file(const CampaignScene& scene, const std::vector<RunRecord>& records,
+                         const CampaignTable& table, bool complete, const std::filesystem::path& path) {
+  AtomicFile out(path);
+  {
+    auto f = h5::File::create(out.temp_path());
+    h5::write_provenance(f, "suspension campaign: mu_s(c) ensembles, mu_s/mu0 table, closure fits (Fig. 3)");
+    f.set_attribute("/", "format", "suspension-campaign");
+    f.set_attribute("/", "format_version", std::int64_t{1});
+    f.set_attribute("/", "commit", suspension::git_commit);
+    f.set_attribute("/", "written", utc_now());
+    f.write_string("/status", complete ? "complete" : "incomplete");
+    f.set_attribute("/status", "runs_planned", static_cast<std::int64_t>(table.runs_planned));
+    f.set_attribute("/status", "runs_finished", static_cast<std::int64_t>(table.runs_finished));
+    f.set_attribute("/status", "runs_failed", static_cast<std::int64_t>(table.runs_failed));
+    f.create_group("/compute");
+    f.write_scalar("/compute/cpu_seconds", table.cpu_seconds, "s (sum over finished runs of wall x threads)");
+    f.write_scalar("/compute/cpu_hours", table.cpu_seconds / 3600.0, "h");
+    write_scene_parameters(f, scene);
+    write_runs(f, records);
+    for (const auto& mt : table.methods) write_method_table(f, mt);
+    // /table: the points every fit set "all" (or the single method) used, readable by
+    // `suspension closure fit NAME.h5` (closure::read_table, group /table).
+    if (const FitSet* best = table.best_set()) {
+      std::vector<double> c = {0.0}, mu = {1.0}, sigma = {0.0};
+      c.insert(c.end(), best->data.c.begin(), best->data.c.end());
+      mu.insert(mu.end(), best->data.mu_r.begin(), best->data.mu_r.end());
+      sigma.insert(sigma.end(), best->data.sigma.begin(), best->data.sigma.end());
+      f.write("/table/c", c, "1");
+      f.write("/table/mu_r", mu, "1 (mu_s / mu0)");
+      f.write("/table/mu_r_stderr", sigma, "1");
+      f.set_attribute("/table", "fit_set", best->name);
+    }
+    for (const auto& set : table.fit_sets) write_fits(f, set);
+    f.close();
+  }
+  out.commit();
+}
+
+std::string table_csv(const CampaignScene& scene, const CampaignTable& table) {
+  std::ostringstream out;
+  out << "# suspension campaign " << scene.name << ": mu_s(c) by eq. (5), N = " << scene.fluid_particles << ", "
+      << scene.realizations << " realizations per c, " << scene.steps << " steps per run"
+      << (scene.target_error > 0 ? " (cap; target_error " + g(scene.target_error) + ")" : "") << "\n";
+  out << "# mu_s in model mass/time; mu_r = mu_s/mu0 (mu0: c = 0 of the same method); std: between realizations;"
+         " stderr: of the mean; within_run/placement: the two parts of the error of the mean\n";
+  out << "# commit " << suspension::git_commit << "; runs finished " << table.runs_finished << " of "
+      << table.runs_planned << "\n";
+  out << "c,method,count,mu_s,mu_s_std,mu_s_stderr,mu_s_within_run_error,mu_s_placement_spread,"
+         "heterogeneity_p,mu_r,mu_r_std,mu_r_stderr,mu_r_within_run_error,mu_r_placement_error,"
+         "mu_s_profile,mu_s_profile_stderr,reynolds,temperature\n";
+  for (const auto& mt : table.methods) {
+    for (const auto& r : mt.rows) {
+      char line[1024];
+      std::snprintf(line, sizeof line,
+                    "%.4g,%s,%zu,%.10g,%.6g,%.6g,%.6g,%.6g,%.4g,%.10g,%.6g,%.6g,%.6g,%.6g,%.8g,%.6g,%.6g,%.6g\n",
+                    r.concentration, mt.method.c_str(), r.mu_s.count, r.mu_s.mean, r.mu_s.standard_deviation,
+                    r.mu_s.standard_error, r.mu_s.within_run_error, r.mu_s.placement_spread,
+                    r.mu_s.heterogeneity_p_value, r.mu_r, r.mu_r_std, r.mu_r_stderr, r.mu_r_within_run,
+                    r.mu_r_placement, r.mu_s_profile, r.mu_s_profile_stderr, r.reynolds, r.temperature);
+      out << line;
+    }
+  }
+  return out.str();
+}
+
+void write_closure_file(const CampaignScene& scene, const CampaignTable& table, const std::filesystem::path& path) {
+  const FitSet* set = table.best_set();
+  if (!set) throw Error("campaign " + scene.name + ": no closure was fitted (too few points); no " + path.string());
+  const auto& best = set->fits.front();
+  closure::ClosureFile file;
+  file.closure = best.closure->clone();
+  // mu0: the pure-fluid viscosity of the (first) method of the set, in model units.
+  const MethodTable* mt = &table.methods.front();
+  for (const auto& m : table.methods) {
+    if (m.method == set->name) mt = &m;
+  }
+  file.mu0 = mt->mu0;
+  file.mu0_units = "model mass/time (" + mt->method + ", 2D, N = " + std::to_string(scene.fluid_particles) +
+                   "; a fracture code uses its own fluid's mu0 with this mu_r)";
+  file.dimension = closure::Dimension::two;
+  file.fit = best.statistics;
+  file.provenance.table = scene.name + ".h5:/table (fit set '" + set->name + "')";
+  file.provenance.commit = suspension::git_commit;
+  file.provenance.date = utc_now();
+  std::string methods;
+  for (const auto& m : scene.methods) methods += (methods.empty() ? "" : "+") + m;
+  file.provenance.notes = "suspension campaign " + scene.name + ": " + methods + ", N = " +
+                          std::to_string(scene.fluid_particles) + ", " + std::to_string(scene.realizations) +
+                          " realizations x " + std::to_string(scene.concentrations.size()) + " concentrations, " +
+                          std::to_string(scene.steps) + " steps per run; best of " +
+                          std::to_string(set->fits.size()) + " models by " + scene.fit.criterion +
+                          (table.runs_finished + table.runs_failed < table.runs_planned ? " (campaign incomplete)" : "");
+  closure::save(file, path);
+}
+
+void plot_figure3(const CampaignScene& scene, const CampaignTable& table, const std::filesystem::path& png) {
+  plot::Figure fig;
+  std::string methods;
+  for (const auto& m : scene.methods) methods += (methods.empty() ? "" : " + ") + m;
+  fig.title = "Relative viscosity: " + scene.name + " (" + methods + ", N = " + std::to_string(scene.fluid_particles) +
+              ", " + std::to_string(scene.realizations) + " realizations, bars: mean +- std)";
+  fig.x_label = "proppant concentration c";
+  fig.y_label = "mu_s / mu_s(0)";
+  fig.x_range = "[-0.01:0.63]";
+  const char* styles[] = {"pt 7 ps 1.3 lc rgb '#1f4e9a'", "pt 5 ps 1.3 lc rgb '#b2182b'"};
+  int k = 0;
+  double top = 1;
+  for (const auto& mt : table.methods) {
+    plot::Series s;
+    s.title = mt.method == "pd" ? "PD" : mt.method == "sph" ? "SPH" : mt.method;
+    s.style = "yerrorbars";
+    s.extra = styles[k++ % 2];
+    for (const auto& r : mt.rows) {
+      if (!std::isfinite(r.mu_r)) continue;
+      s.x.push_back(r.concentration + (k == 2 ? 0.004 : 0.0));  // SPH a little to the right
+      s.y.push_back(r.mu_r);
+      s.y_error.push_back(std::isfinite(r.mu_r_std) ? r.mu_r_std : r.mu_r_stderr);
+      top = std::max(top, r.mu_r + (std::isfinite(r.mu_r_std) ? r.mu_r_std : 0.0));
+    }
+    if (!s.x.empty()) fig.series.push_back(s);
+  }
+  plot::Series einstein;
+  einstein.title = "Einstein 2D, 1 + 2c (eq. 1)";
+  einstein.extra = "lw 2 lc rgb 'black'";
+  for (int i = 0; i <= 60; ++i) {
+    einstein.x.push_back(i / 100.0);
+    einstein.y.push_back(1 + 2 * i / 100.0);
+  }
+  fig.series.push_back(einstein);
+  if (const FitSet* set = table.best_set()) {
+    const struct {
+      const char* model;
+      const char* name;
+      const char* style;
+    } curves[] = {{"mooney", "Mooney (eq. 2)", "lw 2 dt 2 lc rgb '#4dac26'"},
+                  {"maron-pierce", "Maron-Pierce (eq. 3)", "lw 2 dt 1 lc rgb '#d01c8b'"},
+                  {"krieger-dougherty", "Krieger-Dougherty (eq. 4)", "lw 2 dt 4 lc rgb '#e66101'"}};
+    for (const auto& curve : curves) {
+      for (const auto& fit : set->fits) {
+        if (fit.model() != curve.model) continue;
+        plot::Series s;
+        s.title = std::string(curve.name) + ", c* = " + g(fit.closure->critical_concentration(), 3);
+        s.extra = curve.style;
+        const double end = std::min(0.62, 0.985 * fit.closure->critical_concentration());
+        for (int i = 0; i <= 124; ++i) {
+          const double c = end * i / 124.0;
+          s.x.push_back(c);
+          s.y.push_back(fit.closure->relative_viscosity(c));
+        }
+        fig.series.push_back(s);
+      }
+    }
+  }
+  fig.y_range = "[0.8:" + g(std::max(3.0, 1.15 * top), 3) + "]";
+  plot::to_png(fig, png);
+}
+
+std::string table_report(const CampaignScene& scene, const CampaignTable& table) {
+  std::ostringstream out;
+  out << "campaign " << scene.name << ": " << table.runs_finished << " of " << table.runs_planned << " runs finished";
+  if (table.runs_failed) out << ", " << table.runs_failed << " failed";
+  out << "; " << g(table.cpu_seconds / 3600.0, 4) << " CPU-hours\n";
+  for (const auto& mt : table.methods) {
+    out << "\n" << mt.method << ": mu0 = " << g(mt.mu0) << " +- " << g(mt.mu0_stderr, 3) << " (model units, N = "
+        << scene.fluid_particles << ")\n";
+    char line[512];
+    std::snprintf(line, sizeof line, "  %6s %3s %11s %9s %9s %9s %9s %9s %9s %9s\n", "c", "n", "mu_s", "std",
+                  "stderr", "within", "placement", "mu_r", "std", "stderr");
+    out << line;
+    for (const auto& r : mt.rows) {
+      std::snprintf(line, sizeof line, "  %6.3f %3zu %11.5g %9.3g %9.3g %9.3g %9.3g %9.4g %9.3g %9.3g\n",
+                    r.concentration, r.mu_s.count, r.mu_s.mean, r.mu_s.standard_deviation, r.mu_s.standard_error,
+                    r.mu_s.within_run_error, r.mu_s.placement_spread, r.mu_r, r.mu_r_std, r.mu_r_stderr);
+      out << line;
+    }
+  }
+  for (const auto& set : table.fit_sets) {
+    out << "\nfits to " << set.name << ":\n";
+    if (!set.fits.empty()) {
+      closure::FitOptions o;
+      o.dimension = closure::Dimension::two;
+      o.bootstrap_samples = scene.fit.bootstrap_samples;
+      o.scale_errors = scene.fit.scale_errors;
+      o.seed = scene.fit.seed;
+      o.criterion = closure::criterion_from_string(scene.fit.criterion);
+      out << closure::fit_report(set.fits, set.data, o);
+    }
+    if (!set.problem.empty()) out << "  note: " << set.problem << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace suspension::campaign

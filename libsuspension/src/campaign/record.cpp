@@ -1,0 +1,125 @@
+// Reading a run's record from its result file (record.hpp).
+#include <suspension/campaign/record.hpp>
+#include <suspension/common/error.hpp>
+#include <suspension/common/hdf5.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace suspension::campaign {
+namespace {
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+double scalar_or_nan(const h5::File& f, const std::string& path) {
+  return f.exists(path) ? f.read_scalar(path) : nan;
+}
+
+void check_format(const h5::File& f, const std::filesystem::path& result) {
+  if (!f.has_attribute("/", "format") || f.attribute_string("/", "format") != "suspension-channel-result") {
+    throw Error(result.string() + " is not a result file of 'suspension run'");
+  }
+}
+
+// Index of the first sample of the steady window (the sample whose time is the recorded
+// steady_start_time; 0 when the run has none).
+std::size_t steady_start_index(const std::vector<double>& time, double start_time) {
+  if (!std::isfinite(start_time)) return 0;
+  const auto it = std::lower_bound(time.begin(), time.end(), start_time);
+  return static_cast<std::size_t>(it - time.begin());
+}
+
+}  // namespace
+
+RunRecord read_run_record(const std::filesystem::path& result, const RunSpec& spec) {
+  RunRecord r;
+  r.index = spec.index;
+  r.group = spec.group;
+  r.method = spec.method;
+  r.file = spec.file;
+  r.label = spec.label;
+  r.concentration = spec.concentration;
+  r.realization = spec.realization;
+  r.seed = spec.seed;
+
+  const auto f = h5::File::open_read(result);
+  check_format(f, result);
+  r.status = f.read_string("/status");
+  r.message = f.attribute_string("/status", "message");
+  r.steps = f.attribute_int("/status", "step");
+  r.viscosity = scalar_or_nan(f, "/result/viscosity");
+  r.viscosity_stderr = scalar_or_nan(f, "/result/viscosity_stderr");
+  r.viscosity_profile = scalar_or_nan(f, "/result/viscosity_profile");
+  r.viscosity_profile_stderr = scalar_or_nan(f, "/result/viscosity_profile_stderr");
+  r.v_av = scalar_or_nan(f, "/result/v_av");
+  r.v_av_stderr = scalar_or_nan(f, "/result/v_av_stderr");
+  r.density = scalar_or_nan(f, "/result/density");
+  r.temperature = scalar_or_nan(f, "/result/temperature");
+  r.temperature_stderr = scalar_or_nan(f, "/result/temperature_stderr");
+  r.reynolds = scalar_or_nan(f, "/result/reynolds_number");
+  r.steady_start_time = scalar_or_nan(f, "/result/steady_start_time");
+  r.steady_start_wall = scalar_or_nan(f, "/result/steady_start_wall_time");
+  r.relaxation_time = scalar_or_nan(f, "/result/relaxation_time");
+  r.correlation_time = scalar_or_nan(f, "/result/correlation_time");
+  r.effective_samples = scalar_or_nan(f, "/result/effective_samples");
+  const double samples = scalar_or_nan(f, "/result/steady_samples");
+  r.steady_samples = std::isfinite(samples) ? static_cast<std::int64_t>(samples) : 0;
+  if (f.exists("/result")) {
+    r.steady = f.attribute_int("/result", "steady_state_reliable") != 0;
+    r.error_reliable = f.attribute_int("/result", "error_reliable") != 0;
+  }
+  const std::string ch = "/parameters/channel";
+  r.body_force = f.attribute_double(ch, "body_force");
+  r.length = f.attribute_double(ch, "length");
+  r.fluid_particles = f.attribute_int(ch, "fluid_particles");
+  r.discs = f.attribute_int(ch, "discs");
+  r.time_step = f.attribute_double(ch, "time_step");
+  if (!std::isfinite(r.density)) r.density = f.attribute_double(ch, "density");
+  r.wall_seconds = f.read_scalar("/performance/wall_seconds");
+  r.threads = static_cast<int>(f.attribute_int("/performance", "threads"));
+  r.segments = f.attribute_int("/performance", "segments");
+
+  const auto time = f.read_doubles("/series/time");
+  const auto v = f.read_doubles("/series/v_av");
+  r.simulated_time = time.empty() ? 0.0 : time.back();
+  const std::size_t start = steady_start_index(time, r.steady_start_time);
+  if (start < v.size()) {
+    double sum = 0, sum2 = 0;
+    r.v_av_min = r.v_av_max = v[start];
+    for (std::size_t i = start; i < v.size(); ++i) {
+      sum += v[i];
+      r.v_av_min = std::min(r.v_av_min, v[i]);
+      r.v_av_max = std::max(r.v_av_max, v[i]);
+    }
+    const double n = static_cast<double>(v.size() - start);
+    const double mean = sum / n;
+    for (std::size_t i = start; i < v.size(); ++i) sum2 += (v[i] - mean) * (v[i] - mean);
+    r.v_av_std = n > 1 ? std::sqrt(sum2 / (n - 1)) : nan;
+  } else {
+    r.v_av_std = r.v_av_min = r.v_av_max = nan;
+  }
+  return r;
+}
+
+SteadySeries read_steady_series(const std::filesystem::path& result) {
+  const auto f = h5::File::open_read(result);
+  check_format(f, result);
+  SteadySeries s;
+  const auto time = f.read_doubles("/series/time");
+  const auto wall = f.read_doubles("/series/wall_time");
+  const auto v = f.read_doubles("/series/v_av");
+  const std::size_t start = steady_start_index(time, scalar_or_nan(f, "/result/steady_start_time"));
+  if (start >= v.size()) throw Error(result.string() + ": no steady window in /series");
+  s.v_av.assign(v.begin() + static_cast<std::ptrdiff_t>(start), v.end());
+  s.wall_before = wall[start];
+  const double steady_wall = wall.back() - wall[start];
+  s.wall_per_sample = s.v_av.size() > 1 ? steady_wall / static_cast<double>(s.v_av.size() - 1) : 0.0;
+  const std::string ch = "/parameters/channel";
+  s.density = f.attribute_double(ch, "density");
+  s.body_force = f.attribute_double(ch, "body_force");
+  s.length = f.attribute_double(ch, "length");
+  return s;
+}
+
+}  // namespace suspension::campaign

@@ -1,0 +1,266 @@
+// Reading a campaign scene and expanding it into runs (scene.hpp, README "Campaign scene").
+#include <suspension/campaign/scene.hpp>
+#include <suspension/common/error.hpp>
+#include <suspension/common/yaml_reader.hpp>
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
+
+namespace suspension::campaign {
+namespace {
+
+const std::vector<std::string> known_methods = {"pd", "sph"};
+
+std::string number_text(double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.17g", value);
+  return buffer;
+}
+
+// A map-valued key as YAML text (empty when absent), checked to be a map whose keys the
+// campaign does not own.
+std::string map_text(yaml::Reader& parent, const std::string& key) {
+  auto child = parent.child(key);  // throws for a non-map
+  const YAML::Node& node = child.node();
+  if (!node || node.IsNull() || node.size() == 0) return "";
+  for (const auto& item : node) {
+    const auto name = item.first.as<std::string>();
+    const auto& owned = campaign_owned_run_keys();
+    if (std::find(owned.begin(), owned.end(), name) != owned.end()) {
+      const std::string own = name == "threads" ? "threads_per_run" : name == "output" ? "output_directory" : name;
+      throw InputError(parent.file(), child.key_of(name), item.second.IsScalar() ? item.second.Scalar() : "<a map>",
+                       "any key of the method except " + std::string("method, fluid_particles, concentration, seed, "
+                                                                     "steps, target_error, min_steps, threads, "
+                                                                     "checkpoint_interval, plots, output"),
+                       "is set by the campaign for every run (use the campaign's key '" + own + "')");
+    }
+  }
+  YAML::Emitter out;
+  out << node;
+  return out.c_str();
+}
+
+// Deep merge of map `source` into map `target` (source wins; maps merge key by key).
+void merge_into(YAML::Node target, const YAML::Node& source) {
+  for (const auto& item : source) {
+    const auto key = item.first.as<std::string>();
+    YAML::Node existing = target[key];
+    if (existing && existing.IsMap() && item.second.IsMap()) {
+      merge_into(existing, item.second);
+    } else {
+      target[key] = YAML::Clone(item.second);
+    }
+  }
+}
+
+std::string concentration_tag(double c) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3f", c);
+  return buffer;
+}
+
+}  // namespace
+
+const std::vector<std::string>& campaign_owned_run_keys() {
+  static const std::vector<std::string> keys = {"method",       "fluid_particles", "concentration",
+                                                "seed",         "steps",           "target_error",
+                                                "min_steps",    "threads",         "checkpoint_interval",
+                                                "plots",        "output"};
+  return keys;
+}
+
+std::vector<double> default_concentrations() {
+  std::vector<double> c;
+  for (int i = 0; i <= 12; ++i) c.push_back(i / 20.0);
+  return c;
+}
+
+std::uint64_t run_seed(std::uint64_t first_seed, double concentration, int realization) {
+  const auto permille = static_cast<std::uint64_t>(std::llround(concentration * 1000.0));
+  return first_seed + static_cast<std::uint64_t>(realization - 1) + 100 * permille;
+}
+
+CampaignScene read_campaign_scene(const std::string& text, const std::string& file,
+                                  const std::filesystem::path& relative_to) {
+  auto root = yaml::Reader::load_string(text, file);
+  CampaignScene s;
+  s.file = file;
+  s.text = text;
+  const std::string stem = std::filesystem::path(file).stem().string();
+  s.name = root.string("name", stem.empty() || file.front() == '<' ? "campaign" : stem);
+  if (s.name.empty() || s.name.find_first_of("/\\ \t") != std::string::npos || s.name.front() == '.') {
+    root.fail("name", s.name, "a file name without '/', blanks or a leading '.'", "cannot name the products");
+  }
+
+  // methods: a list, or one name, or "both".
+  if (root.has("methods")) {
+    const YAML::Node node = root.node()["methods"];
+    root.accept("methods");
+    std::vector<std::string> names;
+    if (node.IsScalar()) {
+      names.push_back(node.Scalar());
+    } else if (node.IsSequence()) {
+      for (const auto& item : node) {
+        if (!item.IsScalar()) root.fail("methods", "<a map>", "pd, sph or both", "is not a method name");
+        names.push_back(item.Scalar());
+      }
+    } else {
+      root.fail("methods", "<a map>", "a list of: pd, sph (or 'both')", "is not a list");
+    }
+    for (const auto& n : names) {
+      if (n == "both") {
+        s.methods = known_methods;
+        continue;
+      }
+      if (std::find(known_methods.begin(), known_methods.end(), n) == known_methods.end()) {
+        root.fail("methods", n, "pd | sph | both", "is not a method");
+      }
+      if (std::find(s.methods.begin(), s.methods.end(), n) == s.methods.end()) s.methods.push_back(n);
+    }
+    if (s.methods.empty()) root.fail("methods", "[]", "pd, sph or both", "is empty");
+  } else {
+    s.methods = {"pd"};
+  }
+
+  s.fluid_particles = root.integer_required("fluid_particles", 100, 100'000'000);
+  auto concentrations = root.numbers("concentrations", default_concentrations(), yaml::closed(0.0, 0.7));
+  if (concentrations.empty()) root.fail("concentrations", "[]", "a list of numbers in [0, 0.7]", "is empty");
+  // mu0 is measured in the same campaign, at the same N: c = 0 is always part of it.
+  concentrations.push_back(0.0);
+  std::sort(concentrations.begin(), concentrations.end());
+  for (std::size_t i = 1; i < concentrations.size(); ++i) {
+    // Seeds and file names resolve c to 0.001 (run_seed, "pd-c0.300-r1.h5").
+    if (concentrations[i] - concentrations[i - 1] < 0.0005 && concentrations[i] != concentrations[i - 1]) {
+      root.fail("concentrations", number_text(concentrations[i]), "values at least 0.001 apart",
+                "is too close to " + number_text(concentrations[i - 1]));
+    }
+  }
+  concentrations.erase(std::unique(concentrations.begin(), concentrations.end()), concentrations.end());
+  s.concentrations = concentrations;
+  s.realizations = static_cast<int>(root.integer("realizations", s.realizations, 1, 100));
+  s.seed = static_cast<std::uint64_t>(root.integer("seed", 1, 0, std::numeric_limits<std::int64_t>::max() / 2));
+  s.steps = root.integer("steps", s.steps, 1, std::numeric_limits<std::int64_t>::max());
+  s.target_error = root.number("target_error", 0.0, yaml::Range{0.0, 1.0, false, true});
+  s.min_steps = root.integer("min_steps", 0, 0, std::numeric_limits<std::int64_t>::max());
+  if (s.min_steps > s.steps) {
+    root.fail("min_steps", std::to_string(s.min_steps), "[0, steps = " + std::to_string(s.steps) + "]",
+              "is larger than steps (the cap of every run)");
+  }
+  s.threads_per_run = static_cast<int>(root.integer("threads_per_run", 1, 1, 4096));
+  s.checkpoint_interval = root.number("checkpoint_interval", s.checkpoint_interval, yaml::positive());
+  s.run_plots = root.boolean("run_plots", false);
+  const std::filesystem::path out = root.string("output_directory", ".");
+  s.output_directory = out.is_absolute() || relative_to.empty() ? out : relative_to / out;
+  s.output_directory = s.output_directory.lexically_normal();
+
+  s.base_yaml = map_text(root, "base");
+  {
+    auto per = root.child("per_method");
+    const YAML::Node& node = per.node();
+    if (node && node.IsMap()) {
+      for (const auto& item : node) {
+        const auto method = item.first.as<std::string>();
+        if (std::find(s.methods.begin(), s.methods.end(), method) == s.methods.end()) {
+          per.fail(method, "<a map>", "one of the campaign's methods", "is not a method of this campaign");
+        }
+        s.per_method_yaml.emplace_back(method, map_text(per, method));
+      }
+    }
+  }
+  {
+    auto fit = root.child("fit");
+    if (fit.has("models")) {
+      const YAML::Node node = fit.node()["models"];
+      fit.accept("models");
+      if (!node.IsSequence() || node.size() == 0) {
+        fit.fail("models", "<not a list>", "a list of: einstein, mooney, maron-pierce, krieger-dougherty, eilers",
+                 "is not a non-empty list");
+      }
+      s.fit.models.clear();
+      static const std::vector<std::string> allowed = {"einstein", "mooney", "maron-pierce", "krieger-dougherty",
+                                                       "eilers"};
+      for (const auto& item : node) {
+        const std::string m = item.IsScalar() ? item.Scalar() : "<a map>";
+        if (std::find(allowed.begin(), allowed.end(), m) == allowed.end()) {
+          fit.fail("models", m, "einstein | mooney | maron-pierce | krieger-dougherty | eilers", "is not a model");
+        }
+        s.fit.models.push_back(m);
+      }
+    }
+    s.fit.criterion = fit.choice("criterion", s.fit.criterion, {"aicc", "aic", "bic"});
+    s.fit.bootstrap_samples = static_cast<int>(fit.integer("bootstrap_samples", s.fit.bootstrap_samples, 0, 100000));
+    s.fit.scale_errors = fit.boolean("scale_errors", s.fit.scale_errors);
+    s.fit.seed = static_cast<std::uint64_t>(fit.integer("seed", 20131010, 0, std::numeric_limits<std::int64_t>::max()));
+    fit.finish();
+  }
+  root.finish();
+  return s;
+}
+
+CampaignScene load_campaign_scene(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw InputError(path.string(), "<file>", path.string(), "an existing, readable campaign scene",
+                     "cannot be read");
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  return read_campaign_scene(text.str(), path.string(), path.parent_path());
+}
+
+std::filesystem::path runs_directory(const CampaignScene& scene) {
+  return scene.output_directory / (scene.name + ".runs");
+}
+
+std::vector<RunSpec> plan_runs(const CampaignScene& scene) {
+  std::vector<RunSpec> runs;
+  for (int r = 1; r <= scene.realizations; ++r) {
+    for (double c : scene.concentrations) {
+      for (const auto& method : scene.methods) {
+        RunSpec run;
+        run.index = runs.size();
+        run.group = method;
+        run.method = method;
+        run.concentration = c;
+        run.realization = r;
+        run.seed = run_seed(scene.seed, c, r);
+        run.file = method + "-c" + concentration_tag(c) + "-r" + std::to_string(r) + ".h5";
+        run.label = method + " c=" + concentration_tag(c) + " #" + std::to_string(r);
+
+        YAML::Emitter out;
+        out << YAML::BeginMap;
+        out << YAML::Key << "method" << YAML::Value << method;
+        out << YAML::Key << "fluid_particles" << YAML::Value << scene.fluid_particles;
+        out << YAML::Key << "concentration" << YAML::Value << number_text(c);
+        out << YAML::Key << "seed" << YAML::Value << run.seed;
+        out << YAML::Key << "steps" << YAML::Value << scene.steps;
+        if (scene.target_error > 0) {
+          out << YAML::Key << "target_error" << YAML::Value << number_text(scene.target_error);
+          out << YAML::Key << "min_steps" << YAML::Value << scene.min_steps;
+        }
+        out << YAML::Key << "threads" << YAML::Value << scene.threads_per_run;
+        out << YAML::Key << "checkpoint_interval" << YAML::Value << number_text(scene.checkpoint_interval);
+        out << YAML::Key << "plots" << YAML::Value << scene.run_plots;
+        YAML::Node method_keys(YAML::NodeType::Map);
+        if (!scene.base_yaml.empty()) merge_into(method_keys, YAML::Load(scene.base_yaml));
+        for (const auto& [m, text] : scene.per_method_yaml) {
+          if (m == method && !text.empty()) merge_into(method_keys, YAML::Load(text));
+        }
+        for (const auto& item : method_keys) out << YAML::Key << item.first << YAML::Value << item.second;
+        out << YAML::EndMap;
+        run.scene_text = std::string(out.c_str()) + "\n";
+        runs.push_back(std::move(run));
+      }
+    }
+  }
+  return runs;
+}
+
+}  // namespace suspension::campaign

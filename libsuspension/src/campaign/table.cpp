@@ -1,0 +1,191 @@
+// Per-method, per-concentration statistics and the closure fits (table.hpp).
+#include <suspension/campaign/table.hpp>
+#include <suspension/common/error.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+namespace suspension::campaign {
+namespace {
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+bool usable(const RunRecord& r) {
+  return r.status == "finished" && std::isfinite(r.viscosity) && r.viscosity > 0 &&
+         std::isfinite(r.viscosity_stderr) && r.viscosity_stderr >= 0;
+}
+
+ConcentrationRow make_row(double c, const std::vector<std::size_t>& runs, const std::vector<RunRecord>& records) {
+  ConcentrationRow row;
+  row.concentration = c;
+  row.runs = runs;
+  std::vector<double> values, errors;
+  double profile_sum = 0, profile_err2 = 0;
+  std::size_t profile_count = 0;
+  double reynolds = 0, temperature = 0;
+  for (auto i : runs) {
+    const auto& r = records[i];
+    values.push_back(r.viscosity);
+    errors.push_back(r.viscosity_stderr);
+    if (std::isfinite(r.viscosity_profile) && std::isfinite(r.viscosity_profile_stderr)) {
+      profile_sum += r.viscosity_profile;
+      profile_err2 += r.viscosity_profile_stderr * r.viscosity_profile_stderr;
+      ++profile_count;
+    }
+    reynolds += r.reynolds;
+    temperature += r.temperature;
+    row.cpu_seconds += r.cpu_seconds();
+  }
+  row.mu_s = analysis::ensemble_statistics(values, errors);
+  const double n = static_cast<double>(runs.size());
+  row.reynolds = reynolds / n;
+  row.temperature = temperature / n;
+  if (profile_count > 0) {
+    const double m = static_cast<double>(profile_count);
+    row.mu_s_profile = profile_sum / m;
+    row.mu_s_profile_stderr = std::sqrt(profile_err2) / m;
+  } else {
+    row.mu_s_profile = row.mu_s_profile_stderr = nan;
+  }
+  // One realization: no spread measured; the error of the mean is the run's own.
+  if (row.mu_s.count == 1) row.mu_s.standard_error = row.mu_s.within_run_error;
+  return row;
+}
+
+// mu_r of a row against mu0 (the c = 0 row of the same method), errors propagated.
+void normalise(ConcentrationRow& row, const ConcentrationRow* zero) {
+  if (!zero) {
+    row.mu_r = row.mu_r_std = row.mu_r_stderr = row.mu_r_within_run = row.mu_r_placement = nan;
+    return;
+  }
+  const double mu0 = zero->mu_s.mean;
+  const double rel0 = zero->mu_s.standard_error / mu0;
+  row.mu_r = row.mu_s.mean / mu0;
+  row.mu_r_std = row.mu_s.standard_deviation / mu0;
+  if (&row == zero) {
+    row.mu_r = 1.0;  // the normalisation point: exact by definition
+    row.mu_r_stderr = 0.0;
+    row.mu_r_within_run = row.mu_r_placement = 0.0;
+    return;
+  }
+  const double rel = row.mu_s.standard_error / row.mu_s.mean;
+  row.mu_r_stderr = row.mu_r * std::sqrt(rel * rel + rel0 * rel0);
+  row.mu_r_within_run = row.mu_r * row.mu_s.within_run_error / row.mu_s.mean;
+  row.mu_r_placement = row.mu_r * row.mu_s.placement_error / row.mu_s.mean;
+}
+
+closure::FitOptions fit_options(const FitSettings& s) {
+  closure::FitOptions o;
+  o.dimension = closure::Dimension::two;  // the channel is 2D: A = 2 (eq. 1)
+  o.bootstrap_samples = s.bootstrap_samples;
+  o.scale_errors = s.scale_errors;
+  o.seed = s.seed;
+  o.criterion = closure::criterion_from_string(s.criterion);
+  return o;
+}
+
+FitSet fit_set(const std::string& name, closure::FitData data, const FitSettings& settings) {
+  FitSet set;
+  set.name = name;
+  set.data = std::move(data);
+  if (set.data.c.size() < 2) {
+    set.problem = "too few points with an error (" + std::to_string(set.data.c.size()) +
+                  "; the fits need at least 2 concentrations c > 0 with mu_r measured)";
+    return set;
+  }
+  // Each model on its own: one that cannot be fitted (a note in `problem`) does not
+  // take the others with it. Ranked like closure::fit_models.
+  const auto options = fit_options(settings);
+  for (const auto& model : settings.models) {
+    try {
+      set.fits.push_back(closure::fit_model(model, set.data, options));
+    } catch (const Error& e) {
+      set.problem += (set.problem.empty() ? "" : "; ") + model + ": " + e.what();
+    }
+  }
+  std::stable_sort(set.fits.begin(), set.fits.end(), [&](const closure::ModelFit& a, const closure::ModelFit& b) {
+    return closure::criterion_value(a.statistics, options.criterion) <
+           closure::criterion_value(b.statistics, options.criterion);
+  });
+  for (std::size_t i = 0; i < set.fits.size(); ++i) {
+    set.fits[i].statistics.rank = static_cast<int>(i + 1);
+    set.fits[i].statistics.criterion = settings.criterion;
+  }
+  return set;
+}
+
+}  // namespace
+
+closure::FitData MethodTable::fit_data() const {
+  closure::FitData d;
+  d.source = method;
+  for (const auto& row : rows) {
+    if (row.concentration <= 0) continue;
+    if (!std::isfinite(row.mu_r) || !std::isfinite(row.mu_r_stderr) || !(row.mu_r_stderr > 0)) continue;
+    d.c.push_back(row.concentration);
+    d.mu_r.push_back(row.mu_r);
+    d.sigma.push_back(row.mu_r_stderr);
+  }
+  return d;
+}
+
+const FitSet* CampaignTable::best_set() const {
+  for (const auto& s : fit_sets) {
+    if (!s.fits.empty()) return &s;
+  }
+  return nullptr;
+}
+
+CampaignTable build_table(const CampaignScene& scene, const std::vector<RunRecord>& records,
+                          std::size_t runs_planned) {
+  CampaignTable table;
+  table.runs_planned = runs_planned;
+  for (const auto& r : records) {
+    if (r.status == "finished") {
+      ++table.runs_finished;
+      table.cpu_seconds += r.cpu_seconds();
+    } else if (r.status == "failed") {
+      ++table.runs_failed;
+    }
+  }
+  for (const auto& method : scene.methods) {
+    MethodTable mt;
+    mt.method = method;
+    std::map<double, std::vector<std::size_t>> by_c;
+    for (std::size_t i = 0; i < records.size(); ++i) {
+      if (records[i].group == method && usable(records[i])) by_c[records[i].concentration].push_back(i);
+    }
+    for (const auto& [c, runs] : by_c) {
+      auto ordered = runs;  // realization order: the statistics do not depend on finishing order
+      std::sort(ordered.begin(), ordered.end(),
+                [&](std::size_t a, std::size_t b) { return records[a].realization < records[b].realization; });
+      mt.rows.push_back(make_row(c, ordered, records));
+    }
+    const ConcentrationRow* zero = !mt.rows.empty() && mt.rows.front().concentration == 0 ? &mt.rows.front() : nullptr;
+    for (auto& row : mt.rows) normalise(row, zero);
+    mt.mu0 = zero ? zero->mu_s.mean : nan;
+    mt.mu0_stderr = zero ? zero->mu_s.standard_error : nan;
+    table.methods.push_back(std::move(mt));
+  }
+  if (table.methods.size() > 1) {
+    closure::FitData all;
+    all.source = scene.name + " (all methods)";
+    for (const auto& mt : table.methods) {
+      const auto d = mt.fit_data();
+      all.c.insert(all.c.end(), d.c.begin(), d.c.end());
+      all.mu_r.insert(all.mu_r.end(), d.mu_r.begin(), d.mu_r.end());
+      all.sigma.insert(all.sigma.end(), d.sigma.begin(), d.sigma.end());
+    }
+    table.fit_sets.push_back(fit_set("all", std::move(all), scene.fit));
+  }
+  for (const auto& mt : table.methods) {
+    auto d = mt.fit_data();
+    d.source = scene.name + " (" + mt.method + ")";
+    table.fit_sets.push_back(fit_set(mt.method, std::move(d), scene.fit));
+  }
+  return table;
+}
+
+}  // namespace suspension::campaign

@@ -1,0 +1,300 @@
+// Tiny real campaigns (PD, N = 400, a few thousand steps per run, seconds in all): the
+// products and their layout, the per-c statistics from the run files, a campaign killed
+// with kill -9 and started again (no finished run lost, the unfinished one resumed from its
+// checkpoint, the same table as uninterrupted), the lock, and a complete campaign started
+// again (nothing re-run, the same table).
+#include <suspension/campaign/campaign.hpp>
+#include <suspension/campaign/lock.hpp>
+#include <suspension/common/atomic_file.hpp>
+#include <suspension/common/error.hpp>
+#include <suspension/common/hdf5.hpp>
+
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "temp_dir.hpp"
+
+namespace {
+
+using namespace suspension;
+namespace fs = std::filesystem;
+
+// Small discs need a small channel: R/L = 0.15 keeps R > 2a at N = 400 (3 discs at c = 0.2).
+const char* tiny_scene = R"(name: tiny
+methods: [pd]
+fluid_particles: 400
+concentrations: [0, 0.2, 0.3]
+realizations: 2
+steps: 4000
+checkpoint_interval: 0.25
+base: {radius_over_length: 0.15, sample_interval: 10}
+fit: {bootstrap_samples: 50}
+)";
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+campaign::CampaignScene scene_in(const fs::path& dir) {
+  write_text_atomically(dir / "tiny.yaml", tiny_scene);
+  return campaign::load_campaign_scene(dir / "tiny.yaml");
+}
+
+std::string status_of(const fs::path& result) {
+  try {
+    return h5::File::open_read(result).read_string("/status");
+  } catch (const Error&) {
+    return "";
+  }
+}
+
+// One uninterrupted campaign, shared by the tests (its CSV is the reference table).
+class TinyCampaign : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    reference_dir_ = new campaign_test::TempDir("reference");
+    const auto scene = scene_in(reference_dir_->path());
+    campaign::CampaignControl control;
+    control.cores = 2;
+    outcome_ = new campaign::CampaignOutcome(campaign::run_campaign(scene, control));
+    reference_csv_ = new std::string(read_file(campaign::products_of(scene).csv));
+  }
+  static void TearDownTestSuite() {
+    delete outcome_;
+    delete reference_csv_;
+    delete reference_dir_;
+  }
+  static campaign_test::TempDir* reference_dir_;
+  static campaign::CampaignOutcome* outcome_;
+  static std::string* reference_csv_;
+};
+campaign_test::TempDir* TinyCampaign::reference_dir_ = nullptr;
+campaign::CampaignOutcome* TinyCampaign::outcome_ = nullptr;
+std::string* TinyCampaign::reference_csv_ = nullptr;
+
+TEST_F(TinyCampaign, ProducesTheTableFromTheRunFiles) {
+  const auto& out = *outcome_;
+  ASSERT_TRUE(out.complete) << campaign::summary(out);
+  EXPECT_EQ(out.runs, 6u);
+  EXPECT_EQ(out.finished, 6u) << campaign::summary(out);
+  EXPECT_EQ(out.ran_now, 6u);
+  EXPECT_EQ(out.workers, 2);
+  EXPECT_GT(out.cpu_seconds, 0.0);
+  const auto& p = out.products;
+  EXPECT_TRUE(fs::exists(p.h5));
+  EXPECT_TRUE(fs::exists(p.csv));
+  EXPECT_TRUE(fs::exists(p.fits));
+  EXPECT_TRUE(fs::exists(p.error_vs_cost_csv));
+  EXPECT_TRUE(fs::exists(p.closure)) << out.report;
+  for (const char* run : {"pd-c0.000-r1.h5", "pd-c0.200-r2.h5", "pd-c0.300-r1.h5"}) {
+    EXPECT_EQ(status_of(p.runs / run), "finished") << run;
+  }
+
+  // The per-c statistics equal those computed here from the run files themselves.
+  const auto f = h5::File::open_read(p.h5);
+  EXPECT_EQ(f.read_string("/status"), "complete");
+  const auto c = f.read_doubles("/methods/pd/table/c");
+  const auto count = f.read_ints("/methods/pd/table/count");
+  const auto mean = f.read_doubles("/methods/pd/table/mu_s");
+  const auto std_ = f.read_doubles("/methods/pd/table/mu_s_std");
+  const auto mu_r = f.read_doubles("/methods/pd/table/mu_r");
+  ASSERT_EQ(c.size(), 3u);
+  const char* tags[] = {"0.000", "0.200", "0.300"};
+  double mu0 = 0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(count[i], 2);
+    const double a = h5::File::open_read(p.runs / ("pd-c" + std::string(tags[i]) + "-r1.h5")).read_scalar("/result/viscosity");
+    const double b = h5::File::open_read(p.runs / ("pd-c" + std::string(tags[i]) + "-r2.h5")).read_scalar("/result/viscosity");
+    EXPECT_NEAR(mean[i], (a + b) / 2, 1e-12 * std::abs(a));
+    EXPECT_NEAR(std_[i], std::abs(a - b) / std::sqrt(2.0), 1e-10 * std::abs(a));
+    if (i == 0) mu0 = mean[0];
+    EXPECT_NEAR(mu_r[i], mean[i] / mu0, 1e-12);
+  }
+  EXPECT_DOUBLE_EQ(mu_r[0], 1.0);
+  EXPECT_GT(f.read_scalar("/compute/cpu_seconds"), 0.0);
+  EXPECT_TRUE(f.has_attribute("/", "commit"));
+  EXPECT_EQ(f.attribute_int("/campaign", "fluid_particles"), 400);
+  EXPECT_TRUE(f.exists("/runs/pd-c0.200-r2"));
+  EXPECT_TRUE(f.exists("/table/mu_r_stderr"));
+
+  // CSV: header and one row per concentration.
+  std::istringstream lines(*reference_csv_);
+  std::string line;
+  int rows = 0;
+  while (std::getline(lines, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (line.rfind("c,method,", 0) == 0) continue;
+    ++rows;
+    EXPECT_NE(line.find(",pd,2,"), std::string::npos) << line;
+  }
+  EXPECT_EQ(rows, 3);
+}
+
+TEST_F(TinyCampaign, StartedAgainWhenCompleteRunsNothingAndGivesTheSameTable) {
+  const auto scene = campaign::load_campaign_scene(reference_dir_->path() / "tiny.yaml");
+  campaign::CampaignControl control;
+  control.cores = 2;
+  const auto again = campaign::run_campaign(scene, control);
+  EXPECT_TRUE(again.complete);
+  EXPECT_EQ(again.ran_now, 0u);
+  EXPECT_EQ(read_file(campaign::products_of(scene).csv), *reference_csv_);
+}
+
+TEST_F(TinyCampaign, KillMinus9ThenRestartLosesNothingAndGivesTheSameTable) {
+  campaign_test::TempDir dir("kill");
+  const auto scene = scene_in(dir.path());
+  const auto runs_dir = campaign::runs_directory(scene);
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    execl(CAMPAIGN_RUNNER, CAMPAIGN_RUNNER, (dir.path() / "tiny.yaml").c_str(), "1", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Wait until one run has finished and the next has written a checkpoint past step 0.
+  std::map<std::string, std::string> finished_before;
+  bool ready = false;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(90);
+  while (!ready && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (!fs::exists(runs_dir)) continue;
+    int finished = 0;
+    bool checkpointed = false;
+    for (const auto& e : fs::directory_iterator(runs_dir)) {
+      if (e.path().extension() != ".h5") continue;
+      const auto s = status_of(e.path());
+      if (s == "finished") ++finished;
+      if (s == "running") {
+        try {
+          checkpointed = h5::File::open_read(e.path()).attribute_int("/checkpoint/driver", "step") > 0;
+        } catch (const Error&) {
+        }
+      }
+    }
+    ready = finished >= 1 && checkpointed;
+  }
+  // Meanwhile a second campaign on the same file is refused by the lock.
+  {
+    campaign::CampaignControl control;
+    control.cores = 1;
+    try {
+      campaign::run_campaign(scene, control);
+      ADD_FAILURE() << "a second campaign on the same file was not refused";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("already running"), std::string::npos) << e.what();
+    }
+  }
+  kill(child, SIGKILL);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(ready) << "the child campaign did not reach a checkpoint in time";
+  ASSERT_TRUE(WIFSIGNALED(status));
+
+  std::string interrupted;
+  for (const auto& e : fs::directory_iterator(runs_dir)) {
+    if (e.path().extension() != ".h5") continue;
+    const auto s = status_of(e.path());
+    if (s == "finished") finished_before[e.path().filename().string()] = read_file(e.path());
+    if (s == "running") interrupted = e.path().filename().string();
+  }
+  ASSERT_FALSE(finished_before.empty());
+  ASSERT_FALSE(interrupted.empty());
+
+  campaign::CampaignControl control;
+  control.cores = 2;
+  const auto out = campaign::run_campaign(scene, control);
+  ASSERT_TRUE(out.complete) << campaign::summary(out);
+  EXPECT_EQ(out.ran_now, 6u - finished_before.size()) << "finished runs must not run again";
+  for (const auto& [name, bytes] : finished_before) {
+    EXPECT_EQ(read_file(runs_dir / name), bytes) << name << " was rewritten";
+  }
+  // The interrupted run continued from its checkpoint: a second segment.
+  EXPECT_EQ(h5::File::open_read(runs_dir / interrupted).attribute_int("/performance", "segments"), 2);
+  EXPECT_EQ(read_file(campaign::products_of(scene).csv), *reference_csv_);
+}
+
+TEST(CampaignLock, RefusesASecondHolderAndIsReleased) {
+  campaign_test::TempDir dir("lock");
+  const auto path = dir.path() / "x.lock";
+  {
+    campaign::CampaignLock first(path);
+    try {
+      campaign::CampaignLock second(path);
+      FAIL() << "the second lock was granted";
+    } catch (const Error& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("already running"), std::string::npos) << m;
+      EXPECT_NE(m.find("pid " + std::to_string(getpid())), std::string::npos) << m;
+    }
+  }
+  campaign::CampaignLock again(path);  // released with the first
+  SUCCEED();
+}
+
+TEST(CampaignRuns, ARunThatCannotBeBuiltIsRecordedAsFailedNotFatal) {
+  campaign_test::TempDir dir("failing");
+  // At N = 400 and R/L = 0.05 the discs are too small for two rings (R < 2a): every run
+  // with discs fails with the PD scene's message; the pure-fluid runs finish.
+  write_text_atomically(dir.path() / "small.yaml", R"(name: small
+fluid_particles: 400
+concentrations: [0, 0.2]
+realizations: 1
+steps: 500
+base: {sample_interval: 10}
+)");
+  const auto scene = campaign::load_campaign_scene(dir.path() / "small.yaml");
+  campaign::CampaignControl control;
+  control.cores = 1;
+  const auto out = campaign::run_campaign(scene, control);
+  EXPECT_TRUE(out.complete);
+  EXPECT_EQ(out.finished, 1u);
+  EXPECT_EQ(out.failed, 1u);
+  ASSERT_EQ(out.failures.size(), 1u);
+  EXPECT_NE(out.failures[0].find("radius_over_length"), std::string::npos) << out.failures[0];
+  // Started again, the failed run is not retried (it would fail the same way) ...
+  const auto again = campaign::run_campaign(scene, control);
+  EXPECT_EQ(again.ran_now, 0u);
+  EXPECT_EQ(again.failed, 1u);
+  // ... unless asked.
+  control.retry_failed = true;
+  const auto retried = campaign::run_campaign(scene, control);
+  EXPECT_EQ(retried.failed, 1u);
+  EXPECT_EQ(retried.failures.size(), 1u);
+}
+
+TEST(CampaignRuns, AChangedSceneDoesNotReuseForeignRunFiles) {
+  campaign_test::TempDir dir("changed");
+  std::string text = R"(name: c
+fluid_particles: 400
+concentrations: [0]
+realizations: 1
+steps: 300
+base: {sample_interval: 10}
+)";
+  write_text_atomically(dir.path() / "c.yaml", text);
+  campaign::CampaignControl control;
+  control.cores = 1;
+  ASSERT_TRUE(campaign::run_campaign(campaign::load_campaign_scene(dir.path() / "c.yaml"), control).complete);
+  text.replace(text.find("steps: 300"), 10, "steps: 400");
+  write_text_atomically(dir.path() / "c.yaml", text);
+  try {
+    campaign::run_campaign(campaign::load_campaign_scene(dir.path() / "c.yaml"), control);
+    FAIL() << "a campaign with other steps reused the old run files";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("different scene"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace

@@ -1,0 +1,201 @@
+// The table from run records: per-c statistics against hand computation, mu_r with the
+// error of mu0 propagated, the fits on a table drawn from Maron-Pierce, and the product
+// files (NAME.h5 readable by the closure fitter, the closure file loadable, the CSV layout).
+#include <suspension/campaign/table.hpp>
+#include <suspension/closure.hpp>
+#include <suspension/common/atomic_file.hpp>
+#include <suspension/common/hdf5.hpp>
+#include <suspension/fit.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <sstream>
+
+#include "temp_dir.hpp"
+
+namespace {
+
+using namespace suspension;
+
+campaign::RunRecord record(const std::string& method, double c, int r, double mu, double se) {
+  campaign::RunRecord x;
+  x.group = x.method = method;
+  x.concentration = c;
+  x.realization = r;
+  x.status = "finished";
+  x.viscosity = mu;
+  x.viscosity_stderr = se;
+  x.viscosity_profile = mu * 1.01;
+  x.viscosity_profile_stderr = 2 * se;
+  x.wall_seconds = 10;
+  x.threads = 2;
+  x.file = method + "-c" + std::to_string(c) + "-r" + std::to_string(r) + ".h5";
+  return x;
+}
+
+campaign::CampaignScene scene_for(const std::vector<std::string>& methods, std::vector<double> c, int n) {
+  campaign::CampaignScene s;
+  s.name = "synthetic";
+  s.file = "synthetic.yaml";
+  s.methods = methods;
+  s.fluid_particles = 4900;
+  s.concentrations = std::move(c);
+  s.realizations = n;
+  s.fit.bootstrap_samples = 200;
+  return s;
+}
+
+TEST(CampaignTable, StatisticsMatchHandComputation) {
+  const auto scene = scene_for({"pd"}, {0.0, 0.3}, 3);
+  std::vector<campaign::RunRecord> records = {
+      record("pd", 0.0, 1, 1.00, 0.010), record("pd", 0.0, 2, 1.03, 0.012), record("pd", 0.0, 3, 0.97, 0.011),
+      record("pd", 0.3, 1, 2.60, 0.030), record("pd", 0.3, 2, 2.80, 0.020), record("pd", 0.3, 3, 2.70, 0.025)};
+  const auto table = campaign::build_table(scene, records, 6);
+  ASSERT_EQ(table.methods.size(), 1u);
+  const auto& rows = table.methods[0].rows;
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(table.runs_finished, 6u);
+  EXPECT_NEAR(table.cpu_seconds, 6 * 20.0, 1e-12);  // wall x threads
+
+  // c = 0: mean 1, std 0.03, stderr 0.03/sqrt(3)
+  EXPECT_NEAR(rows[0].mu_s.mean, 1.0, 1e-14);
+  EXPECT_NEAR(rows[0].mu_s.standard_deviation, 0.03, 1e-14);
+  EXPECT_NEAR(rows[0].mu_s.standard_error, 0.03 / std::sqrt(3.0), 1e-14);
+  EXPECT_DOUBLE_EQ(rows[0].mu_r, 1.0);
+  EXPECT_DOUBLE_EQ(rows[0].mu_r_stderr, 0.0);
+  // within-run part: sqrt(sum se^2)/n; placement spread: sqrt(s^2 - mean se^2)
+  const double w0 = std::sqrt(0.01 * 0.01 + 0.012 * 0.012 + 0.011 * 0.011) / 3;
+  EXPECT_NEAR(rows[0].mu_s.within_run_error, w0, 1e-14);
+  const double mean_se2 = (0.01 * 0.01 + 0.012 * 0.012 + 0.011 * 0.011) / 3;
+  EXPECT_NEAR(rows[0].mu_s.placement_spread, std::sqrt(0.03 * 0.03 - mean_se2), 1e-12);
+
+  // c = 0.3: mean 2.7, std 0.1; mu_r = 2.7 with the relative errors in quadrature.
+  EXPECT_NEAR(rows[1].mu_s.mean, 2.7, 1e-14);
+  EXPECT_NEAR(rows[1].mu_s.standard_deviation, 0.1, 1e-13);
+  EXPECT_NEAR(rows[1].mu_r, 2.7, 1e-13);
+  EXPECT_NEAR(rows[1].mu_r_std, 0.1, 1e-13);
+  const double rel = (0.1 / std::sqrt(3.0)) / 2.7, rel0 = 0.03 / std::sqrt(3.0);
+  EXPECT_NEAR(rows[1].mu_r_stderr, 2.7 * std::sqrt(rel * rel + rel0 * rel0), 1e-13);
+  EXPECT_NEAR(rows[1].mu_s_profile, 2.7 * 1.01, 1e-13);
+}
+
+TEST(CampaignTable, OneRealizationUsesTheRunsOwnError) {
+  const auto scene = scene_for({"pd"}, {0.0, 0.2}, 1);
+  const std::vector<campaign::RunRecord> records = {record("pd", 0.0, 1, 1.0, 0.02), record("pd", 0.2, 1, 1.8, 0.03)};
+  const auto table = campaign::build_table(scene, records, 2);
+  const auto& rows = table.methods[0].rows;
+  EXPECT_TRUE(std::isnan(rows[1].mu_s.standard_deviation));
+  EXPECT_NEAR(rows[1].mu_s.standard_error, 0.03, 1e-15);
+  EXPECT_NEAR(rows[1].mu_r_stderr, 1.8 * std::hypot(0.03 / 1.8, 0.02), 1e-14);
+}
+
+TEST(CampaignTable, FailedAndUnusableRunsAreCountedNotAveraged) {
+  const auto scene = scene_for({"pd"}, {0.0, 0.2}, 2);
+  auto bad = record("pd", 0.2, 2, std::nan(""), std::nan(""));
+  auto failed = record("pd", 0.2, 1, 5.0, 0.1);
+  failed.status = "failed";
+  const std::vector<campaign::RunRecord> records = {record("pd", 0.0, 1, 1.0, 0.02), record("pd", 0.0, 2, 1.1, 0.02),
+                                                    failed, bad};
+  const auto table = campaign::build_table(scene, records, 4);
+  EXPECT_EQ(table.runs_failed, 1u);
+  EXPECT_EQ(table.runs_finished, 3u);
+  ASSERT_EQ(table.methods[0].rows.size(), 1u);  // c = 0.2 has no usable run
+}
+
+// A two-method table drawn from Maron-Pierce c* = 0.77 with 2% noise per run.
+std::vector<campaign::RunRecord> maron_pierce_records(const std::vector<std::string>& methods) {
+  const auto law = closure::make("maron-pierce", 0.77, 2.0);
+  std::mt19937_64 engine(42);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::vector<campaign::RunRecord> records;
+  for (const auto& m : methods) {
+    const double mu0 = m == "pd" ? 0.8 : 1.3;  // each method has its own mu0
+    for (int k = 0; k <= 12; ++k) {
+      const double c = k * 0.05;
+      for (int r = 1; r <= 5; ++r) {
+        const double mu = mu0 * law->relative_viscosity(c) * (1 + 0.02 * normal(engine));
+        records.push_back(record(m, c, r, mu, 0.01 * mu));
+      }
+    }
+  }
+  return records;
+}
+
+TEST(CampaignTable, FitsRecoverMaronPierceFromBothMethods) {
+  auto c = campaign::default_concentrations();
+  const auto scene = scene_for({"pd", "sph"}, c, 5);
+  const auto records = maron_pierce_records(scene.methods);
+  const auto table = campaign::build_table(scene, records, records.size());
+  ASSERT_EQ(table.fit_sets.size(), 3u);
+  EXPECT_EQ(table.fit_sets[0].name, "all");
+  EXPECT_EQ(table.fit_sets[0].data.c.size(), 24u);  // 12 concentrations x 2 methods
+  const auto* best = table.best_set();
+  ASSERT_NE(best, nullptr);
+  EXPECT_EQ(best->name, "all");
+  ASSERT_FALSE(best->fits.empty());
+  for (const auto& fit : best->fits) {
+    if (fit.model() != "maron-pierce") continue;
+    const double c_star = fit.statistics.parameter_values[0], se = fit.statistics.parameter_stderr[0];
+    // 2% noise on 120 runs: c* within 4 standard errors of the truth (and within 0.02).
+    EXPECT_NEAR(c_star, 0.77, std::max(4 * se, 1e-3));
+    EXPECT_NEAR(c_star, 0.77, 0.02);
+    EXPECT_EQ(fit.statistics.rank, 1) << "Maron-Pierce data should rank Maron-Pierce first";
+  }
+}
+
+TEST(CampaignTable, ProductsAreReadableByTheClosureLibrary) {
+  campaign_test::TempDir dir("products");
+  auto scene = scene_for({"pd", "sph"}, campaign::default_concentrations(), 5);
+  scene.output_directory = dir.path();
+  const auto records = maron_pierce_records(scene.methods);
+  const auto table = campaign::build_table(scene, records, records.size());
+  const auto p = campaign::products_of(scene);
+  campaign::write_campaign_file(scene, records, table, true, p.h5);
+  // /table of NAME.h5 is the fit input: the closure fitter reads it as it is.
+  const auto data = closure::read_table(p.h5);
+  ASSERT_EQ(data.c.size(), 25u);  // the normalisation point (0, 1, 0) and 24 points
+  EXPECT_EQ(data.c[0], 0.0);
+  EXPECT_EQ(data.sigma[0], 0.0);
+  {
+    const auto f = h5::File::open_read(p.h5);
+    EXPECT_EQ(f.read_string("/status"), "complete");
+    EXPECT_TRUE(f.exists("/methods/pd/table/mu_s_placement_spread"));
+    EXPECT_TRUE(f.exists("/methods/sph/table/mu_r_stderr"));
+    EXPECT_TRUE(f.exists("/fits/all/maron-pierce/curve_mu_r"));
+    EXPECT_TRUE(f.exists("/fits/pd/mooney"));
+    EXPECT_EQ(f.read_ints("/methods/pd/table/count").size(), 13u);
+    EXPECT_NEAR(f.read_scalar("/compute/cpu_seconds"), 130 * 20.0, 1e-9);
+    EXPECT_TRUE(f.has_attribute("/", "commit"));
+    EXPECT_TRUE(f.has_attribute("/runs/pd-c0.300000-r2", "viscosity_units"));
+  }
+  campaign::write_closure_file(scene, table, p.closure);
+  const auto file = closure::load(p.closure);
+  EXPECT_EQ(file.closure->model(), table.best_set()->fits.front().model());
+  ASSERT_TRUE(file.fit.has_value());
+  EXPECT_EQ(file.fit->rank, 1);
+  EXPECT_NEAR(file.mu0, 0.8, 0.05);  // the first method's (pd) mu0
+
+  const std::string csv = campaign::table_csv(scene, table);
+  std::istringstream lines(csv);
+  std::string line;
+  int data_rows = 0;
+  bool header = false;
+  while (std::getline(lines, line)) {
+    if (line.rfind("#", 0) == 0) continue;
+    if (!header) {
+      EXPECT_EQ(line.rfind("c,method,count,mu_s,mu_s_std,mu_s_stderr,", 0), 0u) << line;
+      header = true;
+      continue;
+    }
+    ++data_rows;
+  }
+  EXPECT_EQ(data_rows, 26);  // 13 concentrations x 2 methods
+  // The CSV is a table the closure fitter reads too (c, mu_r, mu_r_stderr by name).
+  suspension::write_text_atomically(dir.path() / "t.csv", csv);
+  const auto from_csv = closure::read_table(dir.path() / "t.csv");
+  EXPECT_EQ(from_csv.c.size(), 26u);
+}
+
+}  // namespace
