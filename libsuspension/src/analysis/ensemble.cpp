@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <numeric>
 #include <string>
@@ -166,11 +165,11 @@ const char* to_string(EnsembleWeighting weighting) {
   return "unknown";
 }
 
-EnsembleWeighting ensemble_weighting_from_string(const char* name) {
-  if (std::strcmp(name, "equal") == 0) return EnsembleWeighting::equal;
-  if (std::strcmp(name, "inverse_variance") == 0) return EnsembleWeighting::inverse_variance;
-  if (std::strcmp(name, "random_effects") == 0) return EnsembleWeighting::random_effects;
-  throw Error(std::string("ensemble weighting '") + name +
+EnsembleWeighting ensemble_weighting_from_string(std::string_view name) {
+  if (name == "equal") return EnsembleWeighting::equal;
+  if (name == "inverse_variance") return EnsembleWeighting::inverse_variance;
+  if (name == "random_effects") return EnsembleWeighting::random_effects;
+  throw Error(std::string("ensemble weighting '") + std::string(name) +
               "' is not known; allowed: equal, inverse_variance, random_effects");
 }
 

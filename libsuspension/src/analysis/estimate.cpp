@@ -2,7 +2,6 @@
 #include <suspension/analysis/estimate.hpp>
 
 #include <cmath>
-#include <cstring>
 #include <string>
 
 #include <suspension/analysis/autocorrelation.hpp>
@@ -70,10 +69,10 @@ const char* to_string(ErrorMethod method) {
   return "unknown";
 }
 
-ErrorMethod error_method_from_string(const char* name) {
-  if (std::strcmp(name, "blocking") == 0) return ErrorMethod::blocking;
-  if (std::strcmp(name, "autocorrelation") == 0) return ErrorMethod::autocorrelation;
-  throw Error(std::string("error method '") + name +
+ErrorMethod error_method_from_string(std::string_view name) {
+  if (name == "blocking") return ErrorMethod::blocking;
+  if (name == "autocorrelation") return ErrorMethod::autocorrelation;
+  throw Error(std::string("error method '") + std::string(name) +
               "' is not known; allowed: blocking, autocorrelation");
 }
 

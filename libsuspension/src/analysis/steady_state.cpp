@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <string>
 
@@ -306,11 +305,11 @@ const char* to_string(SteadyStateMethod method) {
   return "unknown";
 }
 
-SteadyStateMethod steady_state_method_from_string(const char* name) {
-  if (std::strcmp(name, "max_effective_samples") == 0)
+SteadyStateMethod steady_state_method_from_string(std::string_view name) {
+  if (name == "max_effective_samples")
     return SteadyStateMethod::max_effective_samples;
-  if (std::strcmp(name, "mser") == 0) return SteadyStateMethod::mser;
-  throw Error(std::string("steady-state method '") + name +
+  if (name == "mser") return SteadyStateMethod::mser;
+  throw Error(std::string("steady-state method '") + std::string(name) +
               "' is not known; allowed: max_effective_samples, mser");
 }
 

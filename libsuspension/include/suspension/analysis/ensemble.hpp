@@ -17,6 +17,7 @@
 
 #include <cstddef>
 #include <span>
+#include <string_view>
 #include <vector>
 
 namespace suspension::analysis {
@@ -63,6 +64,6 @@ std::vector<ConcentrationStatistics> statistics_by_concentration(
     EnsembleWeighting weighting = EnsembleWeighting::equal, double tolerance = 1e-9);
 
 const char* to_string(EnsembleWeighting weighting);
-EnsembleWeighting ensemble_weighting_from_string(const char* name);
+EnsembleWeighting ensemble_weighting_from_string(std::string_view name);
 
 }  // namespace suspension::analysis

@@ -11,6 +11,7 @@
 
 #include <cstddef>
 #include <span>
+#include <string_view>
 
 namespace suspension::analysis {
 
@@ -41,6 +42,6 @@ MeanEstimate estimate_mean(std::span<const double> series,
 // "blocking" / "autocorrelation" and back (for scenes and output attributes);
 // the parser throws suspension::Error naming the allowed values.
 const char* to_string(ErrorMethod method);
-ErrorMethod error_method_from_string(const char* name);
+ErrorMethod error_method_from_string(std::string_view name);
 
 }  // namespace suspension::analysis

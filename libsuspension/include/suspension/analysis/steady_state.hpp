@@ -27,6 +27,7 @@
 
 #include <cstddef>
 #include <span>
+#include <string_view>
 #include <vector>
 
 namespace suspension::analysis {
@@ -78,6 +79,6 @@ SteadyStateResult detect_steady_state(std::span<const double> series,
                                       const SteadyStateOptions& options = {});
 
 const char* to_string(SteadyStateMethod method);
-SteadyStateMethod steady_state_method_from_string(const char* name);
+SteadyStateMethod steady_state_method_from_string(std::string_view name);
 
 }  // namespace suspension::analysis
