@@ -44,12 +44,13 @@ double seconds_since(Clock::time_point t) {
 }
 
 // The running analysis (progress line, adaptive stop) is redone at sample counts that
-// depend only on the count: every 64 samples at first, then about every 1.5% of the
-// series (the stride is the largest power of two <= n/64). Deterministic, so the stop
-// decision is the same after a resume; O(n log n) in total over a run.
+// depend only on the count: every 64 samples at first, then every 3-6% of the series
+// (the stride is the largest power of two <= n/32). Deterministic, so the stop decision
+// is the same after a resume; O(n log n) in total over a run (one analysis costs up to
+// ~0.1 s: the steady-state search of analysis::detect_steady_state).
 bool analysis_due(std::size_t samples) {
   if (samples < 16) return false;
-  const std::size_t stride = std::max<std::size_t>(64, std::bit_floor(samples / 64));
+  const std::size_t stride = std::max<std::size_t>(64, std::bit_floor(samples / 32));
   return samples % stride == 0;
 }
 
@@ -329,6 +330,7 @@ RunOutcome Driver::finish() {
                                   ? "target error reached at step " + std::to_string(sim_->step_count())
                                   : "all " + std::to_string(options_.steps) + " steps done";
   write("finished", message, e, p);
+  running_ = e;  // the last progress line shows the final analysis
   report_progress();
   std::string warnings;
   if (options_.plots) {

@@ -102,8 +102,8 @@ void plot_series(const Series& s, const Estimates& e, const std::filesystem::pat
   plot::Figure v;
   v.title = "centre-of-mass velocity";
   v.x_label = "t";
-  v.y_label = "v_av";
-  v.series.push_back({"v_av(t)", s.time, s.v_av, {}, "lines", "lc rgb '#1f77b4'"});
+  v.y_label = "v_{av}";
+  v.series.push_back({"v_{av}(t)", s.time, s.v_av, {}, "lines", "lc rgb '#1f77b4'"});
   if (std::isfinite(e.steady_start_time) && !s.time.empty()) {
     v.extra_commands = "set arrow from " + number(e.steady_start_time) + ", graph 0 to " +
                        number(e.steady_start_time) + ", graph 1 nohead dt 2 lc rgb '#2ca02c'\n" +

@@ -38,6 +38,7 @@ std::string viscosity_text(const Estimates& e, double target) {
   if (!e.steady || !std::isfinite(e.viscosity)) return "mu_s: relaxing";
   std::string text = "mu_s = " + format("%.5g", e.viscosity) + " +- " + format("%.2g", e.viscosity_stderr) +
                      " (" + format("%.2f", 100 * e.relative_error()) + "%";
+  if (!e.error_reliable) text += ", error not yet reliable";
   if (target > 0) text += ", target " + format("%.2g", 100 * target) + "%";
   return text + ")";
 }
