@@ -107,7 +107,7 @@ int run_command(const std::string& scene_path, std::string output, const std::st
     scenes = default_scenes(tables, closures);
     if (output.empty()) output = "frac1d-default.h5";
   }
-  std::vector<Run> runs;
+  std::vector<SceneRun> runs;
   int status = 0;
   for (Scene& scene : scenes) {
     if (!quiet) std::printf("frac1d: running %s (closure: %s)\n", scene.name.c_str(),

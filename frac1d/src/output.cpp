@@ -52,7 +52,7 @@ std::string join(const std::string& group, const std::string& path) {
 
 }  // namespace
 
-void write_run(h5::File& file, const std::string& group, const Run& run) {
+void write_run(h5::File& file, const std::string& group, const SceneRun& run) {
   const Result& r = run.result;
   const Params& p = run.scene.params;
   const History& h = r.history;
@@ -121,6 +121,7 @@ void write_run(h5::File& file, const std::string& group, const Run& run) {
   file.set_attribute(sv, "status", status_name(r.status));
   file.set_attribute(sv, "message", r.message);
   file.set_attribute(sv, "start_time", r.start_time);
+  file.set_attribute(sv, "start_state", r.start_state);
   file.set_attribute(sv, "volume_balance_error", r.volume_balance_error);
   file.set_attribute(sv, "proppant_balance_error", r.proppant_balance_error);
   file.set_attribute(sv, "min_width", r.min_width);
@@ -157,7 +158,7 @@ void write_run(h5::File& file, const std::string& group, const Run& run) {
   file.set_attribute(sc, "output.times.units", "s");
 }
 
-void write_result_file(const std::filesystem::path& path, const std::vector<Run>& runs) {
+void write_result_file(const std::filesystem::path& path, const std::vector<SceneRun>& runs) {
   AtomicFile out(path);
   {
     h5::File file = h5::File::create(out.temp_path());
@@ -165,14 +166,14 @@ void write_result_file(const std::filesystem::path& path, const std::vector<Run>
     if (runs.size() == 1) {
       write_run(file, "", runs.front());
     } else {
-      for (const Run& run : runs) write_run(file, "/runs/" + run.scene.name, run);
+      for (const SceneRun& run : runs) write_run(file, "/runs/" + run.scene.name, run);
     }
     file.close();
   }
   out.commit();
 }
 
-std::vector<std::filesystem::path> plot_runs(const std::vector<Run>& runs,
+std::vector<std::filesystem::path> plot_runs(const std::vector<SceneRun>& runs,
                                              const std::filesystem::path& stem) {
   std::vector<std::filesystem::path> written;
   if (!plot::available()) return written;
@@ -183,7 +184,7 @@ std::vector<std::filesystem::path> plot_runs(const std::vector<Run>& runs,
   plot::Figure length = figure("Fracture length", "t [s]", "l [m]");
   plot::Figure width = figure("Inlet width", "t [s]", "w(0,t) [mm]");
   plot::Figure pressure = figure("Inlet net pressure", "t [s]", "p(0,t) [MPa]");
-  for (const Run& run : runs) {
+  for (const SceneRun& run : runs) {
     const History& h = run.result.history;
     std::vector<double> w, p;
     for (double v : h.inlet_width) w.push_back(1e3 * v);
@@ -198,7 +199,7 @@ std::vector<std::filesystem::path> plot_runs(const std::vector<Run>& runs,
   written.push_back(png("-history.png"));
   // w(x), c(x) at the output times: one row per run.
   std::vector<plot::Figure> panels;
-  for (const Run& run : runs) {
+  for (const SceneRun& run : runs) {
     plot::Figure w = figure(run.scene.name + ": width", "x [m]", "w [mm]");
     plot::Figure c = figure(run.scene.name + ": concentration", "x [m]", "c [-]");
     for (const Profile& pr : run.result.profiles) {
@@ -220,14 +221,14 @@ std::vector<std::filesystem::path> plot_runs(const std::vector<Run>& runs,
   return written;
 }
 
-std::string summary_table(const std::vector<Run>& runs) {
+std::string summary_table(const std::vector<SceneRun>& runs) {
   std::ostringstream out;
   char line[512];
   std::snprintf(line, sizeof line, "%-22s %-12s %9s %9s %9s %9s %9s %6s %-26s %8s %8s %6s %7s\n",
                 "run", "status", "t [s]", "l [m]", "w0 [mm]", "p0 [MPa]", "front [m]", "max c",
                 "screen-out (t s, x m)", "vol.bal", "prop.bal", "steps", "wall s");
   out << line;
-  for (const Run& run : runs) {
+  for (const SceneRun& run : runs) {
     const Result& r = run.result;
     const History& h = r.history;
     std::string so = "-";

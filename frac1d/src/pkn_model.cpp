@@ -77,28 +77,68 @@ void PknModel::initial_state(double t0, std::vector<double>& y) {
   const Stage& first = p_.schedule.front();
   const double c0 = proppant_ ? first.concentration : 0.0;
   const double mu = p_.viscosity * p_.closure->relative_viscosity(c0);
+  const double q0 = first.rate, modulus = p_.plane_strain_modulus, h = p_.height;
   const NordgrenSimilarity similarity;
-  const auto scale = similarity.scales(p_.plane_strain_modulus, first.rate, mu, p_.height, t0);
-  const double l0 = scale.length;
-  double total = 0.0;
-  for (int i = 0; i < cells_; ++i) {
-    const double v = area_factor_ * scale.width_scale * l0 *
-                     (similarity.tail_integral(xi_face_[i]) - similarity.tail_integral(xi_face_[i + 1]));
-    y[volume_index(i)] = v;
-    total += v;
+  const auto scale = similarity.scales(modulus, q0, mu, h, t0);
+  const double injected = q0 * t0;
+  // Nordgren's storage vertex (l ~ t^4/5) holds until the front would outrun Carter's
+  // leak-off vertex (l ~ t^1/2); a fracture cannot recede, so the valid start is the shorter.
+  const double carter_length =
+      leakoff_ ? q0 * std::sqrt(t0) / (pi * p_.leakoff_coefficient * h) : 0.0;
+  carter_start_ = leakoff_ && carter_length < scale.length;
+  double l0 = 0.0;
+  std::vector<double> volume(static_cast<std::size_t>(cells_));
+  if (!carter_start_) {
+    l0 = scale.length;
+    for (int i = 0; i < cells_; ++i)
+      volume[i] = area_factor_ * scale.width_scale * l0 *
+                  (similarity.tail_integral(xi_face_[i]) - similarity.tail_integral(xi_face_[i + 1]));
+  } else {
+    // Large leak-off: q = q0 (1 - (2/pi) asin xi), so
+    //   w^4 = (512 mu q0 l/(pi E')) g(xi),  g = (2/pi)(xi asin xi + sqrt(1 - xi^2)) - xi,
+    // w(0) = 4 (4 mu q0^2/(pi^3 E' C_L h))^(1/4) t^(1/8) (REFERENCES.md section 2).
+    l0 = carter_length;
+    const double amplitude = 512.0 * mu * q0 * l0 / (pi * modulus);
+    const auto width = [&](double xi) {
+      const double g = (2.0 / pi) * (xi * std::asin(xi) + std::sqrt(std::max(1.0 - xi * xi, 0.0))) - xi;
+      return std::pow(std::max(amplitude * g, 0.0), 0.25);
+    };
+    // 8-point Gauss-Legendre on 16 sub-intervals per cell (w ~ (1 - xi)^(3/8) at the tip:
+    // ~1e-6 relative there, far below what the first steps change).
+    static const double gx[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
+                                 0.9602898564975363};
+    static const double gw[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
+                                 0.1012285362903763};
+    for (int i = 0; i < cells_; ++i) {
+      double sum = 0.0;
+      const int pieces = 16;
+      for (int k = 0; k < pieces; ++k) {
+        const double a = xi_face_[i] + dxi_[i] * k / pieces, b = a + dxi_[i] / pieces;
+        const double mid = 0.5 * (a + b), half = 0.5 * (b - a);
+        for (int g = 0; g < 4; ++g)
+          sum += gw[g] * half * (width(mid - gx[g] * half) + width(mid + gx[g] * half));
+      }
+      volume[i] = area_factor_ * l0 * sum;
+    }
   }
-  // Exactly the injected volume (the similarity integral is good to ~1e-10).
-  const double injected = first.rate * t0;
+  double stored = 0.0;
+  for (double v : volume) stored += v;
+  // Nordgren stores everything injected (the similarity integral is good to ~1e-10: make it
+  // exact); Carter's vertex has leaked the rest.
+  const double fracture = carter_start_ ? stored : injected;
   for (int i = 0; i < cells_; ++i) {
-    y[volume_index(i)] *= injected / total;
+    y[volume_index(i)] = volume[i] * fracture / stored;
     if (proppant_) y[proppant_index(i)] = c0 * y[volume_index(i)];
   }
   y[length_index_] = l0;
-  if (proppant_) y[entered_index()] = c0 * injected;
-  // Exposure time of the similarity solution: l ~ t^(4/5), so tau(x) = t0 (x/l0)^(5/4).
-  if (leakoff_)
+  if (proppant_) y[entered_index()] = c0 * fracture;
+  if (leakoff_) {
+    y[leaked_index()] = injected - fracture;
+    // Exposure time: tau(x) = t0 (x/l0)^(5/4) on Nordgren's path, t0 (x/l0)^2 on Carter's.
+    const double power = carter_start_ ? 2.0 : 1.25;
     for (int f = 0; f < cells_; ++f)
-      y[exposure_index(f)] = t0 * (1.0 - std::pow(xi_face_[f], 1.25));
+      y[exposure_index(f)] = t0 * (1.0 - std::pow(xi_face_[f], power));
+  }
 }
 
 double PknModel::cell_concentration(const double* y, int i) const {
@@ -264,13 +304,13 @@ void PknModel::rhs(double /*t*/, const double* y, double* ydot, double lambda) c
 
 int PknModel::root_count(bool with_bridging) const {
   if (!proppant_) return 0;
-  if (p_.bridging_factor <= 0.0) with_bridging = false;
+  assert(!with_bridging || p_.bridging_factor > 0.0);
   return cells_ * (with_bridging ? 2 : 1);
 }
 
 void PknModel::roots(const double* y, double* g, bool with_bridging) const {
   cell_fields(y);
-  if (p_.bridging_factor <= 0.0) with_bridging = false;
+  assert(!with_bridging || p_.bridging_factor > 0.0);
   int k = 0;
   if (with_bridging) {
     // Bridging: proppant present (c >= c_front on either side) at a face where the passing

@@ -60,9 +60,13 @@ class PknModel {
   void pack(int cell) { packed_[cell] = 1; }
   bool packed(int cell) const { return packed_[cell] != 0; }
 
-  // ---- the initial state: Nordgren's similarity solution at t0 for the first stage's
-  // slurry (rate, concentration, viscosity mu0 mu_r(c)), with theta = t0 (1 - xi^(5/4)).
+  // ---- the initial state at t0 for the first stage's slurry (rate, concentration, viscosity
+  // mu0 mu_r(c)): Nordgren's similarity solution, or -- with leak-off, once t0 is past the
+  // time where Nordgren's front would overtake Carter's -- the large-leak-off (Carter)
+  // solution; theta from the same front path. With Carter's start the leaked volume at t0
+  // is what the fracture does not store, and proppant entered with the stored slurry only.
   void initial_state(double t0, std::vector<double>& y);
+  bool carter_start() const { return carter_start_; }
 
   // ---- evaluation
   // Front speed l' = S(y) from the tip cell [m/s]; 0 once arrested.
@@ -112,6 +116,7 @@ class PknModel {
   double area_factor_;  // A = area_factor * w = pi h / 4 * w
   Stage stage_;
   bool arrested_ = false;
+  bool carter_start_ = false;
   std::vector<char> packed_;
   double front_concentration_;
 

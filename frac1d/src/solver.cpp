@@ -48,7 +48,10 @@ double scheduled_integral(const std::vector<Stage>& schedule, double t, bool pro
 class Integrator {
  public:
   Integrator(PknModel& model, const Params& params, double t0, const std::vector<double>& y0)
-      : model_(model), params_(params), n_(static_cast<long>(model.size())) {
+      : model_(model),
+        params_(params),
+        n_(static_cast<long>(model.size())),
+        watch_bridging_(model.proppant() && params.bridging_factor > 0.0) {
     y_ = sundials::make_vector(n_, ctx_);
     std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(y_.get()));
     mem_ = std::make_unique<sundials::CvodeMemory>(CV_BDF, ctx_);
@@ -323,7 +326,7 @@ class Integrator {
   sundials::Matrix band_;
   LowRankCoupling coupling_;
   sundials::LinearSolver solver_;
-  bool watch_bridging_ = true;
+  bool watch_bridging_;
   std::exception_ptr error_;
   SolverStatistics statistics_;
   long jacobian_rhs_ = 0;
@@ -351,6 +354,7 @@ Result run(const Params& params) {
   std::vector<double> y0;
   model.initial_state(t0, y0);
   Integrator integrator(model, params, t0, y0);
+  result.start_state = model.carter_start() ? "carter" : "nordgren";
 
   std::vector<double> outputs = params.output_times;
   std::sort(outputs.begin(), outputs.end());
@@ -405,6 +409,73 @@ Result run(const Params& params) {
     result.status = status;
     result.message = message;
   };
+  // Screen-out events: `found` flags the root functions (bridging faces first while watched,
+  // then packing cells) that reached zero. Returns true when the run must stop.
+  const auto handle_events = [&](const std::vector<int>& found) {
+    double* y = integrator.y();
+    const int cells = model.cells();
+    const int offset = integrator.bridging_watched() ? cells : 0;
+    bool changed = false, bridged = false;
+    std::string what;
+    if (integrator.bridging_watched()) {
+      for (int f = 0; f < cells; ++f) {
+        if (found[static_cast<std::size_t>(f)] == 0) continue;
+        result.screenouts.push_back({t, model.face_position(y, f), "bridging"});
+        if (f == 0) {
+          fail(Status::screened_out,
+               "near-wellbore screen-out: the proppant bridges at the inlet (w(0) = " +
+                   std::to_string(1e3 * model.inlet_width(y)) + " mm < " +
+                   std::to_string(1e3 * params.bridging_factor * params.proppant_diameter) +
+                   " mm = k d_p) at t = " + format_time(t) + "; the slurry cannot enter");
+          return true;
+        }
+        what = "bridging at x = " + std::to_string(model.face_position(y, f)) + " m";
+        bridged = true;
+        break;  // the first (nearest the inlet) is the one recorded
+      }
+    }
+    for (int i = 0; i < cells; ++i) {
+      if (found[static_cast<std::size_t>(offset + i)] == 0) continue;
+      result.screenouts.push_back({t, model.cell_position(y, i), "packing"});
+      if (what.empty())
+        what = "packing (c = c_max) at x = " + std::to_string(model.cell_position(y, i)) + " m";
+      model.pack(i);
+      model.arrest();
+      changed = true;
+    }
+    if (model.packed(0)) {
+      fail(Status::screened_out,
+           "near-wellbore screen-out: the cell at the inlet packed (c = c_max) at t = " +
+               format_time(t) + "; the injection cannot go on");
+      return true;
+    }
+    if (params.on_screenout == ScreenoutAction::stop && !what.empty()) {
+      fail(Status::screened_out, "screen-out (" + what + ") at t = " + format_time(t) +
+                                     "; stopped as the scene asks (proppant.on_screenout: stop)");
+      return true;
+    }
+    try {
+      if (bridged) integrator.stop_watching_bridging();  // only the first bridging matters
+      if (changed) integrator.reinit(t);  // packed cells freeze, the front is arrested
+    } catch (const Error& e) {
+      fail(Status::failed, e.what());
+      return true;
+    }
+    return false;
+  };
+  // Conditions already met when an integration (re)starts cross no zero: test them here.
+  const auto initial_events = [&]() {
+    const int count = model.root_count(integrator.bridging_watched());
+    if (count == 0) return false;
+    std::vector<double> g(static_cast<std::size_t>(count));
+    model.roots(integrator.y(), g.data(), integrator.bridging_watched());
+    std::vector<int> found(g.size(), 0);
+    bool any = false;
+    for (std::size_t k = 0; k < g.size(); ++k)
+      if (g[k] <= 0.0) found[k] = 1, any = true;
+    return any && handle_events(found);
+  };
+
   std::vector<double> y_out;
   bool done = false;
   for (std::size_t k = 0; k < params.schedule.size() && !done; ++k) {
@@ -414,6 +485,7 @@ Result run(const Params& params) {
       model.set_stage(stage);
       integrator.reinit(t);  // the inlet rate and concentration jump here
     }
+    if (initial_events()) break;
     integrator.set_stop_time(stage.until);
     while (t < stage.until && !done) {
       int flag = 0;
@@ -445,50 +517,7 @@ Result run(const Params& params) {
       }
       record(t, y);
       if (flag != CV_ROOT_RETURN) continue;
-      // Screen-out events.
-      const std::vector<int> found = integrator.roots_found();
-      const int cells = model.cells();
-      const int offset = integrator.bridging_watched() ? cells : 0;
-      bool changed = false, bridged = false;
-      std::string what;
-      if (integrator.bridging_watched()) {
-        for (int f = 0; f < cells; ++f) {
-          if (found[static_cast<std::size_t>(f)] == 0) continue;
-          result.screenouts.push_back({t, model.face_position(y, f), "bridging"});
-          what = "bridging at x = " + std::to_string(model.face_position(y, f)) + " m";
-          bridged = true;
-          break;  // the first (nearest the inlet) is the one recorded
-        }
-      }
-      for (int i = 0; i < cells; ++i) {
-        if (found[static_cast<std::size_t>(offset + i)] == 0) continue;
-        result.screenouts.push_back({t, model.cell_position(y, i), "packing"});
-        if (what.empty())
-          what = "packing (c = c_max) at x = " + std::to_string(model.cell_position(y, i)) + " m";
-        model.pack(i);
-        model.arrest();
-        changed = true;
-      }
-      if (model.packed(0)) {
-        fail(Status::screened_out,
-             "near-wellbore screen-out: the cell at the inlet packed (c = c_max) at t = " +
-                 format_time(t) + "; the injection cannot go on");
-        done = true;
-        break;
-      }
-      if (params.on_screenout == ScreenoutAction::stop && !what.empty()) {
-        fail(Status::screened_out, "screen-out (" + what + ") at t = " + format_time(t) +
-                                       "; stopped as the scene asks (proppant.on_screenout: stop)");
-        done = true;
-        break;
-      }
-      try {
-        if (bridged) integrator.stop_watching_bridging();  // only the first bridging matters
-        if (changed) integrator.reinit(t);  // packed cells freeze, the front is arrested
-      } catch (const Error& e) {
-        fail(Status::failed, e.what());
-        done = true;
-      }
+      if (handle_events(integrator.roots_found())) done = true;
     }
   }
   result.statistics = integrator.statistics();

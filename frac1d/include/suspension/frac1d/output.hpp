@@ -20,23 +20,23 @@
 
 namespace suspension::frac1d {
 
-struct Run {
+struct SceneRun {
   Scene scene;
   Result result;
 };
 
 // Write one run at `group` ("" = the root) of an open file.
-void write_run(h5::File& file, const std::string& group, const Run& run);
+void write_run(h5::File& file, const std::string& group, const SceneRun& run);
 // One run -> its own file; several runs -> /runs/<name>/... in one file. Atomic.
-void write_result_file(const std::filesystem::path& path, const std::vector<Run>& runs);
+void write_result_file(const std::filesystem::path& path, const std::vector<SceneRun>& runs);
 
 // PNGs: <stem>-history.png (l, w(0), p(0) against t) and <stem>-profiles.png (w(x), c(x) at
 // the output times), one series (or panel row) per run. Returns the files written.
-std::vector<std::filesystem::path> plot_runs(const std::vector<Run>& runs,
+std::vector<std::filesystem::path> plot_runs(const std::vector<SceneRun>& runs,
                                              const std::filesystem::path& stem);
 
 // Short text table: one line per run (final l, w(0), p(0), front, screen-out, balances, cost).
-std::string summary_table(const std::vector<Run>& runs);
+std::string summary_table(const std::vector<SceneRun>& runs);
 // The solver statistics of one run, several lines.
 std::string statistics_text(const SolverStatistics& s);
 

@@ -77,7 +77,8 @@ struct Result {
   std::vector<Profile> profiles;
   std::vector<Screenout> screenouts;
   SolverStatistics statistics;
-  double start_time = 0;  // t0 of the Nordgren initial state [s]
+  double start_time = 0;    // t0 of the initial state [s]
+  std::string start_state;  // "nordgren" (storage vertex) or "carter" (leak-off vertex)
   // Largest relative balance errors over all history entries:
   //   |injected - fracture - leaked| / injected,  |entered - in fracture| / entered.
   double volume_balance_error = 0;

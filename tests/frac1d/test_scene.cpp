@@ -1,0 +1,226 @@
+// Scenes (the issue's example, errors naming file/key/value/range) and the result file.
+#include <suspension/common/error.hpp>
+#include <suspension/common/hdf5.hpp>
+#include <suspension/frac1d/output.hpp>
+#include <suspension/frac1d/scene.hpp>
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "cases.hpp"
+
+using namespace frac1d_test;
+namespace fs = std::filesystem;
+
+namespace {
+
+// The scene of issue 4, verbatim (with fewer cells for the test).
+const char* issue_scene = R"(
+fracture: {height: 20.0, plane_strain_modulus: 2.5e10, leakoff_coefficient: 0.0}
+injection:
+  rate: 0.02                 # m3/s, one wing
+  schedule: [{until: 50.0, concentration: 0.0}, {until: 500.0, concentration: 0.5}]
+fluid:
+  viscosity: 0.1             # mu0, Pa s
+  closure: {model: maron-pierce, c_star: 0.77}   # or {file: path/to/closure.yaml}
+proppant: {diameter: 6.0e-4, bridging_factor: 3.0}
+output: {times: [10, 50, 100, 500]}
+solver: {cells: 60, rtol: 1.0e-6, atol: 1.0e-10}
+)";
+
+class TempDir {
+ public:
+  TempDir() {
+    std::string pattern = (fs::temp_directory_path() / "frac1d-test-XXXXXX").string();
+    if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
+    path_ = pattern;
+  }
+  ~TempDir() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  fs::path operator/(const std::string& name) const { return path_ / name; }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+// The InputError of reading `text`, or fail.
+suspension::InputError error_of(const std::string& text) {
+  try {
+    read_scene_text(text, "bad.yaml");
+  } catch (const suspension::InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no error for:\n" << text;
+  return suspension::InputError("", "", "", "");
+}
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+}  // namespace
+
+TEST(Frac1dScene, TheIssueExample) {
+  const Scene s = read_scene_text(issue_scene, "issue.yaml");
+  const Params& p = s.params;
+  EXPECT_EQ(p.height, 20.0);
+  EXPECT_EQ(p.plane_strain_modulus, 2.5e10);
+  EXPECT_EQ(p.leakoff_coefficient, 0.0);
+  ASSERT_EQ(p.schedule.size(), 2u);
+  EXPECT_EQ(p.schedule[1].until, 500.0);
+  EXPECT_EQ(p.schedule[1].concentration, 0.5);
+  EXPECT_EQ(p.schedule[1].rate, 0.02);
+  EXPECT_EQ(p.viscosity, 0.1);
+  EXPECT_EQ(p.closure->model(), "maron-pierce");
+  EXPECT_EQ(p.closure->critical_concentration(), 0.77);
+  // regularised at c_max (0.6 by default) so that Newton iterates past it stay finite
+  EXPECT_EQ(p.max_concentration, 0.6);
+  ASSERT_TRUE(p.closure->regularization().has_value());
+  EXPECT_EQ(p.closure->regularization()->c_cap, 0.6);
+  EXPECT_NEAR(p.closure->relative_viscosity(0.5), std::pow(1 - 0.5 / 0.77, -2), 1e-12);
+  EXPECT_EQ(p.proppant_diameter, 6e-4);
+  EXPECT_EQ(p.output_times.size(), 4u);
+  EXPECT_EQ(p.cells, 60);
+  EXPECT_EQ(p.rtol, 1e-6);
+  EXPECT_EQ(p.atol, 1e-10);
+  EXPECT_EQ(s.name, "issue");
+}
+
+TEST(Frac1dScene, ErrorsNameTheKey) {
+  const std::string base = issue_scene;
+  {
+    const auto e = error_of(replace(base, "height: 20.0", "height: -20.0"));
+    EXPECT_EQ(e.key(), "fracture.height");
+    EXPECT_EQ(e.value(), "-20.0");
+    EXPECT_EQ(e.file(), "bad.yaml");
+  }
+  {
+    const auto e = error_of(replace(base, "height: 20.0", "hieght: 20.0"));
+    EXPECT_EQ(e.key(), "fracture.hieght");  // unknown keys are errors
+  }
+  {
+    const auto e = error_of(replace(base, "concentration: 0.5}", "concentration: 0.65}"));
+    EXPECT_EQ(e.key(), "injection.schedule[1].concentration");
+    EXPECT_NE(std::string(e.what()).find("max_concentration"), std::string::npos);
+  }
+  {
+    const auto e = error_of(replace(base, "until: 500.0", "until: 40.0"));
+    EXPECT_EQ(e.key(), "injection.schedule[1].until");
+  }
+  {
+    const auto e = error_of(replace(base, "model: maron-pierce", "model: maron-pearce"));
+    EXPECT_EQ(e.key(), "fluid.closure.model");
+  }
+  {
+    const auto e = error_of(replace(base, "bridging_factor: 3.0}",
+                                    "bridging_factor: 3.0, max_concentration: 0.8}"));
+    EXPECT_EQ(e.key(), "proppant.max_concentration");  // above c* = 0.77
+  }
+  {
+    const auto e = error_of(replace(base, "times: [10, 50, 100, 500]", "times: [10, 600]"));
+    EXPECT_EQ(e.key(), "output.times[1]");
+  }
+  {
+    const auto e = error_of(replace(base, "cells: 60", "cells: 2"));
+    EXPECT_EQ(e.key(), "solver.cells");
+  }
+  {
+    const auto e = error_of(replace(base, "rate: 0.02 ", "rate: 0.0 "));
+    EXPECT_EQ(e.key(), "injection.rate");
+  }
+  {
+    const auto e = error_of(replace(base, "closure: {model: maron-pierce, c_star: 0.77}",
+                                    "closure: {file: no-such-closure.yaml}"));
+    EXPECT_EQ(e.key(), "fluid.closure.file");
+  }
+}
+
+// A closure file, relative to the scene: the law comes from the closure library's loader.
+TEST(Frac1dScene, ClosureFile) {
+  TempDir dir;
+  {
+    std::ofstream(dir / "kd-closure.yaml")
+        << "model: krieger-dougherty\nparameters: {c_star: 0.67, A: 2}\ndimension: 2D\n"
+           "mu0: {value: 1.0, units: Pa s}\n";
+    std::ofstream(dir / "scene.yaml")
+        << replace(issue_scene, "closure: {model: maron-pierce, c_star: 0.77}",
+                   "closure: {file: kd-closure.yaml}");
+  }
+  const Scene s = read_scene_file(dir / "scene.yaml");
+  EXPECT_EQ(s.params.closure->model(), "krieger-dougherty");
+  EXPECT_NEAR(s.params.closure->relative_viscosity(0.3), std::pow(1 - 0.3 / 0.67, -1.34), 1e-12);
+  EXPECT_NE(s.closure_source.find("kd-closure.yaml"), std::string::npos);
+}
+
+// SceneRun the issue's scene and write the result: the datasets the issue names, with units, the
+// scene as attributes, the solver statistics; written atomically (no temporary left).
+TEST(Frac1dScene, ResultFile) {
+  TempDir dir;
+  SceneRun one{read_scene_text(issue_scene, "issue.yaml"), {}};
+  one.result = run(one.scene.params);
+  ASSERT_EQ(one.result.status, Status::completed) << one.result.message;
+  const fs::path out = dir / "issue.h5";
+  write_result_file(out, {one});
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir.path())) ++files;
+  EXPECT_EQ(files, 1u);  // only the result: the temporary was renamed
+
+  auto f = suspension::h5::File::open_read(out);
+  for (const char* name : {"time", "length", "inlet_width", "inlet_net_pressure",
+                           "proppant_front", "fracture_volume", "leaked_volume"}) {
+    const std::string path = std::string("/history/") + name;
+    ASSERT_TRUE(f.exists(path)) << path;
+    EXPECT_EQ(f.read_doubles(path).size(), one.result.history.time.size());
+    EXPECT_TRUE(f.has_attribute(path, "units")) << path;
+  }
+  EXPECT_EQ(f.attribute_string("/history/length", "units"), "m");
+  EXPECT_EQ(f.attribute_string("/history/inlet_net_pressure", "units"), "Pa");
+  EXPECT_EQ(f.read_doubles("/history/length").back(), one.result.history.length.back());
+  ASSERT_EQ(f.list("/profiles").size(), 4u);
+  for (int k = 0; k < 4; ++k) {
+    const std::string g = "/profiles/" + std::to_string(k);
+    EXPECT_EQ(f.read_doubles(g + "/x").size(), 60u);
+    EXPECT_EQ(f.read_doubles(g + "/width").size(), 60u);
+    EXPECT_EQ(f.read_doubles(g + "/concentration").size(), 60u);
+    EXPECT_TRUE(f.exists(g + "/net_pressure"));
+  }
+  EXPECT_EQ(f.attribute_double("/profiles/3", "time"), 500.0);
+  EXPECT_EQ(f.attribute_double("/scene", "fracture.height"), 20.0);
+  EXPECT_EQ(f.attribute_string("/scene", "fracture.height.units"), "m");
+  EXPECT_EQ(f.attribute_double("/scene", "fluid.viscosity"), 0.1);
+  EXPECT_NE(f.read_string("/scene/yaml").find("maron-pierce"), std::string::npos);
+  EXPECT_EQ(f.attribute_int("/solver", "steps"), one.result.statistics.steps);
+  EXPECT_GT(f.attribute_int("/solver", "jacobian_evaluations"), 0);
+  EXPECT_EQ(f.attribute_string("/solver", "status"), "completed");
+  EXPECT_TRUE(f.has_attribute("/", "commit"));
+}
+
+// Several runs go to /runs/<name>/ of one file (the default scene's comparison).
+TEST(Frac1dScene, SeveralRuns) {
+  TempDir dir;
+  std::vector<SceneRun> runs;
+  for (const char* model : {"einstein", "maron-pierce"}) {
+    std::string text = replace(issue_scene, "model: maron-pierce", std::string("model: ") + model);
+    text = replace(text, "until: 500.0", "until: 60.0");
+    text = replace(text, "times: [10, 50, 100, 500]", "times: [60]");
+    SceneRun r{read_scene_text(text, std::string(model) + ".yaml"), {}};
+    r.result = run(r.scene.params);
+    runs.push_back(std::move(r));
+  }
+  write_result_file(dir / "two.h5", runs);
+  auto f = suspension::h5::File::open_read(dir / "two.h5");
+  EXPECT_TRUE(f.exists("/runs/einstein/history/length"));
+  EXPECT_TRUE(f.exists("/runs/maron-pierce/profiles/0/width"));
+  const std::string table = summary_table(runs);
+  EXPECT_NE(table.find("einstein"), std::string::npos);
+  EXPECT_NE(table.find("maron-pierce"), std::string::npos);
+}
