@@ -139,11 +139,16 @@ std::string write_work_precision(const WorkPrecisionReport& report,
   write_text_atomically(dir / "work_precision.txt", txt.str());
 
   if (plot::available()) {
-    plot::Figure el = figure("Relative error of l(T) against work", "wall-clock [s]", "|l/l_exact - 1|");
+    plot::Figure el = figure("Relative error of l(T) against work", "wall-clock [s]",
+                             "|l / l_{exact} - 1|");
     plot::Figure ew = figure("Relative error of w(0,T) against work", "wall-clock [s]",
-                    "|w0/w0_exact - 1|");
+                    "|w(0) / w(0)_{exact} - 1|");
     plot::Figure nl = figure("Error against cells (tightest tolerance)", "cells", "relative error");
-    for (auto* f : {&el, &ew, &nl}) f->log_x = f->log_y = true;
+    for (auto* f : {&el, &ew, &nl}) {
+      f->log_x = f->log_y = true;
+      f->width = 1100;
+      f->extra_commands = "set format y '10^{%L}'\nset key outside right top";
+    }
     std::map<std::string, plot::Series> sl, sw;
     for (const auto& p : report.points) {
       char key[64];

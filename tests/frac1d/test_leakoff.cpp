@@ -30,13 +30,15 @@ double carter_length(const Params& p, double t) {
 // Large leak-off: the fracture stores a fraction ~ w/(4 C_L sqrt t) of the injected volume
 // and l approaches the Carter limit from below as that fraction falls. Checks:
 //  * l/l_Carter - 1 is negative and smaller in size than 2x the stored fraction;
-//  * doubling C_L brings l closer to the limit by ~2^(5/4) (stored fraction ~ C_L^-5/4),
-//    accepted in [1.8, 3];
+//  * doubling C_L brings l closer to the limit by ~2^(5/4) = 2.4 (stored fraction ~
+//    C_L^-5/4), accepted in [1.9, 3] (120 cells: in this leak-off-dominated regime the
+//    spatial error converges at ~1.4 only -- the leak-off tip layer is not resolved -- and
+//    is still ~0.03 % at 120 cells);
 //  * at C_L = 2e-3 m/s^0.5, t = 1e4 s: within 0.5 %.
 TEST(Frac1dLeakoff, CarterLimit) {
   double previous = 0;
   for (double leakoff : {1e-3, 2e-3}) {
-    const Params p = carter_case(leakoff, 1e4);
+    const Params p = carter_case(leakoff, 1e4, 120);
     const Result r = run(p);
     ASSERT_EQ(r.status, Status::completed) << r.message;
     const double t = r.history.time.back();
@@ -45,7 +47,7 @@ TEST(Frac1dLeakoff, CarterLimit) {
     EXPECT_LT(deviation, 0.0);
     EXPECT_LT(-deviation, 2.0 * stored) << leakoff;
     if (previous != 0) {
-      EXPECT_GT(previous / deviation, 1.8);
+      EXPECT_GT(previous / deviation, 1.9);
       EXPECT_LT(previous / deviation, 3.0);
       EXPECT_LT(-deviation, 5e-3);
     }

@@ -95,53 +95,37 @@ TEST(Frac1dScene, TheIssueExample) {
   EXPECT_EQ(s.name, "issue");
 }
 
+// Each bad scene names its key (and the file); the value and allowed range are in the text.
 TEST(Frac1dScene, ErrorsNameTheKey) {
-  const std::string base = issue_scene;
-  {
-    const auto e = error_of(replace(base, "height: 20.0", "height: -20.0"));
-    EXPECT_EQ(e.key(), "fracture.height");
-    EXPECT_EQ(e.value(), "-20.0");
+  struct Bad {
+    const char* from;
+    const char* to;
+    const char* key;
+  };
+  const Bad cases[] = {
+      {"height: 20.0", "height: -20.0", "fracture.height"},
+      {"height: 20.0", "hieght: 20.0", "fracture.hieght"},  // unknown keys are errors
+      {"concentration: 0.5}", "concentration: 0.65}", "injection.schedule[1].concentration"},
+      {"until: 500.0", "until: 40.0", "injection.schedule[1].until"},
+      {"model: maron-pierce", "model: maron-pearce", "fluid.closure.model"},
+      {"bridging_factor: 3.0}", "bridging_factor: 3.0, max_concentration: 0.8}",
+       "proppant.max_concentration"},  // above c* = 0.77
+      {"times: [10, 50, 100, 500]", "times: [10, 600]", "output.times[1]"},
+      {"cells: 60", "cells: 2", "solver.cells"},
+      {"rate: 0.02 ", "rate: 0.0 ", "injection.rate"},
+      {"closure: {model: maron-pierce, c_star: 0.77}", "closure: {file: no-such-closure.yaml}",
+       "fluid.closure.file"},
+  };
+  for (const Bad& bad : cases) {
+    const auto e = error_of(replace(issue_scene, bad.from, bad.to));
+    EXPECT_EQ(e.key(), bad.key) << bad.to;
     EXPECT_EQ(e.file(), "bad.yaml");
+    EXPECT_NE(std::string(e.what()).find(bad.key), std::string::npos) << e.what();
   }
-  {
-    const auto e = error_of(replace(base, "height: 20.0", "hieght: 20.0"));
-    EXPECT_EQ(e.key(), "fracture.hieght");  // unknown keys are errors
-  }
-  {
-    const auto e = error_of(replace(base, "concentration: 0.5}", "concentration: 0.65}"));
-    EXPECT_EQ(e.key(), "injection.schedule[1].concentration");
-    EXPECT_NE(std::string(e.what()).find("max_concentration"), std::string::npos);
-  }
-  {
-    const auto e = error_of(replace(base, "until: 500.0", "until: 40.0"));
-    EXPECT_EQ(e.key(), "injection.schedule[1].until");
-  }
-  {
-    const auto e = error_of(replace(base, "model: maron-pierce", "model: maron-pearce"));
-    EXPECT_EQ(e.key(), "fluid.closure.model");
-  }
-  {
-    const auto e = error_of(replace(base, "bridging_factor: 3.0}",
-                                    "bridging_factor: 3.0, max_concentration: 0.8}"));
-    EXPECT_EQ(e.key(), "proppant.max_concentration");  // above c* = 0.77
-  }
-  {
-    const auto e = error_of(replace(base, "times: [10, 50, 100, 500]", "times: [10, 600]"));
-    EXPECT_EQ(e.key(), "output.times[1]");
-  }
-  {
-    const auto e = error_of(replace(base, "cells: 60", "cells: 2"));
-    EXPECT_EQ(e.key(), "solver.cells");
-  }
-  {
-    const auto e = error_of(replace(base, "rate: 0.02 ", "rate: 0.0 "));
-    EXPECT_EQ(e.key(), "injection.rate");
-  }
-  {
-    const auto e = error_of(replace(base, "closure: {model: maron-pierce, c_star: 0.77}",
-                                    "closure: {file: no-such-closure.yaml}"));
-    EXPECT_EQ(e.key(), "fluid.closure.file");
-  }
+  const auto e = error_of(replace(issue_scene, "height: 20.0", "height: -20.0"));
+  EXPECT_EQ(e.value(), "-20.0");
+  const auto c = error_of(replace(issue_scene, "concentration: 0.5}", "concentration: 0.65}"));
+  EXPECT_NE(std::string(c.what()).find("max_concentration"), std::string::npos) << c.what();
 }
 
 // A closure file, relative to the scene: the law comes from the closure library's loader.

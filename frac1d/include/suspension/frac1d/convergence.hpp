@@ -21,7 +21,7 @@ struct WorkPrecisionPoint {
 
 struct WorkPrecisionOptions {
   std::vector<int> cells{25, 50, 100, 200, 400, 800};
-  std::vector<double> rtols{1e-4, 1e-6, 1e-8, 1e-10};
+  std::vector<double> rtols{1e-4, 1e-6, 1e-8, 1e-10, 1e-12};
   int repeats = 3;
   bool compare_banded = true;  // also the band-only Newton matrix at 100 cells
 };
