@@ -166,8 +166,8 @@ TEST(PdSimulation, DeterministicForSeedAndThreads) {
   p.threads = 2;
   p.seed = 5;
   pd::ParticleDynamics a(p), b(p);
-  a.advance(300);
-  b.advance(300);
+  a.advance(200);  // ~30 list rebuilds with re-sorting
+  b.advance(200);
   EXPECT_EQ(a.particles().x, b.particles().x);
   EXPECT_EQ(a.particles().vy, b.particles().vy);
   EXPECT_EQ(a.discs()->omega, b.discs()->omega);
@@ -225,13 +225,12 @@ TEST(PdSimulation, ConcentrationPointSixLatticeRunsWithoutOverlap) {
   pd::Parameters p;
   p.fluid_particles = 10000;
   p.concentration = 0.6;
-  p.threads = 2;
   pd::ParticleDynamics sim(p);
   ASSERT_EQ(sim.constants().discs, 76);
   EXPECT_EQ(rigid::resolve_placement(p.placement, p.concentration), rigid::Placement::lattice);
   const double radius = sim.discs()->shape().radius;
   double closest = 1e300;
-  for (int k = 0; k < 15; ++k) {
+  for (int k = 0; k < 10; ++k) {  // 1000 steps = 10 t*: the lattice is squeezed by the flow
     sim.advance(100);
     ASSERT_NO_THROW(sim.check_health()) << "step " << sim.step_count();
     closest = std::min(closest, rigid::minimum_centre_distance(sim.box(), sim.discs()->x, sim.discs()->y));

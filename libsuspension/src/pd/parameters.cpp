@@ -8,23 +8,14 @@
 namespace suspension::pd {
 
 double estimated_viscosity(const Parameters& p) {
-  // A-priori estimate from the paper's Reynolds number Re ~ 30 (§3) at the reference
-  // resolution: with v_av = rho g L^2 / (12 mu) and Re = rho v_av L / mu,
-  // mu = rho L sqrt(g L / (12 Re)); eq. (8) then gives mu ~ sqrt(N0/N).
-  Parameters ref = p;
-  ref.fluid_particles = static_cast<std::int64_t>(p.reference_particles);
-  ref.initial_viscosity = 1.0;  // avoid recursion
-  ref.body_force_on = true;     // the estimate is of the driven reference channel
-  const Derived d0 = derive(ref);
-  const double reynolds = 30.0;
-  const double mu0 = d0.fluid_density * d0.length *
-                     std::sqrt(d0.reference_body_force * d0.length / (12.0 * reynolds));
-  const Derived d = [&] {
-    Parameters q = p;
-    q.initial_viscosity = 1.0;
-    return derive(q);
-  }();
-  return mu0 * std::sqrt(d.scale);
+  // Measured once (README "Pure-fluid check"): at N = 1e4 with the default parameters,
+  // mu = 0.687 from v_av by eq. (5) and 0.676 from the curvature of the steady profile;
+  // by eq. (8) (mu1 = sqrt(N0/N1) mu0) that is 0.34 at N0 = 4e4. The Re ~ 30 of §3 would
+  // give 0.229 instead (rho_f L sqrt(g0 L / (12 Re))). Only the initial profile uses it.
+  constexpr double viscosity_at_reference = 0.34;
+  const auto columns = std::lround(std::sqrt(static_cast<double>(p.fluid_particles)));
+  const double sites = static_cast<double>(columns) * static_cast<double>(columns);
+  return viscosity_at_reference * std::sqrt(p.reference_particles / sites);
 }
 
 Derived derive(const Parameters& p) {

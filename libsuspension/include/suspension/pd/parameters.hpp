@@ -51,7 +51,7 @@ struct Parameters {
 
   // Construction details (the paper is silent; see README).
   int wall_rows = 2;               // rows of frozen fluid particles per wall (§2: two)
-  double skin = 0.3;               // (a): Verlet-list skin
+  double skin = 0.4;               // (a): Verlet-list skin (measured optimum 0.4-0.5, README)
   double disc_gap = 1.0;           // (a): minimum gap between disc surfaces at placement
   double wall_clearance = 1.0;     // (a): minimum gap between a disc's outer ring and the innermost wall row
   double fluid_exclusion = 1.0;    // (a): fluid sites within R + this of a disc centre are removed
@@ -82,8 +82,9 @@ struct Derived {
 
 Derived derive(const Parameters& p);
 
-// The built-in a-priori estimate of the pure-fluid viscosity at resolution N, in paper
-// units (README: measured once at N0 with the default parameters, scaled by eq. 8).
+// The built-in estimate of the pure-fluid viscosity at resolution N, in paper units
+// (README: measured once at N = 1e4 with the default parameters, scaled by eq. 8):
+// 0.34 sqrt(N0/N).
 double estimated_viscosity(const Parameters& p);
 
 }  // namespace suspension::pd

@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# PD engine vs LAMMPS on the same pure-fluid channel (see README.md in this folder).
+#
+#   libsuspension/bench/pd_vs_lammps.sh BUILD_DIR [REPEATS] [SIZES] [THREADS]
+#     BUILD_DIR  a build tree with bin/pd_throughput and bin/pd_lammps_setup
+#                (cmake --build BUILD_DIR --target pd_throughput pd_lammps_setup)
+#     REPEATS    runs per case, alternating ours / LAMMPS (default 3)
+#     SIZES      fluid particle counts (default "10000 40000")
+#     THREADS    thread counts (default "1 2"): our OpenMP threads; LAMMPS: MPI ranks
+#                (Debian's LAMMPS has no OPENMP package, see `lmp -h`), 1 thread each
+#
+# Prints, per run and as medians, particle-steps per second (mobile fluid particles x
+# steps / wall seconds of the timed loop; LAMMPS: its "Loop time") and the ratio.
+set -euo pipefail
+build="${1:?usage: $0 BUILD_DIR [REPEATS] [SIZES] [THREADS]}"
+repeats="${2:-3}"
+sizes="${3:-10000 40000}"
+threads_list="${4:-1 2}"
+ours="$build/bin/pd_throughput"
+setup="$build/bin/pd_lammps_setup"
+lmp="${LMP:-/usr/bin/lmp}"
+for tool in "$ours" "$setup" "$lmp"; do
+  [[ -x "$tool" ]] || { echo "missing executable: $tool" >&2; exit 1; }
+done
+mpirun_args=()
+[[ "$(id -u)" == 0 ]] && mpirun_args+=(--allow-run-as-root)
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+
+median() { sort -g | awk '{v[NR] = $1} END {if (NR % 2) print v[(NR + 1) / 2]; else print (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
+
+echo "# machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), load $(cut -d' ' -f1-3 /proc/loadavg)"
+echo "# LAMMPS: $("$lmp" -h | sed -n 's/^Large-scale Atomic\/Molecular Massively Parallel Simulator - \(.*\)$/\1/p' | head -1)"
+printf "%-7s %-7s %-4s %-3s %14s %14s %7s\n" N steps thr run ours_p_steps_s lammps_p_steps_s ratio
+summary=()
+for n in $sizes; do
+  # Steps: ~4e7 particle-steps per run for ours.
+  steps=$(( 40000000 / n ))
+  dir="$work/n$n"
+  fluid=$("$setup" "$n" "$steps" "$dir" | sed -n 's/^fluid=\([0-9]*\).*/\1/p')
+  for t in $threads_list; do
+    ours_rates=()
+    lammps_rates=()
+    for r in $(seq 1 "$repeats"); do
+      line=$(OMP_NUM_THREADS="$t" OMP_PROC_BIND=false "$ours" "$n" "$steps" "$t" 200)
+      ours_rate=$(sed -n 's/.*particle_steps_per_s=\([0-9.e+]*\).*/\1/p' <<< "$line")
+      if [[ "$t" == 1 ]]; then
+        (cd "$dir" && OMP_NUM_THREADS=1 "$lmp" -in in.pd -log none -echo none > lammps.out 2>&1)
+      else
+        (cd "$dir" && OMP_NUM_THREADS=1 mpirun "${mpirun_args[@]}" -np "$t" "$lmp" -in in.pd -log none -echo none > lammps.out 2>&1)
+      fi
+      loop=$(sed -n 's/^Loop time of \([0-9.e+-]*\) on.*/\1/p' "$dir/lammps.out")
+      [[ -n "$loop" ]] || { echo "LAMMPS failed:" >&2; cat "$dir/lammps.out" >&2; exit 1; }
+      lammps_rate=$(awk -v f="$fluid" -v s="$steps" -v t="$loop" 'BEGIN {printf "%.6e", f * s / t}')
+      ratio=$(awk -v a="$ours_rate" -v b="$lammps_rate" 'BEGIN {printf "%.2f", a / b}')
+      printf "%-7s %-7s %-4s %-3s %14.4e %14.4e %7s\n" "$n" "$steps" "$t" "$r" "$ours_rate" "$lammps_rate" "$ratio"
+      ours_rates+=("$ours_rate")
+      lammps_rates+=("$lammps_rate")
+    done
+    mo=$(printf "%s\n" "${ours_rates[@]}" | median)
+    ml=$(printf "%s\n" "${lammps_rates[@]}" | median)
+    summary+=("$(printf "%-7s %-4s %14.4e %14.4e %7.2f" "$n" "$t" "$mo" "$ml" "$(awk -v a="$mo" -v b="$ml" 'BEGIN {print a / b}')")")
+  done
+done
+echo
+echo "# medians (particle-steps per second)"
+printf "%-7s %-4s %14s %14s %7s\n" N thr ours lammps ratio
+printf "%s\n" "${summary[@]}"
