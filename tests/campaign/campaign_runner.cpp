@@ -23,7 +23,11 @@ int main(int argc, char** argv) {
     control.cores = argc > 2 ? std::atoi(argv[2]) : 0;
     control.stop_requested = [] { return channel::StopSignals::received(); };
     const auto out = campaign::run_campaign(scene, control);
-    if (out.writer) std::fputs(campaign::summary(out).c_str(), stdout);
+    if (out.writer) {
+      std::fputs(campaign::summary(out).c_str(), stdout);
+    } else {
+      std::printf("rank %d ran %zu runs\n", out.rank, out.ran_now);
+    }
     return out.stopped ? 1 : 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "campaign_runner: error: %s\n", e.what());

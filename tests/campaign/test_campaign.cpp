@@ -29,7 +29,9 @@ namespace {
 using namespace suspension;
 namespace fs = std::filesystem;
 
-// Small discs need a small channel: R/L = 0.15 keeps R > 2a at N = 400 (3 discs at c = 0.2).
+// Small discs need a small channel: R/L = 0.15 keeps R > 2a at N = 400 (3 discs at c = 0.2);
+// at this N the scaled body force (eq. 8: g ~ 1/N) is large and dt = 0.01 t* blows up with
+// discs, so the tiny campaigns use dt = 0.005 t*.
 const char* tiny_scene = R"(name: tiny
 methods: [pd]
 fluid_particles: 400
@@ -37,7 +39,7 @@ concentrations: [0, 0.2, 0.3]
 realizations: 2
 steps: 4000
 checkpoint_interval: 0.25
-base: {radius_over_length: 0.15, sample_interval: 10}
+base: {radius_over_length: 0.15, sample_interval: 10, time_step: 0.005}
 fit: {bootstrap_samples: 50}
 )";
 

@@ -23,7 +23,7 @@ fluid_particles: 400
 concentrations: [0, 0.2, 0.3]
 realizations: 2
 steps: 2000
-base: {radius_over_length: 0.15, sample_interval: 10}
+base: {radius_over_length: 0.15, sample_interval: 10, time_step: 0.005}
 fit: {bootstrap_samples: 50}
 )";
 
@@ -54,8 +54,11 @@ TEST(CampaignMpi, TwoRanksGiveTheSameTableAsOneProcess) {
   const std::string log = read_file(two.path() / "log.txt");
   EXPECT_NE(log.find("2 ranks"), std::string::npos) << log;
   EXPECT_EQ(read_file(two.path() / "ranks.csv"), read_file(one.path() / "ranks.csv")) << log;
-  // Both ranks ran runs (each run file names the host; the log counts sessions per rank).
   EXPECT_NE(log.find("6 of 6 runs finished"), std::string::npos) << log;
+  // Rank 1 took runs from the list too (one worker per rank, six runs: both get some).
+  const auto at = log.find("rank 1 ran ");
+  ASSERT_NE(at, std::string::npos) << log;
+  EXPECT_GE(std::atoi(log.c_str() + at + 11), 1) << log;
 }
 
 }  // namespace

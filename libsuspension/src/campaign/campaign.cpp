@@ -399,9 +399,9 @@ void write_products(const CampaignScene& scene, const std::vector<RunRecord>& re
   out.made.emplace_back("table mu_s(c), mu_r(c) (CSV)", p.csv);
   write_text_atomically(p.fits, out.report);
   out.made.emplace_back("table and fits (text)", p.fits);
-  if (table.best_set()) {
+  if (table.best_set() && best_valid_fit(*table.best_set())) {
     write_closure_file(scene, table, p.closure);
-    out.made.emplace_back("best-ranked closure (" + table.best_set()->fits.front().model() + ")", p.closure);
+    out.made.emplace_back("best-ranked closure (" + best_valid_fit(*table.best_set())->model() + ")", p.closure);
   }
   const bool can_plot = plot::available();
   if (can_plot) {
@@ -476,6 +476,7 @@ CampaignOutcome run_worker_rank(const CampaignScene& scene, const std::vector<Ru
   }
   CampaignOutcome out;
   out.writer = false;
+  out.rank = transport.rank();
   out.stopped = stopping;
   out.ran_now = ran;
   out.runs = runs.size();

@@ -260,6 +260,13 @@ void write_fits(h5::File& f, const FitSet& set) {
 
 }  // namespace
 
+const closure::ModelFit* best_valid_fit(const FitSet& set) {
+  for (const auto& fit : set.fits) {
+    if (fit.converged && !fit.at_bound) return &fit;
+  }
+  return nullptr;
+}
+
 CampaignProducts products_of(const CampaignScene& scene) {
   CampaignProducts p;
   const auto& d = scene.output_directory;
@@ -342,7 +349,12 @@ std::string table_csv(const CampaignScene& scene, const CampaignTable& table) {
 void write_closure_file(const CampaignScene& scene, const CampaignTable& table, const std::filesystem::path& path) {
   const FitSet* set = table.best_set();
   if (!set) throw Error("campaign " + scene.name + ": no closure was fitted (too few points); no " + path.string());
-  const auto& best = set->fits.front();
+  const closure::ModelFit* chosen = best_valid_fit(*set);
+  if (!chosen) {
+    throw Error("campaign " + scene.name + ": no model fit converged inside its bounds (see " + scene.name +
+                "-fits.txt); no " + path.string());
+  }
+  const auto& best = *chosen;
   closure::ClosureFile file;
   file.closure = best.closure->clone();
   // mu0: the pure-fluid viscosity of the (first) method of the set, in model units.
@@ -380,7 +392,7 @@ void plot_figure3(const CampaignScene& scene, const CampaignTable& table, const 
   fig.x_range = "[-0.01:0.63]";
   const char* styles[] = {"pt 7 ps 1.3 lc rgb '#1f4e9a'", "pt 5 ps 1.3 lc rgb '#b2182b'"};
   int k = 0;
-  double top = 1;
+  double top = 1, bottom = 1;
   for (const auto& mt : table.methods) {
     plot::Series s;
     s.title = mt.method == "pd" ? "PD" : mt.method == "sph" ? "SPH" : mt.method;
@@ -392,6 +404,7 @@ void plot_figure3(const CampaignScene& scene, const CampaignTable& table, const 
       s.y.push_back(r.mu_r);
       s.y_error.push_back(std::isfinite(r.mu_r_std) ? r.mu_r_std : r.mu_r_stderr);
       top = std::max(top, r.mu_r + (std::isfinite(r.mu_r_std) ? r.mu_r_std : 0.0));
+      bottom = std::min(bottom, r.mu_r - (std::isfinite(r.mu_r_std) ? r.mu_r_std : 0.0));
     }
     if (!s.x.empty()) fig.series.push_back(s);
   }
@@ -413,7 +426,7 @@ void plot_figure3(const CampaignScene& scene, const CampaignTable& table, const 
                   {"krieger-dougherty", "Krieger-Dougherty (eq. 4)", "lw 2 dt 4 lc rgb '#e66101'"}};
     for (const auto& curve : curves) {
       for (const auto& fit : set->fits) {
-        if (fit.model() != curve.model) continue;
+        if (fit.model() != curve.model || !fit.converged || fit.at_bound) continue;
         plot::Series s;
         s.title = std::string(curve.name) + ", c* = " + g(fit.closure->critical_concentration(), 3);
         s.extra = curve.style;
@@ -427,7 +440,7 @@ void plot_figure3(const CampaignScene& scene, const CampaignTable& table, const 
       }
     }
   }
-  fig.y_range = "[0.8:" + g(std::max(3.0, 1.15 * top), 3) + "]";
+  fig.y_range = "[" + g(std::min(0.8, bottom - 0.1), 3) + ":" + g(std::max(3.0, 1.15 * top), 3) + "]";
   plot::to_png(fig, png);
 }
 

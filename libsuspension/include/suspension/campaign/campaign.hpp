@@ -56,7 +56,7 @@ struct CampaignOutcome {
   bool stopped = false;              // ended on stop_requested
   bool writer = true;                // false on MPI ranks other than 0 (they write no products)
   std::size_t runs = 0, finished = 0, failed = 0, ran_now = 0;
-  int ranks = 1, workers = 1, threads_per_run = 1;
+  int rank = 0, ranks = 1, workers = 1, threads_per_run = 1;
   double cpu_seconds = 0;            // of all finished runs (the campaign's compute)
   CampaignProducts products;
   std::vector<std::pair<std::string, std::filesystem::path>> made;  // what was written

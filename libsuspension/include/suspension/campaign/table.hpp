@@ -78,7 +78,9 @@ void write_campaign_file(const CampaignScene& scene, const std::vector<RunRecord
                          const CampaignTable& table, bool complete, const std::filesystem::path& path);
 // NAME.csv: one row per method and concentration (columns: README), '#' provenance lines.
 std::string table_csv(const CampaignScene& scene, const CampaignTable& table);
-// NAME-closure.yaml: the best-ranked model of the best set, with its fit statistics; mu0
+// The best-ranked fit of a set that converged inside its bounds (null: none).
+const closure::ModelFit* best_valid_fit(const FitSet& set);
+// NAME-closure.yaml: the best-ranked valid model of the best set, with its fit statistics; mu0
 // is the method's measured pure-fluid viscosity in model units. Throws when nothing fitted.
 void write_closure_file(const CampaignScene& scene, const CampaignTable& table, const std::filesystem::path& path);
 // NAME.png (Fig. 3): mu_r against c per method with error bars (mean +- std, as the
