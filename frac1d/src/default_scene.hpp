@@ -1,5 +1,5 @@
 // The embedded default scene of `frac1d run` (no scene given): a field-like pad-then-slurry
-// treatment, run once per closure. Also installed as share/suspension/frac1d/default.yaml.
+// treatment, run once per closure (frac1d/README.md "The default scene").
 #pragma once
 
 namespace suspension::frac1d {

@@ -6,11 +6,19 @@ frac1d="$1"; scenes="$2"; work="$3"
 rm -rf "$work"; mkdir -p "$work"; cd "$work"
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
-"$frac1d" run -o default.h5 --tables "$work/no-tables" > default.log
+# a fitted closure file where the default run looks for them (--tables)
+mkdir -p tables
+cat > tables/test-fit-closure.yaml <<'YAML'
+model: maron-pierce
+parameters: {c_star: 0.8}
+dimension: 2D
+mu0: {value: 1.0, units: Pa s}
+YAML
+"$frac1d" run -o default.h5 --tables "$work/tables" > default.log
 for f in default.h5 default.txt default-history.png default-profiles.png; do
   [ -s "$f" ] || fail "default run did not write $f"
 done
-for closure in einstein maron-pierce krieger-dougherty; do
+for closure in einstein maron-pierce krieger-dougherty test-fit-closure; do
   grep -q "^$closure " default.txt || fail "no $closure line in the table"
 done
 grep -q "CVODE BDF:" default.log || fail "no solver statistics printed"

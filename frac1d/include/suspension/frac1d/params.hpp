@@ -48,7 +48,7 @@ struct Params {
   int cells = 200;             // cells on xi = x/l in [0, 1]
   double rtol = 1.0e-6;        // CVODE relative tolerance [-]
   double atol = 1.0e-10;       // CVODE absolute tolerance [m^3 for volumes, m for l]
-  double start_time = 0.0;     // t0 [s] of the Nordgren initial state; 0 -> 1e-3 x the end
+  double start_time = 0.0;     // t0 [s] of the similarity initial state; 0 -> 1e-3 x the end
                                // of the first stage
   long max_steps = 200000;     // CVODE internal steps over the whole run
   JacobianMode jacobian = JacobianMode::bordered;
