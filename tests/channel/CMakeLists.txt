@@ -9,3 +9,16 @@ suspension_add_test(channel_tests
 target_link_libraries(channel_tests PRIVATE hdf5::hdf5)
 target_include_directories(channel_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/libsuspension/src/channel)
+
+# With the PD engine: the command end to end (it runs the `suspension` executable; a few
+# seconds each without sanitizers, far more with them).
+if(TARGET suspension_pd AND TARGET suspension)
+  suspension_add_test(channel_pd_tests
+    SOURCES test_support.cpp test_run_pd.cpp
+    LIBRARIES suspension::common
+    LABELS "channel;slow;no-sanitize"
+    TIMEOUT 600)
+  target_include_directories(channel_pd_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(channel_pd_tests PRIVATE SUSPENSION_EXECUTABLE="$<TARGET_FILE:suspension>")
+  add_dependencies(channel_pd_tests suspension)
+endif()
