@@ -52,6 +52,7 @@ channel::Sample MockSimulation::sample() const {
   channel::Sample s;
   s.time = time();
   s.v_av = mean_velocity() + p_.noise * p_.terminal_velocity() * noise_state_;
+  if (p_.nan_sample_step >= 0 && step_ >= p_.nan_sample_step) s.v_av = std::nan("");
   const double mass = p_.density * p_.length * p_.length;
   s.kinetic_energy = 0.5 * mass * 1.2 * s.v_av * s.v_av;
   s.potential_energy = -1.0;
@@ -159,6 +160,7 @@ void register_mock_method() {
     p.discs = m.integer("discs", p.discs, 0, 1000);
     p.profile_noise = m.number("profile_noise", p.profile_noise, yaml::non_negative());
     p.blow_up_step = m.integer("blow_up_step", -1);
+    p.nan_sample_step = m.integer("nan_sample_step", -1);
     p.fail_checkpoint_step = m.integer("fail_checkpoint_step", -1);
     p.raise_signal_step = m.integer("raise_signal_step", -1);
     p.sleep_microseconds = m.integer("sleep_microseconds", 0, 0, 1'000'000);

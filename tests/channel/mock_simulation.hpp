@@ -10,7 +10,7 @@
 //
 // Scene keys, under `mock:` (all optional): viscosity, density, body_force, length,
 // relaxation_time, initial_ratio (v_0 / v_inf), noise, noise_time, time_step, particles,
-// discs, profile_noise, blow_up_step, fail_checkpoint_step, raise_signal_step,
+// discs, profile_noise, blow_up_step, nan_sample_step (v_av NaN, health check silent), fail_checkpoint_step, raise_signal_step,
 // sleep_microseconds.
 #pragma once
 
@@ -24,7 +24,7 @@ struct MockParameters {
   double time_step = 0.1;
   std::int64_t particles = 400, discs = 0;
   double profile_noise = 0.05;  // per-particle vx noise relative to v_inf
-  std::int64_t blow_up_step = -1, fail_checkpoint_step = -1, raise_signal_step = -1;
+  std::int64_t blow_up_step = -1, nan_sample_step = -1, fail_checkpoint_step = -1, raise_signal_step = -1;
   std::int64_t sleep_microseconds = 0;
   std::uint64_t seed = 1;
   double terminal_velocity() const { return density * body_force * length * length / (12 * viscosity); }

@@ -241,6 +241,25 @@ TEST_F(Driver, BlowUpStopsWithAMessageNamingTheStepAndKeepsTheCheckpoint) {
   }
 }
 
+TEST_F(Driver, NonFiniteSampleStopsTheRunEvenWhenTheHealthCheckMissesIt) {
+  const auto out = dir / "nan.h5";
+  const auto outcome = channel::run_scene(mock_scene("", "  nan_sample_step: 1000\n"), "mock.yaml", quiet_control(out));
+  ASSERT_EQ(outcome.status, channel::RunStatus::failed);
+  EXPECT_NE(outcome.message.find("sample at step 1000 has v_av = nan"), std::string::npos) << outcome.message;
+  EXPECT_EQ(h5::File::open_read(out).read_string("/status"), "failed");
+}
+
+TEST_F(Driver, NoiselessSeriesStillFinishes) {
+  // A constant steady series (no noise): whatever the statistics make of it, the run ends.
+  const auto out = dir / "quiet.h5";
+  const auto outcome = channel::run_scene(mock_scene("steps: 5000\n", "  noise: 0\n  profile_noise: 0\n"), "mock.yaml",
+                                          quiet_control(out));
+  EXPECT_EQ(outcome.status, channel::RunStatus::finished) << outcome.message;
+  auto f = h5::File::open_read(out);
+  EXPECT_EQ(f.read_string("/status"), "finished");
+  EXPECT_TRUE(f.has_attribute("/result", "analysis_error"));
+}
+
 TEST_F(Driver, ThrowDuringACheckpointLeavesTheLastOneIntactAndNoTemporaryFile) {
   const auto out = dir / "atomic.h5";
   // The mock refuses to write its state from step 500 on: the first checkpoints succeed,

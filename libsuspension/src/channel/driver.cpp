@@ -91,6 +91,8 @@ class Driver {
   RunOutcome fail(const std::string& message);
   void report_progress();
   bool target_reached(const Estimates& e) const;
+  std::string non_finite_sample() const;  // "v_av = nan" when the last sample is broken
+  Estimates analyse_series();
 
   const RunControl& control_;
   RunOptions options_;
@@ -110,6 +112,7 @@ class Driver {
   double rate_ = 0;
   Estimates running_;  // the last scheduled (deterministic) analysis
   bool target_reached_ = false;
+  std::string analysis_error_;  // why the last analysis failed (written to /result)
 };
 
 void Driver::build(std::optional<int> checkpoint_threads) {
@@ -213,7 +216,7 @@ RunOutcome Driver::resume(const std::filesystem::path& result) {
     }
   }
   open_snapshots(frames);
-  if (series_.size() >= 16) running_ = estimate_from_series(series_, constants_, sample_time());
+  if (series_.size() >= 16) running_ = analyse_series();
   return loop();
 }
 
@@ -253,8 +256,12 @@ RunOutcome Driver::loop() {
     }
     if (next % options_.sample_interval == 0) {
       take_sample();
+      if (const auto bad = non_finite_sample(); !bad.empty()) {
+        return fail("the simulation broke down between steps " + std::to_string(step) + " and " +
+                    std::to_string(next) + ": the sample at step " + std::to_string(next) + " has " + bad);
+      }
       if (analysis_due(series_.size())) {
-        running_ = estimate_from_series(series_, constants_, sample_time());
+        running_ = analyse_series();
         if (target_reached(running_)) {
           target_reached_ = true;
           break;
@@ -284,12 +291,43 @@ RunOutcome Driver::loop() {
   return finish();
 }
 
+std::string Driver::non_finite_sample() const {
+  const auto last = series_.size() - 1;
+  const std::pair<const char*, double> values[] = {
+      {"v_av", series_.v_av[last]},
+      {"kinetic_energy", series_.kinetic_energy[last]},
+      {"potential_energy", series_.potential_energy[last]},
+      {"temperature", series_.temperature[last]}};
+  for (const auto& [name, value] : values) {
+    if (!std::isfinite(value)) return std::string(name) + " = " + std::to_string(value);
+  }
+  return "";
+}
+
+Estimates Driver::analyse_series() {
+  // The analysis must not end a run: a failure is recorded and the estimates stay empty.
+  try {
+    return estimate_from_series(series_, constants_, sample_time());
+  } catch (const Error& e) {
+    analysis_error_ = e.what();
+    Estimates empty;
+    empty.density = constants_.density;
+    return empty;
+  }
+}
+
 void Driver::write(const std::string& status, const std::string& message, Estimates& estimates,
                    std::optional<ProfileEstimate>& profile) {
   if (snapshots_) snapshots_->flush();
-  estimates = estimate_from_series(series_, constants_, sample_time());
+  analysis_error_.clear();
+  estimates = analyse_series();
   const double inefficiency = 2 * estimates.correlation_time / sample_time();
-  profile = estimate_from_profile(estimates, profile_, constants_, options_.profile_fit_margin, inefficiency);
+  try {
+    profile = estimate_from_profile(estimates, profile_, constants_, options_.profile_fit_margin, inefficiency);
+  } catch (const Error& e) {
+    analysis_error_ += std::string(analysis_error_.empty() ? "" : "; ") + "profile: " + e.what();
+    profile.reset();
+  }
   const ResultContent content{options_,
                               scene_text_,
                               scene_name_,
@@ -305,7 +343,8 @@ void Driver::write(const std::string& status, const std::string& message, Estima
                               wall(),
                               segments_,
                               snapshots_ ? snapshots_->frames() : 0,
-                              target_reached_};
+                              target_reached_,
+                              analysis_error_};
   write_result_file(output_, content);
   last_checkpoint_ = Clock::now();
 }
@@ -351,6 +390,7 @@ RunOutcome Driver::finish() {
     plot_particles(sim_->snapshot(), scene_name_ + ", step " + std::to_string(sim_->step_count()),
                    control_.particles_png);
   }
+  if (!analysis_error_.empty()) warnings += "; the analysis failed: " + analysis_error_;
   return outcome(RunStatus::finished, message + warnings, e);
 }
 

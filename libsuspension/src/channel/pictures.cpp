@@ -38,12 +38,17 @@ void plot_particles(const Snapshot& s, const std::string& title, const std::file
   plot::Series orientation{"orientation", {}, {}, {}, "lines", "lc rgb 'black' lw 1.5"};
   for (std::size_t d = 0; d < s.disc_x.size(); ++d) {
     const double r = d < s.disc_radius.size() ? s.disc_radius[d] : 0.0;
-    discs.x.push_back(s.disc_x[d]);
-    discs.y.push_back(s.disc_y[d]);
-    discs.y_error.push_back(r);  // third column: the circle radius
     const double angle = d < s.disc_angle.size() ? s.disc_angle[d] : 0.0;
-    orientation.x.insert(orientation.x.end(), {s.disc_x[d], s.disc_x[d] + r * std::cos(angle), nan});
-    orientation.y.insert(orientation.y.end(), {s.disc_y[d], s.disc_y[d] + r * std::sin(angle), nan});
+    // A disc across the periodic boundary x = 0 = L is drawn on both sides.
+    for (const double shift : {0.0, -s.length, s.length}) {
+      const double x = s.disc_x[d] + shift;
+      if (shift != 0.0 && (x + r < 0.0 || x - r > s.length)) continue;
+      discs.x.push_back(x);
+      discs.y.push_back(s.disc_y[d]);
+      discs.y_error.push_back(r);  // third column: the circle radius
+      orientation.x.insert(orientation.x.end(), {x, x + r * std::cos(angle), nan});
+      orientation.y.insert(orientation.y.end(), {s.disc_y[d], s.disc_y[d] + r * std::sin(angle), nan});
+    }
   }
   for (auto* series : {&fluid, &wall, &member}) {
     if (!series->x.empty()) f.series.push_back(*series);

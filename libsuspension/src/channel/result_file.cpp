@@ -125,6 +125,7 @@ void write_results(h5::File& f, const ResultContent& c) {
   f.set_attribute(r, "relaxation_fit_valid", static_cast<std::int64_t>(e.relaxation_fit_valid));
   f.set_attribute(r, "target_error", c.options.target_error);
   f.set_attribute(r, "target_reached", static_cast<std::int64_t>(c.target_reached));
+  f.set_attribute(r, "analysis_error", c.analysis_error);
   f.set_attribute(r, "reynolds_definition", "Re = rho_s v_av L / mu_s (mu_s from eq. 5) = 12 v_av^2 / (g L)");
 
   const std::string pf = "/performance";

@@ -37,6 +37,7 @@ struct ResultContent {
   std::int64_t segments = 1;  // 1 + number of resumes
   std::int64_t snapshot_frames = 0;
   bool target_reached = false;
+  std::string analysis_error;  // empty, or why the estimates could not be made
 };
 
 // Write the whole file atomically (temporary file + rename). On an exception the old
