@@ -57,6 +57,7 @@ channel::Sample MockSimulation::sample() const {
   s.kinetic_energy = 0.5 * mass * 1.2 * s.v_av * s.v_av;
   s.potential_energy = -1.0;
   s.temperature = 0.0375 * (1.0 + 0.01 * noise_state_);
+  if (p_.heating_time > 0) s.temperature *= 1.0 - 0.5 * std::exp(-time() / p_.heating_time);
   s.momentum_x = mass * s.v_av;
   s.momentum_y = 0.0;
   return s;
@@ -155,6 +156,7 @@ void register_mock_method() {
     p.initial_ratio = m.number("initial_ratio", p.initial_ratio, yaml::positive());
     p.noise = m.number("noise", p.noise, yaml::non_negative());
     p.noise_time = m.number("noise_time", p.noise_time, yaml::positive());
+    p.heating_time = m.number("heating_time", 0.0, yaml::non_negative());
     p.time_step = m.number("time_step", p.time_step, yaml::positive());
     p.particles = m.integer("particles", p.particles, 1, 10'000'000);
     p.discs = m.integer("discs", p.discs, 0, 1000);

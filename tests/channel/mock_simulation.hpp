@@ -10,7 +10,7 @@
 //
 // Scene keys, under `mock:` (all optional): viscosity, density, body_force, length,
 // relaxation_time, initial_ratio (v_0 / v_inf), noise, noise_time, time_step, particles,
-// discs, profile_noise, blow_up_step, nan_sample_step (v_av NaN, health check silent), fail_checkpoint_step, raise_signal_step,
+// discs, heating_time, profile_noise, blow_up_step, nan_sample_step (v_av NaN, health check silent), fail_checkpoint_step, raise_signal_step,
 // sleep_microseconds.
 #pragma once
 
@@ -22,6 +22,7 @@ struct MockParameters {
   double viscosity = 0.2, density = 1.0, body_force = 2e-3, length = 10.0;
   double relaxation_time = 20.0, initial_ratio = 2.0, noise = 0.02, noise_time = 2.0;
   double time_step = 0.1;
+  double heating_time = 0;  // > 0: T rises as T0 (1 - exp(-t / heating_time) / 2)
   std::int64_t particles = 400, discs = 0;
   double profile_noise = 0.05;  // per-particle vx noise relative to v_inf
   std::int64_t blow_up_step = -1, nan_sample_step = -1, fail_checkpoint_step = -1, raise_signal_step = -1;

@@ -25,25 +25,6 @@ class Driver : public ::testing::Test {
   TempDirectory dir;
 };
 
-// The series and result datasets that must agree bit for bit between two runs.
-void expect_same_results(const std::filesystem::path& a, const std::filesystem::path& b) {
-  auto fa = h5::File::open_read(a), fb = h5::File::open_read(b);
-  for (const char* name : {"/series/time", "/series/v_av", "/series/kinetic_energy", "/series/temperature",
-                           "/series/momentum_x", "/profile/vx", "/profile/vx_stderr", "/profile/temperature"}) {
-    const auto va = fa.read_doubles(name), vb = fb.read_doubles(name);
-    ASSERT_EQ(va.size(), vb.size()) << name;
-    for (std::size_t i = 0; i < va.size(); ++i) {
-      // Bit-identical: compare the representation, NaN included.
-      ASSERT_EQ(std::memcmp(&va[i], &vb[i], sizeof(double)), 0) << name << "[" << i << "]: " << va[i] << " vs " << vb[i];
-    }
-  }
-  EXPECT_EQ(fa.read_ints("/series/step"), fb.read_ints("/series/step"));
-  for (const char* name : {"/result/viscosity", "/result/viscosity_stderr", "/result/viscosity_profile",
-                           "/result/steady_start_time", "/result/reynolds_number"}) {
-    const double x = fa.read_scalar(name), y = fb.read_scalar(name);
-    EXPECT_EQ(std::memcmp(&x, &y, sizeof x), 0) << name << ": " << x << " vs " << y;
-  }
-}
 
 TEST_F(Driver, ResultFileHoldsTheLayoutAndEquationFive) {
   const auto out = dir / "run.h5";
@@ -239,6 +220,19 @@ TEST_F(Driver, BlowUpStopsWithAMessageNamingTheStepAndKeepsTheCheckpoint) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("failed"), std::string::npos) << e.what();
   }
+}
+
+TEST_F(Driver, SteadyWindowWaitsForTheTemperature) {
+  // T relaxes 5x slower than v_av: the window starts when T is steady as well.
+  const auto out = dir / "heat.h5";
+  ASSERT_EQ(channel::run_scene(mock_scene("", "  heating_time: 100\n"), "mock.yaml", quiet_control(out)).status,
+            channel::RunStatus::finished);
+  auto f = h5::File::open_read(out);
+  const double start = f.read_scalar("/result/steady_start_time");
+  EXPECT_LT(f.read_scalar("/result/steady_start_time_v_av"), start);
+  EXPECT_EQ(f.read_scalar("/result/steady_start_time_temperature"), start);
+  EXPECT_GT(start, 200.0);  // 50% amplitude against 1% noise: ln 50 ~ 4 heating times
+  EXPECT_EQ(f.attribute_int("/result", "steady_state_reliable"), 1);
 }
 
 TEST_F(Driver, NonFiniteSampleStopsTheRunEvenWhenTheHealthCheckMissesIt) {

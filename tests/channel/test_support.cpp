@@ -1,12 +1,16 @@
 #include "test_support.hpp"
 
 #include <suspension/common/error.hpp>
+#include <suspension/common/hdf5.hpp>
+
+#include <gtest/gtest.h>
 
 #include <stdlib.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <vector>
 
 namespace suspension::testing {
@@ -67,6 +71,29 @@ std::string mock_scene(const std::string& extra, const std::string& mock) {
   scene += rest;
   if (!mock.empty()) scene += "mock:\n" + mock;
   return scene;
+}
+
+// Two finished result files agree bit for bit (NaN included) in the series, the steady
+// profile and the results: all but the wall-clock data.
+void expect_same_results(const std::filesystem::path& a, const std::filesystem::path& b) {
+  auto fa = h5::File::open_read(a), fb = h5::File::open_read(b);
+  EXPECT_EQ(fa.read_string("/status"), "finished");
+  EXPECT_EQ(fb.read_string("/status"), "finished");
+  for (const char* name : {"/series/time", "/series/v_av", "/series/kinetic_energy", "/series/potential_energy",
+                           "/series/temperature", "/series/momentum_x", "/series/momentum_y", "/profile/vx",
+                           "/profile/vx_stderr", "/profile/temperature"}) {
+    const auto va = fa.read_doubles(name), vb = fb.read_doubles(name);
+    ASSERT_EQ(va.size(), vb.size()) << name;
+    for (std::size_t i = 0; i < va.size(); ++i) {
+      ASSERT_EQ(std::memcmp(&va[i], &vb[i], sizeof(double)), 0) << name << "[" << i << "]: " << va[i] << " vs " << vb[i];
+    }
+  }
+  EXPECT_EQ(fa.read_ints("/series/step"), fb.read_ints("/series/step"));
+  for (const char* name : {"/result/viscosity", "/result/viscosity_stderr", "/result/viscosity_profile",
+                           "/result/steady_start_time", "/result/reynolds_number", "/result/temperature"}) {
+    const double x = fa.read_scalar(name), y = fb.read_scalar(name);
+    EXPECT_EQ(std::memcmp(&x, &y, sizeof x), 0) << name << ": " << x << " vs " << y;
+  }
 }
 
 channel::RunControl quiet_control(const std::filesystem::path& output) {

@@ -26,6 +26,10 @@ class TempDirectory {
 // A mock scene: `extra` (YAML lines) is appended; `mock` lines go under `mock:`.
 std::string mock_scene(const std::string& extra = "", const std::string& mock = "");
 
+// Two finished result files agree bit for bit in the series, the profile and the results
+// (gtest assertions).
+void expect_same_results(const std::filesystem::path& a, const std::filesystem::path& b);
+
 // Quiet control with the output at `output`.
 channel::RunControl quiet_control(const std::filesystem::path& output);
 

@@ -6,6 +6,8 @@
 #include <suspension/analysis/steady_state.hpp>
 #include <suspension/analysis/viscosity.hpp>
 
+#include <suspension/common/error.hpp>
+
 #include <cmath>
 #include <span>
 
@@ -28,8 +30,22 @@ Estimates estimate_from_series(const Series& series, const ChannelConstants& con
   analysis::SteadyStateOptions options;
   options.sample_interval = sample_time;
   const auto steady = analysis::detect_steady_state(series.v_av, options);
-  const std::size_t start = steady.start_index;
-  e.steady = steady.reliable;
+  // The temperature relaxes too (viscous heating against the thermostat), and the
+  // viscosity depends on it: the steady window starts when both v_av and T are steady.
+  std::size_t start = steady.start_index;
+  bool reliable = steady.reliable;
+  e.steady_start_time_v_av = series.time[steady.start_index];
+  try {
+    const auto heat = analysis::detect_steady_state(series.temperature, options);
+    e.steady_start_time_temperature = series.time[heat.start_index];
+    if (heat.start_index > start) {
+      start = heat.start_index;
+      reliable = heat.reliable;
+    }
+  } catch (const Error&) {
+    // A constant temperature series (a method without heating) has no transient.
+  }
+  e.steady = reliable;
   e.steady_start_sample = static_cast<std::int64_t>(start);
   e.steady_start_time = series.time[start];
   e.steady_start_wall = series.wall_time[start];

@@ -108,6 +108,9 @@ void write_results(h5::File& f, const ResultContent& c) {
   f.write_scalar(r + "/reynolds_number", e.reynolds, "1 (rho_s v_av L / mu_s)");
   f.write_scalar(r + "/reynolds_number_stderr", e.reynolds_stderr, "1");
   f.write_scalar(r + "/steady_start_time", e.steady_start_time, "model time");
+  f.write_scalar(r + "/steady_start_time_v_av", e.steady_start_time_v_av, "model time (detected in v_av)");
+  f.write_scalar(r + "/steady_start_time_temperature", e.steady_start_time_temperature,
+                 "model time (detected in T)");
   f.write_scalar(r + "/steady_start_wall_time", e.steady_start_wall, "s (wall clock of computing)");
   f.write_scalar(r + "/relaxation_time", e.relaxation_time,
                  "model time (tau of v_av = v_inf + A exp(-t/tau))");

@@ -16,7 +16,9 @@ struct Estimates {
   bool steady = false;               // steady state detected in the v_av series (reliably:
                                      // the start lies inside the searched first half)
   bool error_reliable = false;       // the blocking plateau has enough blocks (>= 16)
-  double steady_start_time = nan;    // simulation time at which the steady window starts
+  double steady_start_time = nan;    // simulation time at which the steady window starts:
+                                     // the later of the starts detected in v_av and in T
+  double steady_start_time_v_av = nan, steady_start_time_temperature = nan;
   double steady_start_wall = nan;    // wall seconds of computing up to that time
   std::int64_t steady_start_sample = -1;
   std::int64_t steady_samples = 0;   // samples in the steady window
