@@ -1,7 +1,8 @@
 # frac1d tests: Nordgren (constants from the similarity ODE; frac1d against it, second order),
 # uniform and stiff slurries, limited advection, balances, Carter leak-off, extreme cases and
-# screen-out, scenes and result files, the bordered band solver. All in Release < 1 min on
-# one core; the extreme/long runs are labelled no-sanitize (slow under ASan).
+# screen-out, scenes and result files, the bordered band solver. Release, one core: ~10 s for
+# the two test executables (~8 s under ASan+UBSan), ~20 s for the command test, which alone
+# is left out of the sanitizer build (label frac1d-no-sanitize).
 suspension_add_test(frac1d_tests
   SOURCES test_nordgren.cpp test_proppant.cpp test_scene.cpp test_linear_solver.cpp
   LIBRARIES suspension::frac1d_io SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
@@ -10,17 +11,17 @@ suspension_add_test(frac1d_tests
   TIMEOUT 300)
 target_include_directories(frac1d_tests PRIVATE ${PROJECT_SOURCE_DIR}/frac1d/src)
 
-# One label that both `ctest -L frac1d` and `ctest -LE no-sanitize` match (labels are matched
-# as regular expressions): a list "frac1d;no-sanitize" does not survive
-# gtest_discover_tests' PROPERTIES (it arrives unquoted and the second label is lost).
 suspension_add_test(frac1d_extreme_tests
   SOURCES test_leakoff.cpp test_extreme.cpp
   LIBRARIES suspension::frac1d_io
-  LABELS frac1d-no-sanitize
+  LABELS frac1d
   TIMEOUT 300)
 
 # The command: the default scene (every closure, plots), a scene file, bad input.
 add_test(NAME frac1d_command
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/command_test.sh $<TARGET_FILE:frac1d>
           ${PROJECT_SOURCE_DIR}/frac1d/scenes ${CMAKE_CURRENT_BINARY_DIR}/command)
-set_tests_properties(frac1d_command PROPERTIES LABELS "frac1d;no-sanitize" TIMEOUT 300)
+# One label that both `ctest -L frac1d` and `ctest -LE no-sanitize` match (labels are
+# matched as regular expressions); kept a single label like the gtest ones: a list
+# "a;b" does not survive gtest_discover_tests' PROPERTIES (tests/CMakeLists.txt).
+set_tests_properties(frac1d_command PROPERTIES LABELS frac1d-no-sanitize TIMEOUT 300)
