@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
     const double dt = std::atof(argv[k]);
     const auto steps = static_cast<std::int64_t>(std::llround(duration / dt));
     const std::int64_t chunk = std::max<std::int64_t>(1, steps / 100);
-    std::string driven = "stable";
+    std::string driven = "stable", reason;
     double temperature = 0;
     {
       suspension::pd::Parameters p = base;
@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
         temperature = sim.sample().temperature / sim.derived().temperature;
       } catch (const suspension::Error& e) {
         driven = "blow-up@" + std::to_string(sim.step_count());
+        reason = e.what();
       }
     }
     double worst = NAN;
@@ -68,7 +69,7 @@ int main(int argc, char** argv) {
         worst = INFINITY;
       }
     }
-    std::printf("%-8.4f %-17s %-7.3f %.3e\n", dt, driven.c_str(), temperature, worst);
+    std::printf("%-8.4f %-17s %-7.3f %.3e  %s\n", dt, driven.c_str(), temperature, worst, reason.c_str());
     std::fflush(stdout);
   }
   return 0;

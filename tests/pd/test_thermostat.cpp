@@ -105,3 +105,23 @@ TEST(ThermalTemperature, RemovesTheFlowAndIsUnbiased) {
   // adds ~(0.1)^2/12 m/2 / T ~ 0.2%): 1% tolerance.
   EXPECT_NEAR(sum / realisations / target, 1.0, 0.01);
 }
+
+// The candidate selection (done at list rebuilds) finds exactly the strip particles of a
+// full scan as long as no particle moved more than the margin: identical velocities.
+TEST(StripThermostat, CandidateSelectionEqualsFullScan) {
+  const double mass = 0.09, target = 0.01125;
+  Fluid f = sheared_fluid(mass, 2 * target, 3);
+  const auto x_at_selection = f.p.x;
+  particles::Random rng(4);
+  for (auto& x : f.p.x) x += rng.uniform(-0.49, 0.49);  // moves up to the margin 0.5 (seam too)
+  Fluid g = f;
+  pd::StripThermostat full({5.0, 0.77, target, mass, 60.0}), selected({5.0, 0.77, target, mass, 60.0});
+  selected.select_candidates(g.p, x_at_selection, g.box, 0.5);
+  for (int step = 0; step < 3; ++step) {
+    full.apply(f.p, f.box, 0.0077);
+    selected.apply(g.p, g.box, 0.0077);
+  }
+  EXPECT_EQ(f.p.vx, g.p.vx);
+  EXPECT_EQ(f.p.vy, g.p.vy);
+  EXPECT_EQ(full.last_lambda(), selected.last_lambda());
+}

@@ -147,6 +147,8 @@ void ParticleDynamics::rebuild_list(bool sort) {
     return 0;
   };
   list_.build(box_, p.x, p.y, classify, threads);
+  // The strip particles until the next rebuild are among those within skin/2 of it now.
+  if (thermostat_) thermostat_->select_candidates(p, p.x, box_, 0.5 * list_.skin());
   ++stats_.rebuilds;
   stats_.pairs = 0;
   for (int c = 0; c < list_.classes(); ++c) stats_.pairs += list_.pairs(c).pair_count();

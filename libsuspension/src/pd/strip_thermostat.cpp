@@ -11,13 +11,18 @@ using particles::Kind;
 namespace {
 // Per bin: n, sum vx, sum vy, sum |v|^2 of the fluid particles with wrapped x < x_width;
 // `members` (optional) receives pairs (particle index, bin).
+// `subset` (optional): the candidate particle indices, in increasing order (the sums are
+// then accumulated in the same order as a full scan: the same bits).
 void bin_sums(const particles::ParticleArrays& particles, const particles::ChannelBox& box, double x_width,
-              int bins, double length, std::vector<double>& sums, std::vector<int>* members) {
+              int bins, double length, std::vector<double>& sums, std::vector<int>* members,
+              const std::vector<int>* subset = nullptr) {
   sums.assign(static_cast<std::size_t>(4 * bins), 0.0);
   if (members) members->clear();
   const double bin_scale = bins / length;
   const bool whole = x_width >= box.length;
-  for (std::size_t i = 0; i < particles.size(); ++i) {
+  const std::size_t count = subset ? subset->size() : particles.size();
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t i = subset ? static_cast<std::size_t>((*subset)[k]) : k;
     if (particles.kind[i] != Kind::fluid) continue;
     if (!whole && box.wrap(particles.x[i]) >= x_width) continue;
     const int b = std::clamp(static_cast<int>(std::floor(particles.y[i] * bin_scale)), 0, bins - 1);
@@ -62,9 +67,20 @@ double StripThermostat::measure(const particles::ParticleArrays& particles, cons
   return thermal_temperature(particles, box, p_.width, bins_, p_.length, p_.mass);
 }
 
+void StripThermostat::select_candidates(const particles::ParticleArrays& particles, const std::vector<double>& x,
+                                        const particles::ChannelBox& box, double margin) {
+  candidates_.clear();
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    if (particles.kind[i] != Kind::fluid) continue;
+    const double w = box.wrap(x[i]);
+    if (w < p_.width + margin || w >= box.length - margin) candidates_.push_back(static_cast<int>(i));
+  }
+  selected_ = true;
+}
+
 double StripThermostat::apply(particles::ParticleArrays& particles, const particles::ChannelBox& box, double dt) {
   std::vector<double> sums;
-  bin_sums(particles, box, p_.width, bins_, p_.length, sums, &strip_);
+  bin_sums(particles, box, p_.width, bins_, p_.length, sums, &strip_, selected_ ? &candidates_ : nullptr);
   temperature_ = temperature_from_sums(sums, bins_, p_.mass);
   lambda_ = 1.0;
   if (!(temperature_ > 0)) return temperature_;

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <suspension/particles/channel_box.hpp>
+#include <suspension/particles/simd.hpp>
 #include <suspension/particles/verlet_list.hpp>
 
 #include <omp.h>
@@ -57,29 +58,74 @@ class ForceAccumulator {
 // Forces of one pair class over the rows of chunk t (accumulated into buffer t). The
 // building block of add_pair_forces; callable inside an enclosing parallel region.
 template <class Evaluator>
-void add_chunk_forces(const PairList& pl, int t, int chunks, const ChannelBox& box, const double* px,
-                      const double* py, const Evaluator& pair, double* fx, double* fy) {
+void add_chunk_forces(const PairList& pl, int t, int chunks, const ChannelBox& box_ref, const double* px,
+                      const double* py, const Evaluator& pair_ref, double* fx, double* fy) {
+  // Local copies: the stores to fx[j] could alias the members of objects behind
+  // references, which would force a reload of every constant after every store.
+  const ChannelBox box = box_ref;
+  const Evaluator pair = pair_ref;
   const std::size_t* offsets = pl.offsets.data();
   const std::int32_t* neighbours = pl.neighbours.data();
   const auto [first, last] = pl.chunk(t, chunks);
-  // (A blocked gather / vectorised evaluate / scatter variant was measured 15% slower
-  // with SSE2: the half-list rows are short, ~9 pairs.)
-  for (std::size_t i = first; i < last; ++i) {
-    const double xi = px[i], yi = py[i];
-    double fxi = 0.0, fyi = 0.0;
-    for (std::size_t k = offsets[i]; k < offsets[i + 1]; ++k) {
-      const auto j = static_cast<std::size_t>(neighbours[k]);
-      const double dx = box.minimum_image(xi - px[j]);
-      const double dy = yi - py[j];
-      // The evaluator vanishes beyond its cut-off: skin candidates need no branch.
-      const double s = pair.force_over_r(dx * dx + dy * dy);
-      fxi += s * dx;
-      fyi += s * dy;
-      fx[j] -= s * dx;
-      fy[j] -= s * dy;
+  if constexpr (requires(const Evaluator& e, Double2 v) { e.force_over_r(v); }) {
+    // Two pairs of a row per evaluation (a law written as a template over the real
+    // type): the arithmetic, incl. the division, runs in both lanes of one SSE2
+    // register; the loads and the Newton's-third-law stores stay scalar.
+    const Double2 length = {box.length, box.length};
+    const Double2 half = 0.5 * length;
+    const Double2 minus_half = -half;
+    for (std::size_t i = first; i < last; ++i) {
+      const Double2 xi = {px[i], px[i]}, yi = {py[i], py[i]};
+      Double2 sum_x = {0.0, 0.0}, sum_y = {0.0, 0.0};
+      std::size_t k = offsets[i];
+      const std::size_t end = offsets[i + 1];
+      for (; k + 1 < end; k += 2) {
+        const auto j0 = static_cast<std::size_t>(neighbours[k]);
+        const auto j1 = static_cast<std::size_t>(neighbours[k + 1]);
+        Double2 dx = xi - Double2{px[j0], px[j1]};
+        dx = dx - select(dx > half, length) + select(dx < minus_half, length);  // minimum image
+        const Double2 dy = yi - Double2{py[j0], py[j1]};
+        const Double2 s = pair.force_over_r(dx * dx + dy * dy);
+        const Double2 gx = s * dx, gy = s * dy;
+        sum_x += gx;
+        sum_y += gy;
+        fx[j0] -= gx[0];
+        fy[j0] -= gy[0];
+        fx[j1] -= gx[1];
+        fy[j1] -= gy[1];
+      }
+      double fxi = sum_x[0] + sum_x[1], fyi = sum_y[0] + sum_y[1];
+      if (k < end) {  // odd row length: the last pair alone
+        const auto j = static_cast<std::size_t>(neighbours[k]);
+        const double dx = box.minimum_image(px[i] - px[j]);
+        const double dy = py[i] - py[j];
+        const double s = pair.force_over_r(dx * dx + dy * dy);
+        fxi += s * dx;
+        fyi += s * dy;
+        fx[j] -= s * dx;
+        fy[j] -= s * dy;
+      }
+      fx[i] += fxi;
+      fy[i] += fyi;
     }
-    fx[i] += fxi;
-    fy[i] += fyi;
+  } else {
+    for (std::size_t i = first; i < last; ++i) {
+      const double xi = px[i], yi = py[i];
+      double fxi = 0.0, fyi = 0.0;
+      for (std::size_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+        const auto j = static_cast<std::size_t>(neighbours[k]);
+        const double dx = box.minimum_image(xi - px[j]);
+        const double dy = yi - py[j];
+        // The evaluator vanishes beyond its cut-off: skin candidates need no branch.
+        const double s = pair.force_over_r(dx * dx + dy * dy);
+        fxi += s * dx;
+        fyi += s * dy;
+        fx[j] -= s * dx;
+        fy[j] -= s * dy;
+      }
+      fx[i] += fxi;
+      fy[i] += fyi;
+    }
   }
 }
 

@@ -21,6 +21,8 @@
 // -fa/12 + (spline correction, ~1e-3 fa)).
 #pragma once
 
+#include <suspension/particles/simd.hpp>
+
 #include <algorithm>
 #include <cmath>
 
@@ -45,13 +47,15 @@ class SplinePair {
   const Params& params() const { return p_; }
   double cutoff2() const { return p_.cutoff2; }
 
-  // |F|/r (> 0 repulsive) from r^2; exactly 0 for r >= a_cut.
-  double force_over_r(double r2) const noexcept {
-    const double s = p_.a2 / r2;
-    const double s2 = s * s;
-    const double s4 = s2 * s2;
-    const double s7 = s4 * s2 * s;
-    const double w = 1.0 - square(clamp_unit((r2 - p_.b2) * p_.inv_spline_width));
+  // |F|/r (> 0 repulsive) from r^2; exactly 0 for r >= a_cut. Real = double, or
+  // particles::Double2 for two pairs at once (the same formula).
+  template <class Real>
+  Real force_over_r(Real r2) const noexcept {
+    const Real s = p_.a2 / r2;
+    const Real s2 = s * s;
+    const Real s4 = s2 * s2;
+    const Real s7 = s4 * s2 * s;
+    const Real w = 1.0 - square(clamp_unit((r2 - p_.b2) * p_.inv_spline_width));
     return p_.f_over_a * (w * w) * (s7 - s4);
   }
   // The spline factor k(r) from r^2.
@@ -66,8 +70,13 @@ class SplinePair {
   // 40% of the Verlet candidates lie beyond the cut-off (x > 1) and 10% inside b (x < 0),
   // so a branch here is unpredictable (measured: ~30% of the pair-loop time). Exact at
   // both ends for x in [-inf, 2] (Sterbenz), within 2e-16 of x inside.
-  static double clamp_unit(double x) noexcept { return 0.5 * (std::fabs(x) - std::fabs(x - 1.0) + 1.0); }
-  static double square(double x) noexcept { return x * x; }
+  template <class Real>
+  static Real clamp_unit(Real x) noexcept {
+    using particles::absolute;
+    return 0.5 * (absolute(x) - absolute(x - 1.0) + 1.0);
+  }
+  template <class Real>
+  static Real square(Real x) noexcept { return x * x; }
 
  private:
   Params p_;
@@ -88,10 +97,11 @@ class RepulsivePair {
   const Params& params() const { return p_; }
   double cutoff2() const { return p_.a2; }
 
-  double force_over_r(double r2) const noexcept {
-    const double s = std::max(p_.a2 / r2, 1.0);  // s = 1 (r >= a) gives exactly 0
-    const double s2 = s * s;
-    const double s4 = s2 * s2;
+  template <class Real>
+  Real force_over_r(Real r2) const noexcept {
+    const Real s = particles::maximum(Real(p_.a2 / r2), 1.0);  // s = 1 (r >= a) gives exactly 0
+    const Real s2 = s * s;
+    const Real s4 = s2 * s2;
     return p_.f_over_a * (s4 * s2 * s - s4);
   }
   double energy(double r2) const noexcept {

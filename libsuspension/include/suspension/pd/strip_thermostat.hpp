@@ -37,6 +37,13 @@ class StripThermostat {
 
   const Params& params() const { return p_; }
   int bins() const { return bins_; }
+  // Restrict the search for strip particles to the fluid particles with wrapped x in
+  // [-margin, w + margin) at positions x (the simulation calls it at every neighbour-list
+  // rebuild with the build positions and margin = skin/2, the most a particle moves
+  // before the next rebuild): the strip set is then found exactly without scanning all
+  // particles every step. Invalidated by any reordering of the arrays (call it again).
+  void select_candidates(const particles::ParticleArrays& particles, const std::vector<double>& x,
+                         const particles::ChannelBox& box, double margin);
   // Apply one thermostat step of length dt to the fluid particles in the strip.
   // Returns the strip temperature before scaling (0 if the strip has < 2 particles per bin).
   double apply(particles::ParticleArrays& particles, const particles::ChannelBox& box, double dt);
@@ -49,7 +56,9 @@ class StripThermostat {
   Params p_;
   int bins_ = 1;
   double lambda_ = 1, temperature_ = 0;
-  std::vector<int> strip_;  // scratch: particle indices in the strip
+  std::vector<int> strip_;       // scratch: (particle index, bin) of the strip particles
+  std::vector<int> candidates_;  // select_candidates(); empty = scan all particles
+  bool selected_ = false;
 };
 
 // Thermal kinetic energy per fluid particle of the fluid with wrapped x in [0, x_width),
