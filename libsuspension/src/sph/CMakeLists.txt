@@ -8,6 +8,9 @@ add_library(suspension_sph STATIC
   tait_equation_of_state.cpp
   periodic_box.cpp
   periodic_fluid.cpp
+  viscosity_factor.cpp
+  fluid_filling.cpp
+  picture.cpp
   parameters.cpp
   sph_simulation.cpp
   sph_checkpoint.cpp

@@ -139,6 +139,21 @@ double PeriodicFluid::kinetic_energy() const {
   for (std::size_t i = 0; i < vx.size(); ++i) sum += vx[i] * vx[i] + vy[i] * vy[i];
   return 0.5 * p_.mass * sum;
 }
+double PeriodicFluid::potential_energy() const {
+  const double b = eos_.coefficient(), rr = eos_.reference_density(), g = p_.gamma;
+  double e = 0.0;
+  for (double rho : density) e += b * ((std::pow(rho / rr, g - 1.0) - 1.0) / ((g - 1.0) * rr) + 1.0 / rho - 1.0 / rr);
+  e *= p_.mass;
+  for (std::size_t i = 0; i + 1 < pairs_.offsets.size(); ++i) {
+    for (std::size_t k = pairs_.offsets[i]; k < pairs_.offsets[i + 1]; ++k) {
+      const auto j = static_cast<std::size_t>(pairs_.neighbours[k]);
+      const double dx = box_.dx(x[i] - x[j]), dy = box_.dy(y[i] - y[j]);
+      e += law_.core.energy(dx * dx + dy * dy);
+    }
+  }
+  return e;
+}
+
 double PeriodicFluid::force_sum_x() const {
   double sum = 0.0;
   for (double f : fx) sum += f;

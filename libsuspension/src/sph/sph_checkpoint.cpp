@@ -197,6 +197,7 @@ void SphSimulation::write_parameters(h5::File& file, const std::string& object) 
   put("disc_gap", p.disc_gap, "a");
   put("wall_clearance", p.wall_clearance, "a");
   put("fluid_exclusion", p.fluid_exclusion, "a");
+  put_int("fill_voids", p.fill_voids ? 1 : 0);
   put_int("seed", static_cast<std::int64_t>(p.seed));
   put_int("threads", thread_count(p));
   // Derived at resolution N (eq. 8).

@@ -4,11 +4,14 @@
 #include <suspension/particles/channel_lattice.hpp>
 #include <suspension/pd/strip_thermostat.hpp>
 #include <suspension/rigid/placement.hpp>
+#include <suspension/sph/fluid_filling.hpp>
 #include <suspension/sph/sph_simulation.hpp>
 
 #include <algorithm>
 #include <bit>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -65,15 +68,28 @@ void SphSimulation::build_initial_state() {
                   ? rigid::place_random(box_, count, rule, random_)
                   : rigid::place_lattice(box_, count, rule, random_);
   }
-  const double exclusion = d.radius + params_.fluid_exclusion * a;
-  std::int32_t tag = 0;
-  for (const auto& site : lattice.fluid) {
-    const bool covered = std::any_of(centres.begin(), centres.end(), [&](const rigid::DiscCentre& c) {
-      const double dx = box_.minimum_image(site.x - c.x), dy = site.y - c.y;
-      return dx * dx + dy * dy < exclusion * exclusion;
-    });
-    if (!covered) particles_.add(site.x, site.y, Kind::fluid, -1, tag++);
+  // The free space holds the fluid at rho0 (fluid_filling.hpp): the crowded first layer,
+  // and if that is not enough (narrow gaps between discs at high c) a lattice up to 10%
+  // finer, n' columns of spacing L/n'.
+  std::vector<particles::LatticeSite> kept;
+  fluid_columns_ = d.columns;
+  if (!params_.fill_voids || centres.empty()) {
+    kept = free_lattice_sites(box_, lattice.fluid, d.radius + params_.fluid_exclusion * a, centres);
+  } else {
+    const auto target = fluid_capacity(d.length, d.spacing, d.radius, centres.size());
+    for (int n = d.columns; n <= d.columns + std::max(1, d.columns / 10); ++n) {
+      const auto finer = particles::make_channel_lattice(n, d.length / n, 1).fluid;
+      auto sites = fill_free_space(box_, finer, d.spacing, d.radius, centres);
+      const auto miss = [&](std::size_t count) { return std::abs(static_cast<double>(count) - static_cast<double>(target)); };
+      if (n == d.columns || miss(sites.size()) < miss(kept.size())) {
+        kept = std::move(sites);
+        fluid_columns_ = n;
+      }
+      if (static_cast<std::int64_t>(kept.size()) >= target) break;
+    }
   }
+  std::int32_t tag = 0;
+  for (const auto& site : kept) particles_.add(site.x, site.y, Kind::fluid, -1, tag++);
   for (const auto& site : lattice.walls) particles_.add(site.x, site.y, Kind::wall, -1, tag++);
   const auto fluid_count = static_cast<double>(particles_.count(Kind::fluid));
 
@@ -328,7 +344,10 @@ void SphSimulation::equilibrate() {
     p.vy[i] -= my / count;
   }
   const double rho0 = d.fluid_density;
-  double rho_ref = params_.compression * rho0;
+  // "compressed by multiplying rho0 by 0.8": of the density of the fluid lattice actually
+  // laid (up to 10% finer with discs), so that the start pressure is the paper's 0.54 K.
+  const double lattice_spacing = d.length / fluid_columns_;
+  double rho_ref = params_.compression * d.mass / (lattice_spacing * lattice_spacing);
   eos_.set_reference_density(rho_ref);
   ux_ = p.vx;
   uy_ = p.vy;
@@ -591,7 +610,8 @@ channel::Snapshot SphSimulation::snapshot() const {
 void SphSimulation::check_health() const {
   const auto& p = particles_;
   const double vs = derived_.sound_speed, vmax = 5.0 * vs;
-  const double margin = derived_.distance, rho_ref = eos_.reference_density();
+  // Density limits relative to rho0 (rho_ref moves by up to 20% during the equilibration).
+  const double margin = derived_.distance, rho0 = derived_.fluid_density;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != Kind::fluid) continue;
     const std::string who = "SPH blow-up at " + step_text() + ": fluid particle " + std::to_string(p.tag[i]);
@@ -603,9 +623,10 @@ void SphSimulation::check_health() const {
       throw Error(who + " moves at " + std::to_string(std::sqrt(v2) / vs) +
                   " v_s (limit 5 v_s); the time step is too large or the state is broken");
     }
-    if (!(density_[i] > 0.5 * rho_ref && density_[i] < 1.5 * rho_ref)) {
-      throw Error(who + " has density " + std::to_string(density_[i] / rho_ref) +
-                  " rho_ref (allowed (0.5, 1.5)): the fluid is tearing apart or collapsing");
+    // 1.8 rho0 is a pressure of 60 K: far beyond any squeeze of a particle between discs.
+    if (!(density_[i] > 0.5 * rho0 && density_[i] < 1.8 * rho0)) {
+      throw Error(who + " has density " + std::to_string(density_[i] / rho0) +
+                  " rho0 (allowed (0.5, 1.8)): the fluid is tearing apart or collapsing");
     }
     if (p.y[i] < box_.y_min - margin || p.y[i] > box_.y_max + margin) {
       throw Error(who + " left the channel through a wall (y = " + std::to_string(p.y[i]) + ")");

@@ -81,7 +81,7 @@ void add_density(const particles::PairList& list, const Image& image, const doub
   if (list.pair_count() == 0) return;
   const int chunks = acc.chunks();
   const double h2 = kernel.support2();
-#pragma omp parallel num_threads(chunks)
+#pragma omp parallel num_threads(chunks) if (chunks > 1)
   {
     for (int t = omp_get_thread_num(); t < chunks; t += omp_get_num_threads()) {
       double* rho = acc.data(t, field);
@@ -112,7 +112,7 @@ void add_fluid_forces(const particles::PairList& list, const Image& image, const
   if (list.pair_count() == 0) return;
   const int chunks = acc.chunks();
   const double h2 = law.kernel.support2();
-#pragma omp parallel num_threads(chunks)
+#pragma omp parallel num_threads(chunks) if (chunks > 1)
   {
     for (int t = omp_get_thread_num(); t < chunks; t += omp_get_num_threads()) {
       double* fx = acc.fx(t);
@@ -173,7 +173,7 @@ void add_wall_sums(const particles::PairList& list, const Image& image, const do
   if (list.pair_count() == 0) return;
   const int chunks = acc.chunks();
   const double h2 = kernel.support2();
-#pragma omp parallel num_threads(chunks)
+#pragma omp parallel num_threads(chunks) if (chunks > 1)
   {
     for (int t = omp_get_thread_num(); t < chunks; t += omp_get_num_threads()) {
       double* weight = acc.data(t, 0);
@@ -206,7 +206,7 @@ void add_wall_forces(const particles::PairList& list, const Image& image, const 
   if (list.pair_count() == 0) return;
   const int chunks = acc.chunks();
   const double h2 = law.kernel.support2();
-#pragma omp parallel num_threads(chunks)
+#pragma omp parallel num_threads(chunks) if (chunks > 1)
   {
     for (int t = omp_get_thread_num(); t < chunks; t += omp_get_num_threads()) {
       double* fx = acc.fx(t);

@@ -47,7 +47,7 @@ struct Parameters {
   double random_velocity = 0.01;  // v0 / v_s: random velocities at the start of the equilibration
 
   // Core potential (README: the paper's a_core; our choice a_core = a, f_core = f).
-  double core_force = 1.0;   // f_core / f
+  double core_force = 5.0;   // f_core / f (README: weaker cores let pairs merge next to discs)
   double core_cutoff = 1.0;  // a_core / a
 
   // Walls: two rows of fixed fluid particles (§2); their pressure is extrapolated from the
@@ -72,7 +72,8 @@ struct Parameters {
   double skin = 0.3;             // (a): Verlet-list skin
   double disc_gap = 1.0;         // (a): minimum gap between disc surfaces at placement
   double wall_clearance = 1.0;   // (a): minimum gap between a disc surface and a wall
-  double fluid_exclusion = 1.0;  // (a): fluid sites within R + this of a disc centre are removed
+  bool fill_voids = true;        // fill the free space at rho0 (fluid_filling.hpp); false: plain removal
+  double fluid_exclusion = 1.0;  // (a): plain removal only: sites within R + this of a disc centre go
 
   std::uint64_t seed = 1;
   int threads = 1;

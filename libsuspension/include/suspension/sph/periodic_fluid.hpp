@@ -36,7 +36,7 @@ class PeriodicFluid {
     double stiffness = 1.0 / 7.0;     // B / (rho0 v_s^2)
     double sound_speed = 0;           // v_s; <= 0: sqrt(6 f a / m)
     double background_pressure = 0.01;  // p of the unperturbed lattice / K
-    double core_force = 1.0;          // f_core / f
+    double core_force = 5.0;          // f_core / f (as the channel, README)
     double core_cutoff = 1.0;         // a_core / a
     double time_step = 0.02;          // dt / t*, t* = 2 pi sqrt(m a / 6 f)
     double skin = 0.3;                // Verlet skin / a
@@ -73,6 +73,10 @@ class PeriodicFluid {
   double momentum_x() const;
   double momentum_y() const;
   double kinetic_energy() const;
+  // Internal energy of the barotropic fluid, sum_i m u(rho_i), u = int p/rho^2 drho from
+  // rho_ref, plus the core potential energy: with kinetic_energy() the total that the
+  // inviscid equations conserve (and the viscous term only lowers).
+  double potential_energy() const;
   // Sum of the pair forces (should vanish to rounding).
   double force_sum_x() const;
   double force_sum_y() const;

@@ -141,6 +141,7 @@ class SphSimulation final : public channel::Simulation {
   ScalarAccumulator density_acc_, wall_acc_;
   std::vector<double> density_, pressure_, pressure_term_, ux_, uy_;
   particles::Random random_;
+  int fluid_columns_ = 0;  // columns of the fluid lattice laid (n, or up to 10% more)
   double body_force_ = 0;  // g(c)
   double density_s_ = 0;   // rho_s
   std::int64_t step_ = 0;
