@@ -6,3 +6,5 @@ suspension_add_test(sph_periodic_tests SOURCES test_periodic.cpp
   LIBRARIES suspension::sph suspension::common LABELS no-sanitize TIMEOUT 300)
 suspension_add_test(sph_channel_tests SOURCES test_channel.cpp
   LIBRARIES suspension::sph suspension::common LABELS no-sanitize TIMEOUT 600)
+suspension_add_test(sph_scene_tests SOURCES test_scene.cpp
+  LIBRARIES suspension::sph suspension::channel suspension::common TIMEOUT 300)

@@ -1,0 +1,105 @@
+// `method: sph` through the channel registry and run driver: the scene keys and their
+// errors, a run that finishes with a result file holding the SPH parameters, and a run
+// stopped mid-way and resumed whose series equals the uninterrupted run's bit for bit.
+#include <suspension/channel/run.hpp>
+#include <suspension/channel/simulation.hpp>
+#include <suspension/common/error.hpp>
+#include <suspension/common/hdf5.hpp>
+#include <suspension/common/yaml_reader.hpp>
+#include <suspension/sph/register.hpp>
+#include <suspension/sph/sph_simulation.hpp>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+using namespace suspension;
+
+namespace {
+
+std::filesystem::path scratch(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / "suspension-sph-scene-tests";
+  std::filesystem::create_directories(dir);
+  return dir / name;
+}
+
+// A small SPH channel: 20 x 20 fluid particles, pure fluid, slow drive.
+const std::string small_scene =
+    "method: sph\n"
+    "fluid_particles: 400\n"
+    "body_force: 3.0e-6\n"
+    "steps: 400\n"
+    "sample_interval: 10\n"
+    "profile_bins: 10\n"
+    "threads: 1\n"
+    "seed: 4\n"
+    "plots: false\n"
+    "checkpoint_interval: 1e9\n";
+
+std::string expect_input_error(const std::string& extra, const std::string& key) {
+  sph::register_method();
+  const bool sized = extra.find("fluid_particles") != std::string::npos;
+  auto scene = yaml::Reader::load_string(std::string("method: sph\n") + (sized ? "" : "fluid_particles: 400\n") + extra,
+                                         "bad.yaml");
+  channel::CommonOptions options;
+  try {
+    scene.accept("method");
+    auto sim = channel::make_simulation("sph", scene, options);
+    scene.finish();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad.yaml"), std::string::npos) << e.what();
+    return e.what();
+  }
+  ADD_FAILURE() << "no error for: " << extra;
+  return "";
+}
+
+}  // namespace
+
+TEST(SphScene, BadKeysNameTheKeyAndTheRange) {
+  expect_input_error("concentration: 0.9\n", "concentration");
+  expect_input_error("walls:\n  velocity: sideways\n", "walls.velocity");
+  expect_input_error("equilibration:\n  compression: 0.2\n", "equilibration.compression");
+  expect_input_error("core:\n  cutoff: -1\n", "core.cutoff");
+  // An SPH scene builds no thermostat: the PD key is unknown here.
+  expect_input_error("thermostat:\n  strip_width: 5\n", "thermostat");
+  // Too few particles for three interaction ranges across the channel.
+  const auto text = expect_input_error("fluid_particles: 100\ncutoff: 4.0\n", "fluid_particles");
+  EXPECT_NE(text.find("narrower than 3 interaction ranges"), std::string::npos) << text;
+}
+
+TEST(SphScene, RunFinishesAndResumesBitForBit) {
+  sph::register_method();
+  const auto whole = scratch("whole.h5"), parts = scratch("parts.h5");
+  channel::RunControl control;
+  control.force = true;
+  control.output = whole;
+  const auto done = channel::run_scene(small_scene, "small.yaml", control);
+  ASSERT_EQ(done.status, channel::RunStatus::finished) << done.message;
+  {
+    const auto f = h5::File::open_read(whole);
+    EXPECT_EQ(f.attribute_string("/parameters/sph", "method"), "sph");
+    EXPECT_GT(f.attribute_double("/parameters/sph", "kinematic_viscosity"), 0.0);
+    EXPECT_TRUE(f.exists("/result/viscosity"));
+    EXPECT_GT(f.attribute_int("/parameters/sph", "equilibration_steps"), 0);
+  }
+  // Stop after a few chunks, then resume to the end.
+  int polls = 0;
+  channel::RunControl stopping;
+  stopping.force = true;
+  stopping.output = parts;
+  stopping.stop_requested = [&polls] { return ++polls == 17; };
+  const auto stopped = channel::run_scene(small_scene, "small.yaml", stopping);
+  ASSERT_EQ(stopped.status, channel::RunStatus::stopped) << stopped.message;
+  ASSERT_LT(stopped.steps, 400);
+  channel::RunControl resuming;
+  const auto resumed = channel::resume_run(parts, resuming);
+  ASSERT_EQ(resumed.status, channel::RunStatus::finished) << resumed.message;
+  const auto a = h5::File::open_read(whole), b = h5::File::open_read(parts);
+  const auto va = a.read_doubles("/series/v_av"), vb = b.read_doubles("/series/v_av");
+  ASSERT_EQ(va.size(), vb.size());
+  for (std::size_t i = 0; i < va.size(); ++i) ASSERT_EQ(va[i], vb[i]) << "sample " << i;
+  EXPECT_EQ(a.read_scalar("/result/viscosity"), b.read_scalar("/result/viscosity"));
+}
