@@ -11,8 +11,15 @@ function(suspension_add_test name)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
+  # gtest_discover_tests keeps only the first element of a list-valued property, so
+  # several labels are joined into one ("closure;no-sanitize" -> "closure-no-sanitize");
+  # ctest's -L/-LE match labels as regular expressions, so -LE no-sanitize still works.
+  string(REPLACE ";" "-" joined_labels "${T_LABELS}")
+  if(joined_labels STREQUAL "")
+    set(joined_labels "untagged")
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-    PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS "${T_LABELS}")
+    PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS "${joined_labels}")
 endfunction()
 
 foreach(component common closure analysis pd sph channel campaign frac1d install)

@@ -5,12 +5,18 @@
 // demo (PD campaign, frac1d), append a stage to stages() below.
 //
 // Stages now:
+//   pd-campaign     a small PD campaign (embedded scene: src/campaign, demo_campaign_scene):
+//                   mu_s/mu0 over c by particle dynamics, its fits, Fig. 3, its closure.
+//   frac1d          the frac1d demo (the `frac1d` executable next to this one): the embedded
+//                   pad-then-slurry PKN treatment once per closure, with the closure just
+//                   fitted by pd-campaign and the shipped production closure from tables/.
 //   closure-fit     a SYNTHETIC mu_r(c) table (Maron-Pierce with the paper's c* = 0.77,
 //                   c = 0 ... 0.6, 4 % Gaussian noise, fixed seed: a stand-in for the
 //                   simulated table until the campaign produces one), fitted by all models,
 //                   ranked; writes the table, the best closure file, the report and a PNG.
 //   regularization  Maron-Pierce past its cap: our tangent continuation against the GEOS
 //                   reset and the OpenFOAM min(mu, muMax) cap; a table and a PNG.
+#include <suspension/campaign/campaign.hpp>
 #include <suspension/closure.hpp>
 #include <suspension/common/atomic_file.hpp>
 #include <suspension/common/error.hpp>
@@ -18,7 +24,9 @@
 #include <suspension/fit.hpp>
 #include <suspension/version.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -40,6 +48,7 @@ namespace fs = std::filesystem;
 struct DemoContext {
   fs::path output;                                           // the output directory
   std::vector<std::pair<std::string, fs::path>> products;    // what was made, for the summary
+  fs::path fresh_closure;                                    // written by pd-campaign, used by frac1d
   void made(const std::string& what, const fs::path& path) { products.emplace_back(what, path); }
 };
 
@@ -213,8 +222,77 @@ void regularization_stage(DemoContext& context) {
 }
 
 // The demo, in order. Append stages here.
+// ---- stage pd-campaign -------------------------------------------------------------
+
+void pd_campaign_stage(DemoContext& context) {
+  campaign::CampaignControl control;
+  control.progress = campaign::stderr_campaign_progress("demo-campaign");
+  const campaign::CampaignOutcome outcome = campaign::run_demo_campaign(context.output, control);
+  std::printf("%s\n", outcome.report.c_str());
+  std::printf("%s\n", campaign::summary(outcome).c_str());
+  for (const auto& [what, path] : outcome.made) context.made(what, path);
+  if (!outcome.products.closure.empty() && fs::exists(outcome.products.closure)) {
+    context.fresh_closure = outcome.products.closure;
+  }
+}
+
+// ---- stage frac1d -----------------------------------------------------------------
+
+// The shipped production closures: tables/*-closure.yaml in the source tree this binary
+// was built from, or in the installed share/suspension/tables.
+std::vector<fs::path> shipped_closures() {
+  std::vector<fs::path> found;
+  const fs::path self = fs::read_symlink("/proc/self/exe");
+  for (const fs::path& dir : {fs::path(SUSPENSION_SOURCE_TABLES),
+                              self.parent_path().parent_path() / "share/suspension/tables"}) {
+    std::error_code error;
+    if (!fs::is_directory(dir, error)) continue;
+    for (const auto& entry : fs::directory_iterator(dir, error)) {
+      const std::string name = entry.path().filename().string();
+      if (name.size() > 13 && name.substr(name.size() - 13) == "-closure.yaml") {
+        found.push_back(entry.path());
+      }
+    }
+    if (!found.empty()) break;
+  }
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
+std::string shell_quote(const std::string& text) {
+  std::string out = "'";
+  for (char ch : text) out += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return out + "'";
+}
+
+void frac1d_stage(DemoContext& context) {
+  const fs::path frac1d = fs::read_symlink("/proc/self/exe").parent_path() / "frac1d";
+  if (!fs::exists(frac1d)) throw Error("the frac1d executable is not next to suspension: " + frac1d.string());
+  std::string command = shell_quote(frac1d.string()) + " run -o " +
+                        shell_quote((context.output / "frac1d-demo.h5").string());
+  std::vector<fs::path> closures = shipped_closures();
+  if (!context.fresh_closure.empty()) closures.push_back(context.fresh_closure);
+  for (const fs::path& file : closures) command += " --closure " + shell_quote(fs::absolute(file).string());
+  if (closures.empty()) std::printf("(no fitted closure found: frac1d runs its built-in laws only)\n");
+  std::printf("$ %s\n", command.c_str());
+  std::fflush(stdout);
+  const int status = std::system(command.c_str());
+  if (status != 0) throw Error("frac1d failed (status " + std::to_string(status) + "): " + command);
+  for (const char* name : {"frac1d-demo.h5", "frac1d-demo.txt"}) {
+    if (fs::exists(context.output / name)) context.made("frac1d result (all closures)", context.output / name);
+  }
+  for (const auto& entry : fs::directory_iterator(context.output)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("frac1d-demo", 0) == 0 && entry.path().extension() == ".png") {
+      context.made("frac1d plot", entry.path());
+    }
+  }
+}
+
 const std::vector<DemoStage>& stages() {
   static const std::vector<DemoStage> list{
+      {"pd-campaign", "a small PD campaign: mu_s/mu0(c), fits, Fig. 3, closure", pd_campaign_stage},
+      {"frac1d", "PKN treatment with the built-in, the shipped and the fresh closures", frac1d_stage},
       {"closure-fit", "fit all closures to a synthetic Maron-Pierce table, rank, write the best",
        closure_fit_stage},
       {"regularization", "the C1 continuation past c* against GEOS and OpenFOAM",
