@@ -10,6 +10,7 @@ suspension_add_test(campaign_unit_tests
   LIBRARIES suspension_campaign suspension_common yaml-cpp
   LABELS campaign
   TIMEOUT 120)
+target_compile_definitions(campaign_unit_tests PRIVATE SUSPENSION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 suspension_add_test(campaign_run_tests
   SOURCES test_campaign.cpp

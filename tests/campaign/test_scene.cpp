@@ -1,5 +1,6 @@
 // Campaign scenes: defaults, the run plan (seeds, files, run scenes), and clear errors for
 // bad scenes (file, key, value and allowed range named).
+#include <suspension/campaign/campaign.hpp>
 #include <suspension/campaign/extremes.hpp>
 #include <suspension/campaign/scene.hpp>
 #include <suspension/common/error.hpp>
@@ -7,7 +8,10 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <filesystem>
+#include <fstream>
 #include <set>
+#include <sstream>
 #include <string>
 
 namespace {
@@ -211,6 +215,35 @@ cases:
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("cases[0].concentration"), std::string::npos) << e.what();
   }
+}
+
+}  // namespace
+
+namespace {
+
+// The scenes shipped in tables/scenes all read without error, and the embedded demo scene
+// is the same as its shipped copy.
+TEST(ShippedScenes, AllReadAndTheDemoCopyIsTheEmbeddedScene) {
+  const std::filesystem::path dir = std::filesystem::path(SUSPENSION_SOURCE_DIR) / "tables" / "scenes";
+  ASSERT_TRUE(std::filesystem::exists(dir)) << dir;
+  int scenes = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".yaml") continue;
+    std::ifstream in(entry.path());
+    std::stringstream text;
+    text << in.rdbuf();
+    if (suspension::campaign::is_extreme_scene(text.str())) {
+      EXPECT_NO_THROW(suspension::campaign::load_extreme_scene(entry.path())) << entry.path();
+    } else {
+      EXPECT_NO_THROW(suspension::campaign::load_campaign_scene(entry.path())) << entry.path();
+    }
+    ++scenes;
+  }
+  EXPECT_GE(scenes, 4);
+  std::ifstream demo(dir / "demo-campaign.yaml");
+  std::stringstream text;
+  text << demo.rdbuf();
+  EXPECT_EQ(text.str(), suspension::campaign::demo_campaign_scene());
 }
 
 }  // namespace

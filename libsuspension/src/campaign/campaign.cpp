@@ -15,6 +15,7 @@
 #include <suspension/sph/register.hpp>
 #endif
 
+#include <hdf5.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -104,6 +105,14 @@ enum class State { pending, running, finished, failed };
 
 int cores_to_fill(const CampaignControl& control) {
   return control.cores > 0 ? control.cores : hardware_cores();
+}
+
+// The workers of one process write their run files at the same time: that needs an HDF5
+// built thread-safe (Debian's is). Without it, one worker per process (use mpirun -n K to
+// fill the machine with processes instead).
+bool hdf5_thread_safe() {
+  hbool_t safe = 0;
+  return H5is_library_threadsafe(&safe) >= 0 && safe;
 }
 
 // The state of every run from the files in the runs folder.
@@ -517,7 +526,7 @@ CampaignOutcome run_campaign(const CampaignScene& scene, const CampaignControl& 
   std::unique_ptr<detail::Transport> transport = control.use_mpi ? detail::make_mpi_transport() : nullptr;
   const int ranks_here = transport ? std::max(1, transport->local_size()) : 1;
   const int cores = std::max(1, cores_to_fill(control) / ranks_here);
-  const int slots = std::max(1, cores / scene.threads_per_run);
+  const int slots = hdf5_thread_safe() ? std::max(1, cores / scene.threads_per_run) : 1;
 
   if (!transport) {
     Coordinator coordinator(scene, runs, control, nullptr);

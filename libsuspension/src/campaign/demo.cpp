@@ -6,15 +6,19 @@ namespace suspension::campaign {
 std::string demo_campaign_scene() {
   // PD only, small N, four concentrations, two placements each: a real campaign end to
   // end (runs in parallel, mu0 at the same N, mu_r with errors, fits, Fig. 3) in about
-  // 2-3 minutes on 2 cores. Its numbers are indicative only: at N = 2500 a disc of
-  // R = L/20 has about 16 particles on its outer ring and the runs are short (README).
-  return R"(# suspension demo campaign (embedded): PD, N = 2500, c = 0 ... 0.5, 2 realizations
+  // 2-3 minutes on 2 cores. Its numbers are a demonstration of the pipeline, not a
+  // result: at N = 2500 a disc of R = L/20 is only 2.4 a across its radius (about 16
+  // particles on its outer ring), and the runs are short (tables/README.md has what PD
+  // gives at this N). c <= 0.3 keeps the random placement (c <= 0.4 in the paper) possible
+  // with the PD placement gaps of one a at this small R.
+  return R"(# suspension demo campaign (embedded; libsuspension/src/campaign/demo.cpp)
+# PD, N = 2500, c = 0 ... 0.3, 2 realizations: about 2-3 minutes on 2 cores
 name: demo-campaign
 methods: [pd]
 fluid_particles: 2500
-concentrations: [0, 0.2, 0.4, 0.5]
+concentrations: [0, 0.1, 0.2, 0.3]
 realizations: 2
-steps: 40000
+steps: 50000
 threads_per_run: 1
 checkpoint_interval: 30
 fit:

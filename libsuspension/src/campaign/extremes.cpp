@@ -15,6 +15,7 @@
 #include <suspension/sph/register.hpp>
 #endif
 
+#include <hdf5.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -208,8 +209,10 @@ ExtremeOutcome run_extremes(const ExtremeScene& scene, const CampaignControl& co
   bool stopping = false;
   {
     const int cores = control.cores > 0 ? control.cores : hardware_cores();
-    detail::LocalPool pool(plan.runs, dir, std::max(1, cores / common.threads_per_run), [&stop] { return stop.load(); },
-                           common.file);
+    hbool_t safe = 0;
+    const bool threads_ok = H5is_library_threadsafe(&safe) >= 0 && safe;  // as campaign.cpp
+    detail::LocalPool pool(plan.runs, dir, threads_ok ? std::max(1, cores / common.threads_per_run) : 1,
+                           [&stop] { return stop.load(); }, common.file);
     const auto total = plan.runs.size();
     std::size_t ended = total - queue.size();
     auto last = std::chrono::steady_clock::now();
