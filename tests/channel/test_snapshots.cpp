@@ -93,10 +93,12 @@ TEST(Snapshots, H5mdLayoutIsStandard) {
   for (std::size_t i = 0; i < steps.size(); ++i) EXPECT_EQ(steps[i], static_cast<std::int64_t>(100 * i));
   const auto time = read_all<double>(f, "/particles/all/position/time", H5T_NATIVE_DOUBLE);
   EXPECT_DOUBLE_EQ(time.back(), 200.0);
-  const auto species = read_all<int>(f, "/particles/all/species", H5T_NATIVE_INT);
-  ASSERT_EQ(species.size(), n);
-  EXPECT_EQ(std::count(species.begin(), species.end(), 1), 40);
-  EXPECT_EQ(std::count(species.begin(), species.end(), 2), 3);
+  EXPECT_EQ(dims(f, "/particles/all/species/value"), (std::vector<hsize_t>{21, n}));
+  const auto species = read_all<int>(f, "/particles/all/species/value", H5T_NATIVE_INT);
+  ASSERT_EQ(species.size(), 21 * n);
+  EXPECT_EQ(std::count(species.begin(), species.begin() + n, 1), 40);
+  EXPECT_EQ(std::count(species.begin(), species.begin() + n, 2), 3);
+  EXPECT_EQ(std::count(species.begin(), species.end(), 2), 21 * 3);
   // The disc bodies with their orientation.
   EXPECT_EQ(dims(f, "/particles/discs/position/value"), (std::vector<hsize_t>{21, 3, 2}));
   EXPECT_EQ(dims(f, "/particles/discs/angle/value"), (std::vector<hsize_t>{21, 3}));
@@ -121,6 +123,8 @@ TEST(Snapshots, ResumedRunWritesTheSameFrames) {
             channel::RunStatus::finished);
   const hid_t a = H5Fopen((dir / "whole.h5md").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   const hid_t b = H5Fopen((dir / "parts.h5md").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  EXPECT_EQ(read_all<int>(a, "/particles/all/species/value", H5T_NATIVE_INT),
+            read_all<int>(b, "/particles/all/species/value", H5T_NATIVE_INT));
   for (const char* path : {"/particles/all/position/value", "/particles/all/position/time",
                            "/particles/discs/position/value", "/particles/discs/angle/value"}) {
     EXPECT_EQ(read_all<double>(a, path, H5T_NATIVE_DOUBLE), read_all<double>(b, path, H5T_NATIVE_DOUBLE)) << path;

@@ -92,11 +92,12 @@ void extendible(hid_t parent, const std::string& name, hid_t type, std::vector<h
 }
 
 // A time-dependent H5MD element: group with step, time, value.
-void element(hid_t parent, const std::string& name, std::vector<hsize_t> value_shape) {
+void element(hid_t parent, const std::string& name, std::vector<hsize_t> value_shape,
+             hid_t value_type = H5T_NATIVE_DOUBLE) {
   auto g = group(parent, name);
   extendible(g, "step", H5T_NATIVE_INT64, {});
   extendible(g, "time", H5T_NATIVE_DOUBLE, {});
-  extendible(g, "value", H5T_NATIVE_DOUBLE, std::move(value_shape));
+  extendible(g, "value", value_type, std::move(value_shape));
 }
 
 void box(hid_t particles_group, double length) {
@@ -123,7 +124,8 @@ void create_layout(hid_t file, const Snapshot& first) {
     auto all = group(particles, "all");
     box(all, first.length);
     element(all, "position", {first.x.size(), 2});
-    fixed_dataset(all, "species", H5T_NATIVE_INT, first.kind);
+    // Time-dependent: a method may reorder its particles between frames (cell sorting).
+    element(all, "species", {first.x.size()}, H5T_NATIVE_INT);
   }
   if (!first.disc_x.empty()) {
     auto discs = group(particles, "discs");
@@ -169,12 +171,13 @@ void write_frame(hid_t element_group, const char* name, hid_t type, hsize_t fram
   check(H5Dwrite(set, type, memory, space, H5P_DEFAULT, values), std::string("writing ") + name);
 }
 
-void append_frame(hid_t element_group, hsize_t frame, std::int64_t step, double time, const double* value,
-                  hsize_t rows, hsize_t cols) {
+template <class T>
+void append_frame(hid_t element_group, hsize_t frame, std::int64_t step, double time, const T* value,
+                  hid_t value_type, hsize_t rows, hsize_t cols) {
   set_frames(element_group, frame + 1);
   write_frame(element_group, "step", H5T_NATIVE_INT64, frame, &step, 1, 1);
   write_frame(element_group, "time", H5T_NATIVE_DOUBLE, frame, &time, 1, 1);
-  write_frame(element_group, "value", H5T_NATIVE_DOUBLE, frame, value, rows, cols);
+  write_frame(element_group, "value", value_type, frame, value, rows, cols);
 }
 
 }  // namespace
@@ -225,12 +228,13 @@ void H5mdWriter::flush() {
       throw Error("snapshot file " + file_.string() + " holds " + std::to_string(on_disk) +
                   " frames; the checkpoint says " + std::to_string(committed_));
     }
+    Id species(H5Gopen2(file, "/particles/all/species", H5P_DEFAULT), H5Gclose, "opening /particles/all/species");
     const hsize_t particles = [&] {
-      Id set(H5Dopen2(file, "/particles/all/species", H5P_DEFAULT), H5Dclose, "opening species");
+      Id set(H5Dopen2(species, "value", H5P_DEFAULT), H5Dclose, "opening species");
       Id space(H5Dget_space(set), H5Sclose, "dataspace");
-      hsize_t n[1] = {0};
+      hsize_t n[2] = {0, 0};
       check(H5Sget_simple_extent_dims(space, n, nullptr), "extent");
-      return n[0];
+      return n[1];
     }();
     hsize_t frame = keep;
     std::vector<double> xy;
@@ -245,7 +249,8 @@ void H5mdWriter::flush() {
         xy[2 * i] = s.x[i];
         xy[2 * i + 1] = s.y[i];
       }
-      append_frame(all, frame, f.step, f.time, xy.data(), particles, 2);
+      append_frame(all, frame, f.step, f.time, xy.data(), H5T_NATIVE_DOUBLE, particles, 2);
+      append_frame(species, frame, f.step, f.time, s.kind.data(), H5T_NATIVE_INT, particles, 1);
       if (has_discs) {
         Id position(H5Gopen2(file, "/particles/discs/position", H5P_DEFAULT), H5Gclose, "opening discs");
         Id angle(H5Gopen2(file, "/particles/discs/angle", H5P_DEFAULT), H5Gclose, "opening discs/angle");
@@ -255,8 +260,8 @@ void H5mdWriter::flush() {
           xy[2 * i] = s.disc_x[i];
           xy[2 * i + 1] = s.disc_y[i];
         }
-        append_frame(position, frame, f.step, f.time, xy.data(), discs, 2);
-        append_frame(angle, frame, f.step, f.time, s.disc_angle.data(), discs, 1);
+        append_frame(position, frame, f.step, f.time, xy.data(), H5T_NATIVE_DOUBLE, discs, 2);
+        append_frame(angle, frame, f.step, f.time, s.disc_angle.data(), H5T_NATIVE_DOUBLE, discs, 1);
       }
       ++frame;
     }

@@ -4,7 +4,8 @@
 //   /particles/all             every particle (fluid, wall rows, disc members)
 //       box                    dimension = 2, boundary = ["periodic", "none"], edges = [L, L]
 //       position/{step,time,value[frames][N][2]}
-//       species[N]             0 fluid, 1 wall, 2 disc member
+//       species/{step,time,value[frames][N]}   0 fluid, 1 wall, 2 disc member (time-
+//                              dependent: a method may reorder its particles, e.g. PD's cell sort)
 //   /particles/discs           the disc bodies (only when there are discs)
 //       box, position/{step,time,value[frames][Np][2]}
 //       angle/{step,time,value[frames][Np]}   orientation, rad (non-standard element)
