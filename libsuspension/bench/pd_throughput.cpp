@@ -43,12 +43,14 @@ int main(int argc, char** argv) {
   const double seconds = std::chrono::duration<double>(t1 - t0).count();
   const double cpu = cpu_seconds() - c0;
   const auto fluid = sim.constants().fluid_particles;
-  const auto s = sim.sample();
+  const auto t2 = std::chrono::steady_clock::now();
+  const auto s = sim.sample();  // incl. the pair potential energy
+  const double sample_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count();
   std::printf("pd N=%lld particles=%zu threads=%d steps=%ld seconds=%.4f cpu_seconds=%.4f particle_steps_per_s=%.6e rebuilds=%lld "
-              "pairs=%zu T/fa=%.4f v_av=%.5f\n",
+              "pairs=%zu T/fa=%.4f v_av=%.5f sample_s=%.2e\n",
               static_cast<long long>(fluid), sim.particles().size(), p.threads, steps, seconds, cpu,
               static_cast<double>(fluid) * static_cast<double>(steps) / seconds,
               static_cast<long long>(sim.list_stats().rebuilds - builds0), sim.list_stats().pairs,
-              s.temperature / (sim.derived().force * sim.derived().distance), s.v_av);
+              s.temperature / (sim.derived().force * sim.derived().distance), s.v_av, sample_seconds);
   return 0;
 }

@@ -10,7 +10,9 @@
 #                (Debian's LAMMPS has no OPENMP package, see `lmp -h`), 1 thread each
 #
 # Prints, per run and as medians, particle-steps per second (mobile fluid particles x
-# steps / wall seconds of the timed loop; LAMMPS: its "Loop time") and the ratio.
+# steps / wall seconds of the timed loop; LAMMPS: its "Loop time") and the ratio, and
+# the same per CPU-second (ours: getrusage of the timed loop, all threads; LAMMPS: Loop
+# time x "% CPU use" x tasks) - the fairer figure when the machine is shared.
 set -euo pipefail
 build="${1:?usage: $0 BUILD_DIR [REPEATS] [SIZES] [THREADS]}"
 repeats="${2:-3}"
@@ -31,7 +33,7 @@ median() { sort -g | awk '{v[NR] = $1} END {if (NR % 2) print v[(NR + 1) / 2]; e
 
 echo "# machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), load $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "# LAMMPS: $("$lmp" -h | sed -n 's/^Large-scale Atomic\/Molecular Massively Parallel Simulator - \(.*\)$/\1/p' | head -1)"
-printf "%-7s %-7s %-4s %-3s %14s %14s %7s\n" N steps thr run ours_p_steps_s lammps_p_steps_s ratio
+printf "%-7s %-7s %-4s %-3s %14s %14s %7s %14s %14s %7s\n" N steps thr run ours_p_steps_s lammps_p_steps_s ratio ours_per_cpu_s lammps_per_cpu_s cpu_ratio
 summary=()
 for n in $sizes; do
   # Steps: ~4e7 particle-steps per run for ours.
@@ -41,9 +43,13 @@ for n in $sizes; do
   for t in $threads_list; do
     ours_rates=()
     lammps_rates=()
+    ours_cpu_rates=()
+    lammps_cpu_rates=()
     for r in $(seq 1 "$repeats"); do
       line=$(OMP_NUM_THREADS="$t" OMP_PROC_BIND=false "$ours" "$n" "$steps" "$t" 200)
       ours_rate=$(sed -n 's/.*particle_steps_per_s=\([0-9.e+]*\).*/\1/p' <<< "$line")
+      ours_cpu=$(sed -n 's/.*cpu_seconds=\([0-9.e+]*\).*/\1/p' <<< "$line")
+      ours_cpu_rate=$(awk -v f="$fluid" -v s="$steps" -v c="$ours_cpu" 'BEGIN {printf "%.6e", f * s / c}')
       if [[ "$t" == 1 ]]; then
         (cd "$dir" && OMP_NUM_THREADS=1 "$lmp" -in in.pd -log none -echo none > lammps.out 2>&1)
       else
@@ -51,18 +57,28 @@ for n in $sizes; do
       fi
       loop=$(sed -n 's/^Loop time of \([0-9.e+-]*\) on.*/\1/p' "$dir/lammps.out")
       [[ -n "$loop" ]] || { echo "LAMMPS failed:" >&2; cat "$dir/lammps.out" >&2; exit 1; }
+      usage=$(sed -n 's/^\([0-9.]*\)% CPU use with.*/\1/p' "$dir/lammps.out")
       lammps_rate=$(awk -v f="$fluid" -v s="$steps" -v t="$loop" 'BEGIN {printf "%.6e", f * s / t}')
+      lammps_cpu_rate=$(awk -v f="$fluid" -v s="$steps" -v t="$loop" -v u="$usage" -v p="$t" 'BEGIN {printf "%.6e", f * s / (t * u / 100 * p)}')
       ratio=$(awk -v a="$ours_rate" -v b="$lammps_rate" 'BEGIN {printf "%.2f", a / b}')
-      printf "%-7s %-7s %-4s %-3s %14.4e %14.4e %7s\n" "$n" "$steps" "$t" "$r" "$ours_rate" "$lammps_rate" "$ratio"
+      cpu_ratio=$(awk -v a="$ours_cpu_rate" -v b="$lammps_cpu_rate" 'BEGIN {printf "%.2f", a / b}')
+      printf "%-7s %-7s %-4s %-3s %14.4e %14.4e %7s %14.4e %14.4e %7s\n" "$n" "$steps" "$t" "$r" "$ours_rate" "$lammps_rate" "$ratio" \
+        "$ours_cpu_rate" "$lammps_cpu_rate" "$cpu_ratio"
       ours_rates+=("$ours_rate")
       lammps_rates+=("$lammps_rate")
+      ours_cpu_rates+=("$ours_cpu_rate")
+      lammps_cpu_rates+=("$lammps_cpu_rate")
     done
     mo=$(printf "%s\n" "${ours_rates[@]}" | median)
     ml=$(printf "%s\n" "${lammps_rates[@]}" | median)
-    summary+=("$(printf "%-7s %-4s %14.4e %14.4e %7.2f" "$n" "$t" "$mo" "$ml" "$(awk -v a="$mo" -v b="$ml" 'BEGIN {print a / b}')")")
+    mco=$(printf "%s\n" "${ours_cpu_rates[@]}" | median)
+    mcl=$(printf "%s\n" "${lammps_cpu_rates[@]}" | median)
+    summary+=("$(printf "%-7s %-4s %14.4e %14.4e %7.2f %14.4e %14.4e %7.2f" "$n" "$t" "$mo" "$ml" \
+      "$(awk -v a="$mo" -v b="$ml" 'BEGIN {print a / b}')" "$mco" "$mcl" "$(awk -v a="$mco" -v b="$mcl" 'BEGIN {print a / b}')")")
   done
 done
 echo
-echo "# medians (particle-steps per second)"
-printf "%-7s %-4s %14s %14s %7s\n" N thr ours lammps ratio
+echo "# medians (particle-steps per wall second, then per CPU second)"
+printf "%-7s %-4s %14s %14s %7s %14s %14s %7s\n" N thr ours lammps ratio ours_cpu lammps_cpu cpu_ratio
 printf "%s\n" "${summary[@]}"
+echo "# load after: $(cut -d' ' -f1-3 /proc/loadavg)"

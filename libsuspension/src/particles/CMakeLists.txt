@@ -6,7 +6,8 @@ add_library(suspension_particles STATIC
   cell_grid.cpp
   verlet_list.cpp
   pair_forces.cpp
-  channel_lattice.cpp)
+  channel_lattice.cpp
+  checkpoint.cpp)
 add_library(suspension::particles ALIAS suspension_particles)
 target_include_directories(suspension_particles PUBLIC
   $<BUILD_INTERFACE:${SUSPENSION_INCLUDE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -2,12 +2,13 @@
 // state (§2), the leap-frog step, measurements, health checks and checkpoints.
 #include <suspension/common/error.hpp>
 #include <suspension/particles/cell_grid.hpp>
+#include <suspension/particles/checkpoint.hpp>
 #include <suspension/particles/channel_lattice.hpp>
 #include <suspension/pd/particle_dynamics.hpp>
+#include <suspension/rigid/checkpoint.hpp>
 #include <suspension/rigid/placement.hpp>
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -440,57 +441,23 @@ void ParticleDynamics::check_health() const {
 }
 
 // ---------------------------------------------------------------------------- checkpoint
-namespace {
-std::vector<std::int64_t> to_int64(const std::vector<std::int32_t>& v) { return {v.begin(), v.end()}; }
-std::vector<std::int64_t> kinds_to_int64(const std::vector<Kind>& v) {
-  std::vector<std::int64_t> out;
-  out.reserve(v.size());
-  for (Kind k : v) out.push_back(static_cast<std::int64_t>(k));
-  return out;
-}
-}  // namespace
-
 void ParticleDynamics::write_checkpoint(h5::File& file, const std::string& group) const {
-  const auto& p = particles_;
-  const std::string g = group + "/";
   file.create_group(group);
   file.set_attribute(group, "method", "pd");
   file.set_attribute(group, "step", static_cast<std::int64_t>(step_));
-  file.set_attribute(group, "particles", static_cast<std::int64_t>(p.size()));
+  file.set_attribute(group, "particles", static_cast<std::int64_t>(particles_.size()));
   file.set_attribute(group, "discs", static_cast<std::int64_t>(discs_ ? discs_->count() : 0));
   file.set_attribute(group, "threads", static_cast<std::int64_t>(thread_count(params_)));
-  file.write(g + "x", p.x, "length");
-  file.write(g + "y", p.y, "length");
-  file.write(g + "vx", p.vx, "length/time");
-  file.write(g + "vy", p.vy, "length/time");
-  file.write(g + "fx", p.fx, "force");
-  file.write(g + "fy", p.fy, "force");
-  file.write(g + "kind", kinds_to_int64(p.kind));
-  file.write(g + "body", to_int64(p.body));
-  file.write(g + "tag", to_int64(p.tag));
+  particles::write_particles(file, group, particles_);
   // Positions at the last list build: the list (and so the summation order) is rebuilt
   // from them on resume, which makes the continuation bit-identical.
-  file.write(g + "list_x", list_.build_x(), "length");
-  file.write(g + "list_y", list_.build_y(), "length");
-  std::vector<std::int64_t> rng;
-  for (std::uint64_t w : random_.state()) rng.push_back(std::bit_cast<std::int64_t>(w));
-  file.write(g + "rng_state", rng);
-  if (discs_) {
-    const auto& d = *discs_;
-    file.write(g + "disc_x", d.x, "length");
-    file.write(g + "disc_y", d.y, "length");
-    file.write(g + "disc_angle", d.angle, "rad");
-    file.write(g + "disc_vx", d.vx, "length/time");
-    file.write(g + "disc_vy", d.vy, "length/time");
-    file.write(g + "disc_omega", d.omega, "rad/time");
-    file.write(g + "disc_fx", d.fx, "force");
-    file.write(g + "disc_fy", d.fy, "force");
-    file.write(g + "disc_torque", d.torque, "force*length");
-  }
+  file.write(group + "/list_x", list_.build_x(), "length");
+  file.write(group + "/list_y", list_.build_y(), "length");
+  particles::write_random(file, group + "/rng_state", random_);
+  if (discs_) rigid::write_discs(file, group, *discs_);
 }
 
 void ParticleDynamics::read_checkpoint(const h5::File& file, const std::string& group) {
-  const std::string g = group + "/";
   const std::string where = file.path().string() + ":" + group;
   if (!file.exists(group) || file.attribute_string(group, "method") != "pd") {
     throw Error(where + ": not a PD checkpoint");
@@ -502,52 +469,15 @@ void ParticleDynamics::read_checkpoint(const h5::File& file, const std::string& 
                 " discs, the scene builds " + std::to_string(particles_.size()) + " and " +
                 std::to_string(discs_ ? discs_->count() : 0) + " (different scene?)");
   }
-  auto doubles = [&](const std::string& name, std::size_t size) {
-    auto v = file.read_doubles(g + name);
-    if (v.size() != size) throw Error(where + "/" + name + ": wrong size");
-    return v;
-  };
-  auto ints = [&](const std::string& name, std::size_t size) {
-    auto v = file.read_ints(g + name);
-    if (v.size() != size) throw Error(where + "/" + name + ": wrong size");
-    return v;
-  };
   auto& p = particles_;
-  p.x = doubles("x", n);
-  p.y = doubles("y", n);
-  p.vx = doubles("vx", n);
-  p.vy = doubles("vy", n);
-  p.fx = doubles("fx", n);
-  p.fy = doubles("fy", n);
-  const auto kind = ints("kind", n), body = ints("body", n), tag = ints("tag", n);
-  for (std::size_t i = 0; i < n; ++i) {
-    p.kind[i] = static_cast<Kind>(kind[i]);
-    p.body[i] = static_cast<std::int32_t>(body[i]);
-    p.tag[i] = static_cast<std::int32_t>(tag[i]);
-  }
-  const auto rng = ints("rng_state", 4);
-  std::array<std::uint64_t, 4> state{};
-  for (std::size_t w = 0; w < 4; ++w) state[w] = std::bit_cast<std::uint64_t>(rng[w]);
-  random_.set_state(state);
-  if (discs_) {
-    auto& d = *discs_;
-    d.x = doubles("disc_x", nd);
-    d.y = doubles("disc_y", nd);
-    d.angle = doubles("disc_angle", nd);
-    d.vx = doubles("disc_vx", nd);
-    d.vy = doubles("disc_vy", nd);
-    d.omega = doubles("disc_omega", nd);
-    d.fx = doubles("disc_fx", nd);
-    d.fy = doubles("disc_fy", nd);
-    d.torque = doubles("disc_torque", nd);
-    d.index_members(p);
-  }
+  particles::read_particles(file, group, p);
+  particles::read_random(file, group + "/rng_state", random_);
+  if (discs_) rigid::read_discs(file, group, *discs_, p);
   step_ = file.attribute_int(group, "step");
   // Rebuild the list exactly as it was built, from the positions of its build.
-  const auto lx = doubles("list_x", n), ly = doubles("list_y", n);
   std::vector<double> keep_x = p.x, keep_y = p.y;
-  p.x = lx;
-  p.y = ly;
+  p.x = particles::read_doubles_sized(file, group + "/list_x", n);
+  p.y = particles::read_doubles_sized(file, group + "/list_y", n);
   rebuild_list(false);
   p.x = std::move(keep_x);
   p.y = std::move(keep_y);

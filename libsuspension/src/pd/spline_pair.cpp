@@ -12,12 +12,13 @@ namespace {
 // k = sum_n kappa_n tau^n, the terms tau^(n-7) and tau^(n-4) integrate to
 // tau^(n-6)/(n-6) and tau^(n-3)/(n-3), except n = 3 in the second: ln tau.
 double spline_primitive(const double kappa[5], double tau) {
+  // Integer powers by multiplication (the potential is summed over all pairs whenever
+  // the driver takes a sample: no std::pow here).
+  const double i1 = 1.0 / tau, i2 = i1 * i1, i3 = i2 * i1, i4 = i2 * i2, i5 = i4 * i1, i6 = i3 * i3;
+  const double first[5] = {-i6 / 6.0, -i5 / 5.0, -i4 / 4.0, -i3 / 3.0, -i2 / 2.0};  // tau^(n-6)/(n-6)
+  const double second[5] = {-i3 / 3.0, -i2 / 2.0, -i1, std::log(tau), tau};       // tau^(n-3)/(n-3), ln
   double sum = 0.0;
-  for (int n = 0; n < 5; ++n) {
-    const double first = std::pow(tau, n - 6) / (n - 6);
-    const double second = n == 3 ? std::log(tau) : std::pow(tau, n - 3) / (n - 3);
-    sum += kappa[n] * (first - second);
-  }
+  for (int n = 0; n < 5; ++n) sum += kappa[n] * (first[n] - second[n]);
   return sum;
 }
 }  // namespace

@@ -3,7 +3,8 @@
 add_library(suspension_rigid STATIC
   disc_shape.cpp
   rigid_discs.cpp
-  placement.cpp)
+  placement.cpp
+  checkpoint.cpp)
 add_library(suspension::rigid ALIAS suspension_rigid)
 target_include_directories(suspension_rigid PUBLIC
   $<BUILD_INTERFACE:${SUSPENSION_INCLUDE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
