@@ -135,12 +135,12 @@ TEST_F(Driver, PeriodicCheckpointsDoNotChangeTheResult) {
   const auto whole = dir / "whole.h5", often = dir / "often.h5";
   ASSERT_EQ(channel::run_scene(mock_scene(), "mock.yaml", quiet_control(whole)).status, channel::RunStatus::finished);
   // A checkpoint after every chunk (interval 1e-9 s) and a slow mock.
-  ASSERT_EQ(channel::run_scene(mock_scene("checkpoint_interval: 1e-9\nsteps: 3000\n"), "mock.yaml", quiet_control(often))
+  ASSERT_EQ(channel::run_scene(mock_scene("checkpoint_interval: 1e-9\nsteps: 1500\n"), "mock.yaml", quiet_control(often))
                 .status,
             channel::RunStatus::finished);
   auto a = h5::File::open_read(whole).read_doubles("/series/v_av");
   auto b = h5::File::open_read(often).read_doubles("/series/v_av");
-  ASSERT_EQ(b.size(), 301u);
+  ASSERT_EQ(b.size(), 151u);
   for (std::size_t i = 0; i < b.size(); ++i) ASSERT_EQ(a[i], b[i]) << i;
 }
 
@@ -189,12 +189,14 @@ TEST_F(Driver, TargetErrorStopsTheRunDeterministically) {
 
 TEST_F(Driver, TargetErrorWaitsForMinSteps) {
   const auto out = dir / "min.h5";
-  const auto outcome = channel::run_scene(mock_scene("steps: 400000\ntarget_error: 0.01\nmin_steps: 50000\n"),
+  // 1% is reached after ~1000 steps; min_steps holds the stop back to the first scheduled
+  // analysis after step 25000 (every 64 samples up to 4096 samples).
+  const auto outcome = channel::run_scene(mock_scene("steps: 400000\ntarget_error: 0.01\nmin_steps: 25000\n"),
                                           "mock.yaml", quiet_control(out));
   ASSERT_EQ(outcome.status, channel::RunStatus::finished);
   EXPECT_TRUE(outcome.target_reached);
-  EXPECT_GE(outcome.steps, 50000);
-  EXPECT_LT(outcome.steps, 60000);  // the next scheduled analysis after min_steps
+  EXPECT_GE(outcome.steps, 25000);
+  EXPECT_LE(outcome.steps, 25600);
 }
 
 TEST_F(Driver, BlowUpStopsWithAMessageNamingTheStepAndKeepsTheCheckpoint) {

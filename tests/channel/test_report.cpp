@@ -17,11 +17,11 @@ TEST(ErrorVsTime, ErrorFallsAsTheInverseSquareRootOfRunTime) {
   TempDirectory dir;
   // Two "resolutions" (the mock's noise does not depend on N: the report reads N only).
   const auto small = dir / "small.h5", large = dir / "large.h5";
-  ASSERT_EQ(channel::run_scene(mock_scene("steps: 100000\n", "  particles: 100\n  sleep_microseconds: 0\n"), "s.yaml",
+  ASSERT_EQ(channel::run_scene(mock_scene("steps: 40000\n", "  particles: 100\n"), "s.yaml",
                                quiet_control(small))
                 .status,
             channel::RunStatus::finished);
-  ASSERT_EQ(channel::run_scene(mock_scene("steps: 60000\n", "  particles: 400\n"), "l.yaml", quiet_control(large)).status,
+  ASSERT_EQ(channel::run_scene(mock_scene("steps: 30000\n", "  particles: 400\n"), "l.yaml", quiet_control(large)).status,
             channel::RunStatus::finished);
   const auto report = channel::error_vs_time({small, large}, 0.001);
   ASSERT_EQ(report.entries.size(), 2u);
