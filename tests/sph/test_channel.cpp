@@ -59,8 +59,8 @@ Relaxation fit_relaxation(const std::vector<double>& t, const std::vector<double
 
 TEST(SphChannel, PoiseuilleViscosityMatchesTheModel) {
   // Pure fluid, N = 32^2, the paper's equilibration, then the Poiseuille profile of the
-  // continuum viscosity; body force 1/20 of (8)'s so that the peak speed is 0.08 v_s (at
-  // this resolution (8) gives Mach 1.6). Over 4 viscous times the centre-of-mass velocity
+  // continuum viscosity; body force 1/5 of (8)'s so that the peak speed is 0.086 v_s (at
+  // this resolution (8) gives Mach 0.43). Over 4 viscous times the centre-of-mass velocity
   // relaxes to the steady value of the model's layered flow; the fit v_inf of
   // v_av(t) = v_inf + A exp(-t/tau) gives mu = rho_s g L^2 / (12 v_inf) (eq. 5).
   // Expected: mu = F mu_model with F = layered_shear_factor = 0.916 (the viscosity of (9)
@@ -71,7 +71,7 @@ TEST(SphChannel, PoiseuilleViscosityMatchesTheModel) {
   // lie within 0.5 a of the wall planes y = 0, L.
   Parameters p;
   p.fluid_particles = 32 * 32;
-  p.body_force = 6e-5 / 20.0;
+  p.body_force = 6e-5 / 5.0;
   p.threads = 1;
   SphSimulation sim(p);
   sim.prepare();
@@ -182,9 +182,9 @@ TEST(SphChannel, EquilibrationLeavesNoVoids) {
 }
 
 TEST(SphChannel, HighConcentrationOnTheLatticeRuns) {
-  // c = 0.6 (lattice placement), N = 100^2: equilibration, then 3000 steps of flow with half
-  // the body force of (8) (peak Mach 0.32 as at the paper's N0; (8) gives 0.64 at this N):
-  // no blow-up, no disc overlap, discs
+  // c = 0.6 (lattice placement), N = 100^2: equilibration, then 3000 steps of flow with the
+  // body force of (8) (peak Poiseuille Mach 0.14 at this N, 0.07 at N0): no blow-up, no
+  // disc overlap, discs
   // out of the walls (check_health), no merged fluid pairs. (The 9 x 9 lattice of R = L/20
   // leaves L/180 = 0.56 a between the outer discs and the walls at this N: the wall
   // clearance is lowered from 1 a to 0.5 a; at N = 4e4 it is 1.1 a.)
@@ -192,7 +192,6 @@ TEST(SphChannel, HighConcentrationOnTheLatticeRuns) {
   p.fluid_particles = 100 * 100;
   p.concentration = 0.6;
   p.wall_clearance = 0.5;
-  p.body_force = 6e-5 / 2.0;
   p.threads = 1;
   SphSimulation sim(p);
   ASSERT_NE(sim.discs(), nullptr);

@@ -88,8 +88,10 @@ TEST(TaitEquationOfState, ZeroAtReferenceAndBulkModulus) {
 TEST(MonaghanViscosity, SimplifiedFormEqualsEquation9) {
   // mu_i = alpha a_cut v_s rho_i / 8 makes 16 mu_i mu_j / (rho_i rho_j (mu_i + mu_j)) =
   // 16 nu / (rho_i + rho_j): equal to rounding (1e-13 relative).
-  const MonaghanViscosity visc(0.5, 0.75, 2.449, 0.001, 0.3);
-  EXPECT_NEAR(visc.kinematic_viscosity(), 0.5 * 0.75 * 2.449 / 8.0, 1e-15);
+  const MonaghanViscosity visc(0.5, 0.23, 0.75, 2.449, 0.001, 0.3);
+  EXPECT_NEAR(visc.kinematic_viscosity(), (0.5 / 8.0 + 0.23) * 0.75 * 2.449, 1e-15);
+  EXPECT_NEAR(MonaghanViscosity(0.5, 0.0, 0.75, 2.449, 0.001, 0.3).kinematic_viscosity(), 0.5 * 0.75 * 2.449 / 8.0,
+              1e-15);
   for (double rho_i : {0.9, 1.0, 1.1}) {
     for (double rho_j : {0.95, 1.05}) {
       for (double vr : {-0.3, 0.2}) {

@@ -130,6 +130,7 @@ TEST(PeriodicFluid, PressurePushesApartAndEnergyIsConservedWithoutViscosity) {
   PeriodicFluid::Params p;
   p.columns = p.rows = 16;
   p.alpha = 1e-12;
+  p.beta = 0.0;
   {
     PeriodicFluid two(p);  // one particle moved towards its +x neighbour is pushed back
     two.x[0] += 0.2 * p.spacing;

@@ -29,3 +29,10 @@ suspension_target_defaults(suspension_sph)
 if(SUSPENSION_INSTALL)
   install(TARGETS suspension_sph EXPORT suspensionTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endif()
+
+# Benchmark and stability scan (not tests; libsuspension/bench/sph, README.md "speed").
+foreach(tool sph_throughput sph_timestep_scan)
+  add_executable(${tool} ${PROJECT_SOURCE_DIR}/libsuspension/bench/sph/${tool}.cpp)
+  target_link_libraries(${tool} PRIVATE suspension_sph $<TARGET_NAME_IF_EXISTS:suspension_channel> suspension_common)
+  suspension_target_defaults(${tool})
+endforeach()

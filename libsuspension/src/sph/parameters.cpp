@@ -27,7 +27,7 @@ Derived derive(const Parameters& p) {
   d.fluid_density = d.mass / (d.spacing * d.spacing);
   d.eos_coefficient = p.stiffness * d.fluid_density * d.sound_speed * d.sound_speed;
   d.bulk_modulus = p.gamma * d.eos_coefficient;
-  d.kinematic_viscosity = p.alpha * d.cutoff * d.sound_speed / 8.0;
+  d.kinematic_viscosity = (p.alpha / 8.0 + p.beta) * d.cutoff * d.sound_speed;
   // (mg/f) at N0 gives g0 = (mg/f) f0 / m0; eq. (8): g1 = (N0/N1) g0.
   d.reference_body_force = p.body_force_on ? d.scale * p.body_force * p.force / p.mass : 0.0;
   d.radius = p.radius_over_length * d.length;

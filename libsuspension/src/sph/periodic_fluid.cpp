@@ -21,7 +21,7 @@ PeriodicFluid::PeriodicFluid(const Params& params) : p_(params) {
   skin_ = p_.skin * a;
   const double h = p_.cutoff_ratio * a;
   law_.kernel = SmoothingKernel(h);
-  law_.viscosity = MonaghanViscosity(p_.alpha, h, sound_speed_, p_.epsilon, a);
+  law_.viscosity = MonaghanViscosity(p_.alpha, p_.beta, h, sound_speed_, p_.epsilon, a);
   law_.core = CorePotential(p_.core_force * f, p_.core_cutoff * a);
   law_.mass = m;
   box_.lx = p_.columns * p_.spacing;

@@ -25,6 +25,7 @@ Parameters parameters_from_scene(yaml::Reader& scene, const channel::CommonOptio
   p.random_velocity = scene.number("random_velocity", p.random_velocity, yaml::non_negative());
   p.body_force = scene.number("body_force", p.body_force, yaml::non_negative());
   p.alpha = scene.number("alpha", p.alpha, {0.0, 10.0, true, false});
+  p.beta = scene.number("beta", p.beta, yaml::closed(0.0, 10.0));
   p.epsilon = scene.number("epsilon", p.epsilon, {0.0, 1.0, false, false});
   p.stiffness = scene.number("stiffness", p.stiffness, {0.0, 10.0, true, false});
   p.gamma = static_cast<int>(scene.integer("gamma", p.gamma, 1, 15));

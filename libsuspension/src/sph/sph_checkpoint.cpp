@@ -176,6 +176,7 @@ void SphSimulation::write_parameters(h5::File& file, const std::string& object) 
   put("eos_stiffness", p.stiffness, "1 (B / (rho0 v_s^2))");
   put_int("eos_gamma", p.gamma);
   put("viscosity_alpha", p.alpha, "1");
+  put("viscosity_beta", p.beta, "a_cut v_s (added kinematic viscosity; 0 = literal eq. 9)");
   put("viscosity_epsilon", p.epsilon, "1 (times a^2)");
   put("cutoff_ratio", p.cutoff_ratio, "1 (a_cut / a)");
   put("time_step_ratio", p.time_step, "t*");
@@ -214,7 +215,7 @@ void SphSimulation::write_parameters(h5::File& file, const std::string& object) 
   put("fluid_density", d.fluid_density, "mass/length^2 (rho0 = m / a0^2)");
   put("eos_coefficient", d.eos_coefficient, "mass/time^2 (B, 2D pressure)");
   put("bulk_modulus", d.bulk_modulus, "mass/time^2 (K = gamma B = rho0 v_s^2)");
-  put("kinematic_viscosity", d.kinematic_viscosity, "length^2/time (nu = alpha a_cut v_s / 8)");
+  put("kinematic_viscosity", d.kinematic_viscosity, "length^2/time (nu = (alpha/8 + beta) a_cut v_s)");
   put("model_viscosity", model_viscosity(), "mass/time (mu = nu rho0)");
   put("suspension_density", density_s_, "mass/length^2 (rho_s, eq. 5)");
   put("body_force_c0", d.reference_body_force, "length/time^2 (g at c = 0)");

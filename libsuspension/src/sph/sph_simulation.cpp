@@ -10,8 +10,6 @@
 #include <algorithm>
 #include <bit>
 #include <chrono>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -34,7 +32,8 @@ SphSimulation::SphSimulation(const Parameters& params)
       random_(params.seed) {
   const Derived& d = derived_;
   law_.kernel = SmoothingKernel(d.cutoff);
-  law_.viscosity = MonaghanViscosity(params_.alpha, d.cutoff, d.sound_speed, params_.epsilon, d.distance);
+  law_.viscosity =
+      MonaghanViscosity(params_.alpha, params_.beta, d.cutoff, d.sound_speed, params_.epsilon, d.distance);
   law_.core = CorePotential(d.core_force, d.core_cutoff);
   law_.mass = d.mass;
   eos_ = TaitEquationOfState(d.eos_coefficient, d.fluid_density, params_.gamma);

@@ -3,14 +3,16 @@
 //
 //   S_ij = - 16 mu_i mu_j / (rho_i rho_j (mu_i + mu_j)) * (v_ij . r_ij) / (r_ij^2 + eps a^2),
 //   mu_i = alpha a_cut v_s rho_i / 8,    alpha = 0.5, eps = 0.001 (§3),
-//   v_ij = v_j - v_i, r_ij = r_j - r_i  (so v_ij . r_ij = (v_i - v_j) . (r_i - r_j)).
-//
-// Since mu_i is proportional to rho_i, mu_i = nu rho_i with nu = alpha a_cut v_s / 8, the
-// prefactor simplifies exactly to 16 nu / (rho_i + rho_j) (one division per pair).
+//   v_ij = v_j - v_i, r_ij = r_j - r_i  (so v_ij . r_ij = (v_i - v_j) . (r_i - r_j)),
+// with the paper's second coefficient beta/(a_cut v_s) = 0.23, which §2.2 does not place,
+// read as a kinematic viscosity added in the same form (README, "choices: beta"):
+//   mu_i = nu rho_i,   nu = (alpha / 8 + beta) a_cut v_s   (beta in units of a_cut v_s).
+// beta = 0 is the literal (9). Since mu_i is proportional to rho_i the prefactor
+// simplifies exactly to 16 nu / (rho_i + rho_j) (one division per pair).
 //
 // Continuum limit (README.md, derivation): with e_ij = (r_i - r_j)/|r_i - r_j| in the
 // momentum equation, the term gives dv/dt = nu (lap v + 2 grad div v): a Newtonian fluid
-// of kinematic shear viscosity nu = alpha a_cut v_s / 8 in 2D (dynamic mu = rho nu), with
+// of kinematic shear viscosity nu (= alpha a_cut v_s / 8 for beta = 0) in 2D (mu = rho nu), with
 // the kernel normalised as in lucy_kernel.hpp. The factor 16 (= 2 (d+2) x 2 for the
 // harmonic mean) is what makes the 2D shear viscosity exactly mu; tests/sph checks it
 // by the decay of a shear wave and by Poiseuille flow.
@@ -21,12 +23,12 @@ namespace suspension::sph {
 class MonaghanViscosity {
  public:
   MonaghanViscosity() = default;
-  // alpha > 0, support a_cut > 0, sound speed v_s > 0, eps >= 0, a > 0 (the particle size
-  // of the eps a^2 regulariser).
-  MonaghanViscosity(double alpha, double support, double sound_speed, double epsilon, double distance)
-      : nu_(alpha * support * sound_speed / 8.0), eps_a2_(epsilon * distance * distance) {}
+  // alpha > 0, beta >= 0 (units of a_cut v_s), support a_cut > 0, sound speed v_s > 0,
+  // eps >= 0, a > 0 (the particle size of the eps a^2 regulariser).
+  MonaghanViscosity(double alpha, double beta, double support, double sound_speed, double epsilon, double distance)
+      : nu_((alpha / 8.0 + beta) * support * sound_speed), eps_a2_(epsilon * distance * distance) {}
 
-  // nu = alpha a_cut v_s / 8 (length^2/time), the kinematic viscosity of the model.
+  // nu = (alpha / 8 + beta) a_cut v_s (length^2/time), the kinematic viscosity of the model.
   double kinematic_viscosity() const noexcept { return nu_; }
   // mu_i = nu rho_i (mass/time in 2D).
   double dynamic_viscosity(double rho) const noexcept { return nu_ * rho; }

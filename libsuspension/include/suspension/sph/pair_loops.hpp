@@ -146,7 +146,7 @@ void add_fluid_forces(const particles::PairList& list, const Image& image, const
 struct WallPlanes {
   double length = 1;         // L
   bool mirror = true;        // false: wall particles at rest (the paper's literal walls)
-  double mirror_limit = 4;   // cap of beta (Morris et al. 1997 use 1.5 for curved walls)
+  double mirror_limit = 2;   // cap of beta (Morris et al. 1997 use 1.5; README)
   double min_distance = 0;   // floor of the fluid distance d_f in beta (length)
 
   // beta of Morris et al. (1997): the fluid-wall relative velocity is beta v_f, the wall

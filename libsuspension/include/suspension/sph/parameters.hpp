@@ -39,7 +39,8 @@ struct Parameters {
   // SPH parameters of §3.
   double stiffness = 1.0 / 7.0;   // B / (rho0 v_s^2)
   int gamma = 7;                  // Tait exponent
-  double alpha = 0.5;             // viscosity: mu_i = alpha a_cut v_s rho_i / 8
+  double alpha = 0.5;             // viscosity (9): mu_i = (alpha / 8 + beta) a_cut v_s rho_i
+  double beta = 0.23;             // beta / (a_cut v_s) of §3 (README: why it is added here; 0: literal (9))
   double epsilon = 0.001;         // regulariser eps of S_ij (times a^2)
   double cutoff_ratio = 2.5;      // a_cut / a: Lucy kernel support, and the cut-off of (6)
   double time_step = 0.02;        // dt / t*
@@ -53,7 +54,7 @@ struct Parameters {
   // Walls: two rows of fixed fluid particles (§2); their pressure is extrapolated from the
   // fluid (Adami et al. 2012), their velocity in S_ij mirrored (Morris et al. 1997).
   WallVelocity wall_velocity = WallVelocity::mirror;
-  double mirror_limit = 4.0;  // cap of Morris' beta
+  double mirror_limit = 2.0;  // cap of Morris' beta (README: 4 is unstable at c = 0.6)
   int wall_rows = 2;
 
   // Equilibration of §2.2: rho_ref = compression rho0, held for `hold`, then raised at a
@@ -94,7 +95,7 @@ struct Derived {
   double fluid_density = 0;         // rho0 = m / a0^2 (nominal)
   double eos_coefficient = 0;       // B
   double bulk_modulus = 0;          // K = gamma B = rho0 v_s^2
-  double kinematic_viscosity = 0;   // nu = alpha a_cut v_s / 8 (continuum limit, README)
+  double kinematic_viscosity = 0;   // nu = (alpha / 8 + beta) a_cut v_s (continuum limit, README)
   double reference_body_force = 0;  // g0 at c = 0: (N0/N) (mg/f)_0 f0 / m0
   double radius = 0;                // R
   std::int64_t discs = 0;           // N_p = round(c L^2 / (pi R^2))

@@ -31,7 +31,7 @@ class PeriodicFluid {
     double mass = 0.09;               // m
     double force = 0.3;               // f (core force constant)
     double cutoff_ratio = 2.5;        // a_cut / a
-    double alpha = 0.5, epsilon = 0.001;
+    double alpha = 0.5, beta = 0.23, epsilon = 0.001;  // as the channel (README)
     int gamma = 7;
     double stiffness = 1.0 / 7.0;     // B / (rho0 v_s^2)
     double sound_speed = 0;           // v_s; <= 0: sqrt(6 f a / m)
