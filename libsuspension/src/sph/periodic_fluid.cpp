@@ -104,12 +104,13 @@ void PeriodicFluid::step(double gx) {
     worst = std::max(worst, dx * dx + dy * dy);
   }
   if (worst > 0.25 * skin_ * skin_) rebuild();
-  // Velocity in S_ij: the estimate of v at the force time, v(t + dt) ~ v + (F/m + g) dt/2.
+  // Velocity in S_ij: the half-step velocity, or its extrapolation to the force time.
+  const double w = p_.extrapolate_velocity ? half : 0.0;
   ux_.resize(n);
   uy_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    ux_[i] = vx[i] + (fx[i] * inv_m + gx) * half;
-    uy_[i] = vy[i] + fy[i] * inv_m * half;
+    ux_[i] = vx[i] + (fx[i] * inv_m + gx) * w;
+    uy_[i] = vy[i] + fy[i] * inv_m * w;
   }
   compute_forces(ux_, uy_);
   for (std::size_t i = 0; i < n; ++i) {

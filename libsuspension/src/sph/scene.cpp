@@ -30,6 +30,8 @@ Parameters parameters_from_scene(yaml::Reader& scene, const channel::CommonOptio
   p.stiffness = scene.number("stiffness", p.stiffness, {0.0, 10.0, true, false});
   p.gamma = static_cast<int>(scene.integer("gamma", p.gamma, 1, 15));
   p.initial_flow = scene.choice("initial_flow", "poiseuille", {"poiseuille", "rest"}) == "poiseuille";
+  p.extrapolate_velocity =
+      scene.choice("viscous_velocity", "half_step", {"half_step", "extrapolated"}) == "extrapolated";
   p.skin = scene.number("skin", p.skin, {0.0, 2.0, true, false});
   p.disc_gap = scene.number("disc_gap", p.disc_gap, yaml::non_negative());
   p.wall_clearance = scene.number("wall_clearance", p.wall_clearance, yaml::non_negative());

@@ -194,6 +194,7 @@ void SphSimulation::write_parameters(h5::File& file, const std::string& object) 
   put("equilibration_ramp", p.ramp, "L/v_s");
   put("equilibration_settle", p.settle, "L/v_s");
   put_int("initial_flow", p.initial_flow ? 1 : 0);
+  file.set_attribute(object, "viscous_velocity", p.extrapolate_velocity ? "extrapolated" : "half_step");
   put("skin", p.skin, "a");
   put("disc_gap", p.disc_gap, "a");
   put("wall_clearance", p.wall_clearance, "a");

@@ -233,8 +233,10 @@ void SphSimulation::estimate_velocities(double half_dt, double g) {
   const double inv_m = 1.0 / derived_.mass;
   for (std::size_t i = 0; i < n; ++i) {
     if (p.kind[i] == Kind::fluid) {
-      ux_[i] = p.vx[i] + (p.fx[i] * inv_m + g) * half_dt;
-      uy_[i] = p.vy[i] + p.fy[i] * inv_m * half_dt;
+      // v(t + dt) ~ v(t + dt/2) + (F/m + g) dt/2, or the half-step velocity itself (README).
+      const double w = params_.extrapolate_velocity ? half_dt : 0.0;
+      ux_[i] = p.vx[i] + (p.fx[i] * inv_m + g) * w;
+      uy_[i] = p.vy[i] + p.fy[i] * inv_m * w;
     } else {
       ux_[i] = p.vx[i];  // walls: 0; members: the rigid-body velocity (unused by eq. 6)
       uy_[i] = p.vy[i];

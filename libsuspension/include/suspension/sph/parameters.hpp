@@ -69,6 +69,11 @@ struct Parameters {
   // u = g0 y (L - y) / (2 nu).
   bool initial_flow = true;
 
+  // Velocity in S_ij at the force time t + dt: the half-step velocity v(t + dt/2) (default;
+  // the explicit viscous term is then stable to lambda dt = 4) or its extrapolation
+  // v(t + dt/2) + (F/m + g) dt/2 (second order, stable to lambda dt = 2; README "stability").
+  bool extrapolate_velocity = false;
+
   // Construction details (as PD, see README).
   double skin = 0.3;             // (a): Verlet-list skin
   double disc_gap = 1.0;         // (a): minimum gap between disc surfaces at placement

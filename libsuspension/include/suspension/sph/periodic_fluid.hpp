@@ -39,6 +39,7 @@ class PeriodicFluid {
     double core_force = 5.0;          // f_core / f (as the channel, README)
     double core_cutoff = 1.0;         // a_core / a
     double time_step = 0.02;          // dt / t*, t* = 2 pi sqrt(m a / 6 f)
+    bool extrapolate_velocity = false;  // velocity in S_ij (as Parameters::extrapolate_velocity)
     double skin = 0.3;                // Verlet skin / a
     int threads = 1;
   };

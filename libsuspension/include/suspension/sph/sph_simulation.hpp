@@ -11,7 +11,7 @@
 // One step (kick-drift-kick, as PD):
 //   v += (F/m + g) dt/2;  x += v dt          (fluid; discs: V, omega, centre, angle)
 //   members placed rigidly; Verlet list rebuilt (spatial sort) if a particle moved more
-//   than skin/2; u = v + (F/m + g) dt/2 (the velocity estimate at the force time, for S_ij)
+//   than skin/2; u = v (the half-step velocity, in S_ij; README "stability")
 //   phases: density -> equation of state -> wall extrapolation -> forces (pair_loops.hpp,
 //   eq. 6 via pd::SplinePair / pd::RepulsivePair); disc force and torque;
 //   v += (F/m + g) dt/2.
