@@ -21,3 +21,7 @@ cases:
     what: "ten times the paper's body force (mg/f = 2.58e-4): Re ~ 10 x 30 at c = 0.3"
     concentration: 0.3
     keys: {body_force: 2.58e-4}
+  - name: jamming-c0.6-tight
+    what: "c = 0.6 with smaller placement gaps (0.25 a between discs and from the walls): the 76 discs fit the 9 x 9 lattice at N = 4900"
+    concentration: 0.6
+    keys: {disc_gap: 0.25, wall_clearance: 0.25}

@@ -215,7 +215,9 @@ ExtremeOutcome run_extremes(const ExtremeScene& scene, const CampaignControl& co
                            [&stop] { return stop.load(); }, common.file);
     const auto total = plan.runs.size();
     std::size_t ended = total - queue.size();
-    auto last = std::chrono::steady_clock::now();
+    const std::size_t ended_before = ended;
+    const auto started = std::chrono::steady_clock::now();
+    auto last = started;
     while (true) {
       if (!stopping && control.stop_requested && control.stop_requested()) stopping = stop = true;
       while (!stopping && pool.free_slots() > 0 && !queue.empty()) {
@@ -235,6 +237,11 @@ ExtremeOutcome run_extremes(const ExtremeScene& scene, const CampaignControl& co
         }
         p.running = p.running_labels.size();
         p.fraction_done = (static_cast<double>(ended) + in_flight) / static_cast<double>(total);
+        p.elapsed_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        const double done_now = static_cast<double>(ended - ended_before) + in_flight;
+        if (done_now > 0.02 && p.elapsed_seconds > 2) {
+          p.eta_seconds = (static_cast<double>(total - ended) - in_flight) * p.elapsed_seconds / done_now;
+        }
         control.progress(p);
       }
       if (pool.idle() && (queue.empty() || stopping)) break;
