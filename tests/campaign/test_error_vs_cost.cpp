@@ -92,6 +92,10 @@ TEST(ErrorVsCost, SubCampaignsOfASyntheticMaronPierceCampaign) {
   // five realizations beat two.
   ASSERT_TRUE(row(2, 1.0).valid);
   EXPECT_LT(full.c_star_stderr, row(2, 1.0).c_star_stderr);
+  // One realization has the error of one placement, not the tiny within-run error alone:
+  // sqrt(5) times that of five (the same spread divided by sqrt(k)), within 20 %.
+  ASSERT_TRUE(row(1, 1.0).valid);
+  EXPECT_NEAR(row(1, 1.0).c_star_stderr / full.c_star_stderr, std::sqrt(5.0), 0.2 * std::sqrt(5.0));
   EXPECT_TRUE(table.fit_valid) << table.note;
   if (plot::available()) {
     campaign::plot_error_vs_cost(table, "synthetic", dir.path() / "cost.png");

@@ -40,27 +40,31 @@ Window window_of(const SteadySeries& s, int threads, double fraction) {
 
 struct Mean {
   double mean = 0, stderr_mean = 0;
-  int count = 0;
 };
 
-Mean mean_of(const std::vector<Window>& windows) {
+// The mean of the first k windows, with the error a k-realization campaign has: the
+// run-to-run standard deviation measured on all realizations (at this window length),
+// divided by sqrt(k). (A sub-campaign's own estimate of its spread is noisy for small k,
+// and impossible for k = 1, where only the within-run error would be left: it misses the
+// placement spread entirely.) With a single realization in all, its within-run error.
+Mean mean_of(const std::vector<Window>& all, std::size_t k) {
   Mean m;
-  m.count = static_cast<int>(windows.size());
-  if (windows.empty()) return m;
-  const double n = static_cast<double>(windows.size());
-  double sum = 0, err2 = 0;
-  for (const auto& w : windows) {
-    sum += w.mu;
-    err2 += w.stderr_mu * w.stderr_mu;
-  }
-  m.mean = sum / n;
-  if (windows.size() == 1) {
-    m.stderr_mean = windows.front().stderr_mu;  // as table.hpp: no spread with one run
+  const std::size_t used = std::min(k, all.size());
+  if (used == 0) return m;
+  double sum = 0;
+  for (std::size_t i = 0; i < used; ++i) sum += all[i].mu;
+  m.mean = sum / static_cast<double>(used);
+  if (all.size() == 1) {
+    m.stderr_mean = all.front().stderr_mu;
     return m;
   }
+  double mean_all = 0;
+  for (const auto& w : all) mean_all += w.mu;
+  mean_all /= static_cast<double>(all.size());
   double ss = 0;
-  for (const auto& w : windows) ss += (w.mu - m.mean) * (w.mu - m.mean);
-  m.stderr_mean = std::sqrt(ss / (n - 1) / n);
+  for (const auto& w : all) ss += (w.mu - mean_all) * (w.mu - mean_all);
+  const double sd = std::sqrt(ss / static_cast<double>(all.size() - 1));
+  m.stderr_mean = sd / std::sqrt(static_cast<double>(used));
   return m;
 }
 
@@ -96,20 +100,27 @@ ErrorVsCost error_vs_cost(const CampaignScene& scene, const std::vector<RunRecor
       closure::FitData data;
       double cpu = 0;
       for (const auto& method : scene.methods) {
-        std::map<double, std::vector<Window>> by_c;
+        // Every realization's window (in realization order); the first k make the sub-campaign.
+        std::map<double, std::vector<std::pair<int, Window>>> by_c;
         for (const auto& [r, s] : series) {
-          if (r->group != method || r->realization > k) continue;
+          if (r->group != method) continue;
           const auto w = window_of(s, r->threads, f);
           if (!w.ok) continue;
-          by_c[r->concentration].push_back(w);
-          cpu += w.cpu_seconds;
+          by_c[r->concentration].emplace_back(r->realization, w);
+          if (r->realization <= k) cpu += w.cpu_seconds;
         }
-        const auto zero = by_c.find(0.0);
-        if (zero == by_c.end()) continue;
-        const Mean m0 = mean_of(zero->second);
-        for (const auto& [c, windows] : by_c) {
+        std::map<double, std::vector<Window>> ordered;
+        for (auto& [c, list] : by_c) {
+          std::sort(list.begin(), list.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+          for (const auto& [realization, w] : list) ordered[c].push_back(w);
+        }
+        const auto zero = ordered.find(0.0);
+        if (zero == ordered.end()) continue;
+        const auto kk = static_cast<std::size_t>(k);
+        const Mean m0 = mean_of(zero->second, kk);
+        for (const auto& [c, windows] : ordered) {
           if (c <= 0) continue;
-          const Mean m = mean_of(windows);
+          const Mean m = mean_of(windows, kk);
           const double mu_r = m.mean / m0.mean;
           const double rel = m.stderr_mean / m.mean, rel0 = m0.stderr_mean / m0.mean;
           const double sigma = mu_r * std::sqrt(rel * rel + rel0 * rel0);
@@ -158,6 +169,7 @@ std::string error_vs_cost_csv(const ErrorVsCost& table) {
   out << "# uncertainty of the fitted c* (" << table.model
       << ") against CPU-hours, from sub-campaigns of the finished runs\n";
   out << "# realizations k: the first k placements per concentration; window_fraction f: of each steady window\n";
+  out << "# errors of a sub-campaign: the run-to-run standard deviation (all realizations, same window) / sqrt(k)\n";
   if (table.fit_valid) {
     char line[256];
     std::snprintf(line, sizeof line, "# power law: c_star_stderr = %.6g * cpu_hours^-%.4g (exponent +- %.2g)\n",
@@ -185,8 +197,8 @@ void plot_error_vs_cost(const ErrorVsCost& table, const std::string& title, cons
   for (const auto& r : table.rows) {
     if (!r.valid) continue;
     auto& s = by_k[r.realizations];
-    s.title = std::to_string(r.realizations) + " realization" + (r.realizations > 1 ? "s" : "") +
-              " (windows 1/8 ... 1)";
+    s.title = "first " + std::to_string(r.realizations) + " realization" + (r.realizations > 1 ? "s" : "") +
+              " per c (windows 1/8 ... 1)";
     s.style = "linespoints";
     s.x.push_back(r.cpu_hours);
     s.y.push_back(r.c_star_stderr);
@@ -197,7 +209,7 @@ void plot_error_vs_cost(const ErrorVsCost& table, const std::string& title, cons
   if (table.fit_valid && t_max > t_min) {
     plot::Series law;
     char text[128];
-    std::snprintf(text, sizeof text, "fit %.3g t^{-%.2f}", table.fit.prefactor, table.fit.exponent);
+    std::snprintf(text, sizeof text, "fit %.3g (CPU-hours)^{%+.2f}", table.fit.prefactor, -table.fit.exponent);
     law.title = text;
     law.extra = "dt 2 lw 2";
     for (int i = 0; i <= 20; ++i) {

@@ -3,9 +3,12 @@
 // measured on the production runs themselves by re-analysing cheaper sub-campaigns:
 //   - the first k realizations of every concentration (k = 1 ... realizations), and
 //   - the first fraction f of each run's steady averaging window (f = 1/8, 1/4, 1/2, 1).
-// Each (k, f) gives a table built exactly like the full one (table.hpp: eq. 5 on the
-// window mean, mu_r = mu_s/mu0, the standard error over realizations, with the within-run
-// blocking error when k = 1) and a Maron-Pierce fit; its cost is the CPU time of those
+// Each (k, f) gives a table built like the full one (table.hpp: eq. 5 on the window mean,
+// mu_r = mu_s/mu0 from the mean of the first k realizations) whose errors are those a
+// k-realization campaign has: the run-to-run standard deviation at that window length,
+// measured on all realizations, over sqrt(k) (a sub-campaign's own spread is too noisy for
+// small k, and for k = 1 only the within-run error would be left, which misses the
+// placement spread); then a Maron-Pierce fit. Its cost is the CPU time of those
 // runs up to the end of the shortened window (relaxation included: a shorter run must
 // relax too), CPU = wall x OpenMP threads. A power law stderr = A (CPU-hours)^-p is
 // fitted over the rows (p = 1/2 for purely statistical error).
