@@ -89,7 +89,8 @@ expect_error "bad.yaml: key 'parameters.c_star': value '1.5e'" closure eval bad.
 "$exe" closure plot kd.csv kd-closure.yaml two.yaml --log-y -o files.png > /dev/null
 
 # demo
-out=$("$exe" demo -o demo)
+# only the closure stages: the pd-campaign and frac1d stages take minutes and are the main job
+out=$("$exe" demo -o demo --only closure-fit,regularization)
 expect_in "$out" "demo done" "demo finishes"
 expect_in "$out" "Maron-Pierce recovers c\*" "demo fit"
 for f in synthetic-table.csv fit-report.txt closure.yaml; do
