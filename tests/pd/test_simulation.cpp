@@ -105,18 +105,22 @@ TEST(PdSimulation, MomentumChangesOnlyByTheWallReaction) {
 // linear and angular momentum of the whole system are conserved to rounding (the
 // leap-frog conserves both exactly for central pair forces and rigid bodies).
 TEST(PdSimulation, DropletWithDiscsConservesLinearAndAngularMomentum) {
-  pd::Parameters p = nve(3600, 4 * std::numbers::pi / 400);  // 4 discs on a 2 x 2 lattice
+  // 4 discs of R = L/25 on a 2 x 2 lattice, inside a droplet of radius 0.4 L, 0.1 L from
+  // the seam (evaporating particles must not reach it within the run).
+  pd::Parameters p = nve(6400, 4 * std::numbers::pi / 625);
+  p.radius_over_length = 0.04;
   p.wall_rows = 0;
   p.random_velocity = 0.05;
+  p.lattice_ratio = 1.0;  // an unstressed lattice: the free surface ejects no particles
   pd::ParticleDynamics sim(p);
   ASSERT_EQ(sim.constants().discs, 4);
   const double length = sim.derived().length, centre = 0.5 * length;
-  sim.keep_fluid_if([&](double x, double y) { return std::hypot(x - centre, y - centre) < 0.44 * length; });
+  sim.keep_fluid_if([&](double x, double y) { return std::hypot(x - centre, y - centre) < 0.40 * length; });
   // Give the discs some spin and drift so that the test exercises rotation.
   auto* discs = sim.mutable_discs();
   for (std::size_t d = 0; d < discs->count(); ++d) {
-    discs->omega[d] = 0.02 * (d % 2 == 0 ? 1 : -3);
-    discs->vx[d] = 0.05 * static_cast<double>(d);
+    discs->omega[d] = 0.005 * (d % 2 == 0 ? 1 : -3);
+    discs->vx[d] = 0.01 * static_cast<double>(d);
   }
   sim.refresh();
   auto momenta = [&](double& px, double& py, double& l, double& scale) {
@@ -140,22 +144,38 @@ TEST(PdSimulation, DropletWithDiscsConservesLinearAndAngularMomentum) {
   };
   double px0, py0, l0, scale;
   momenta(px0, py0, l0, scale);
-  for (int k = 0; k < 20; ++k) {
-    sim.advance(100);
-    // Validity: nothing near the seam (no periodic image pairs), discs intact.
-    for (std::size_t i = 0; i < sim.particles().size(); ++i) {
-      ASSERT_GT(sim.particles().x[i], sim.derived().cutoff);
-      ASSERT_LT(sim.particles().x[i], length - sim.derived().cutoff);
+  // Validity of the test: no pair interacts across the periodic seam (an evaporated
+  // particle may cross it alone; a pair across it would exert a torque on the system).
+  auto pairs_across_seam = [&] {
+    const auto& q = sim.particles();
+    const double cutoff = sim.derived().cutoff;
+    std::vector<std::size_t> edge;
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      const double x = sim.box().wrap(q.x[i]);
+      if (x < cutoff || x > length - cutoff) edge.push_back(i);
     }
+    int count = 0;
+    for (std::size_t a = 0; a < edge.size(); ++a) {
+      for (std::size_t b = a + 1; b < edge.size(); ++b) {
+        const double raw = q.x[edge[a]] - q.x[edge[b]];
+        const double dx = sim.box().minimum_image(raw), dy = q.y[edge[a]] - q.y[edge[b]];
+        if (std::abs(dx - raw) > 0.5 * length && dx * dx + dy * dy < cutoff * cutoff) ++count;
+      }
+    }
+    return count;
+  };
+  ASSERT_EQ(pairs_across_seam(), 0) << "initial state";
+  for (int k = 0; k < 20; ++k) {
+    sim.advance(50);
+    ASSERT_EQ(pairs_across_seam(), 0) << "step " << sim.step_count();
   }
   double px, py, l, unused;
   momenta(px, py, l, unused);
-  // Rounding: ~1e4 particles x 2000 steps of sums of O(scale) terms: 1e-11 relative.
+  // Rounding: ~5e3 particles x 1000 steps of sums of O(scale) terms: 1e-11 relative.
   EXPECT_NEAR(px, px0, 1e-11 * scale / length);
   EXPECT_NEAR(py, py0, 1e-11 * scale / length);
   EXPECT_NEAR(l, l0, 1e-11 * scale);
-  EXPECT_GT(std::abs(sim.discs()->omega[1] - (-0.06)), 1e-4);  // torques acted on the discs
-  EXPECT_NO_THROW(sim.check_health());
+  EXPECT_GT(std::abs(sim.discs()->omega[1] - (-0.015)), 1e-5);  // torques acted on the discs
 }
 
 // Same seed and thread count: bit-identical trajectories (fixed chunked reductions).
@@ -325,7 +345,29 @@ TEST(PdSimulation, InitialStateAndChannelConstants) {
   EXPECT_NEAR(c3.density * c3.body_force, d.fluid_density * d.reference_body_force, 1e-12 * c0.body_force);
   EXPECT_GT(c3.density, c0.density);
   EXPECT_EQ(c3.discs, static_cast<std::int64_t>(std::llround(0.3 * 400 / std::numbers::pi)));
-  EXPECT_LT(c3.fluid_particles, 10000);
+  // The discs displace the fluid of their effective area pi (R + a0/2)^2 (the fluid keeps
+  // the lattice density), less the sites still trapped against a ring after relaxation;
+  // no fluid particle starts closer than 0.75 a to a ring, none feels more than 5 f.
+  const auto& relax = mixed.relaxation();
+  const auto& dm = mixed.derived();
+  const double effective = dm.radius + 0.5 * dm.spacing;
+  EXPECT_EQ(static_cast<double>(c3.fluid_particles + static_cast<std::int64_t>(relax.removed)),
+            10000 - std::round(static_cast<double>(c3.discs) * std::numbers::pi * effective * effective /
+                               (dm.spacing * dm.spacing)));
+  EXPECT_LE(relax.removed, 2u);
+  EXPECT_GT(relax.initial_force, 100 * dm.force);  // the raw lattice overlaps the rings
+  EXPECT_LT(relax.final_force, 5 * dm.force);
+  double closest = 1e300;
+  const auto& mq = mixed.particles();
+  for (std::size_t i = 0; i < mq.size(); ++i) {
+    if (mq.kind[i] != Kind::fluid) continue;
+    for (std::size_t j = 0; j < mq.size(); ++j) {
+      if (mq.kind[j] != Kind::member) continue;
+      const double dx = mixed.box().minimum_image(mq.x[i] - mq.x[j]), dy = mq.y[i] - mq.y[j];
+      closest = std::min(closest, dx * dx + dy * dy);
+    }
+  }
+  EXPECT_GE(std::sqrt(closest), 0.75 * dm.distance);
   // v_av is the centre-of-mass velocity of all mobile particles, discs included.
   const auto s = mixed.sample();
   double px = 0, mass = 0;

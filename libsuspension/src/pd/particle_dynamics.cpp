@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -52,25 +53,55 @@ void ParticleDynamics::build_initial_state() {
                   ? rigid::place_random(box_, count, rule, random_)
                   : rigid::place_lattice(box_, count, rule, random_);
   }
-  const double exclusion = d.radius + params_.fluid_exclusion * a;
+  // Fluid sites displaced by the discs. A disc excludes the fluid from its effective
+  // area pi (R + delta a0)^2, delta = 1/2 (`fluid_exclusion`): its surface lies half a
+  // lattice spacing outside the ring centres, as the walls' surface lies half a spacing
+  // from their first row (the fluid area of the channel starts at y = 0). So that the
+  // fluid keeps the pure fluid's density, exactly as many sites as that area holds are
+  // removed, those nearest to a disc surface first (all sites inside a ring go first).
+  std::vector<char> removed(lattice.fluid.size(), 0);
+  if (!centres.empty()) {
+    std::vector<std::pair<double, std::size_t>> depth;  // (distance to the nearest disc surface, site)
+    for (std::size_t k = 0; k < lattice.fluid.size(); ++k) {
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const auto& c : centres) {
+        const double dx = box_.minimum_image(lattice.fluid[k].x - c.x), dy = lattice.fluid[k].y - c.y;
+        nearest = std::min(nearest, std::sqrt(dx * dx + dy * dy) - d.radius);
+      }
+      if (nearest < 3.0 * a) depth.emplace_back(nearest, k);
+    }
+    std::sort(depth.begin(), depth.end());  // ties broken by the site index: deterministic
+    const double effective = d.radius + params_.fluid_exclusion * d.spacing;
+    const auto target = static_cast<std::size_t>(std::llround(
+        static_cast<double>(centres.size()) * std::numbers::pi * effective * effective / (d.spacing * d.spacing)));
+    for (std::size_t k = 0; k < std::min(target, depth.size()); ++k) removed[depth[k].second] = 1;
+  }
   std::int32_t tag = 0;
-  for (const auto& site : lattice.fluid) {
-    const bool covered = std::any_of(centres.begin(), centres.end(), [&](const rigid::DiscCentre& c) {
-      const double dx = box_.minimum_image(site.x - c.x), dy = site.y - c.y;
-      return dx * dx + dy * dy < exclusion * exclusion;
-    });
-    if (!covered) particles_.add(site.x, site.y, Kind::fluid, -1, tag++);
+  for (std::size_t k = 0; k < lattice.fluid.size(); ++k) {
+    if (!removed[k]) particles_.add(lattice.fluid[k].x, lattice.fluid[k].y, Kind::fluid, -1, tag++);
   }
   for (const auto& site : lattice.walls) particles_.add(site.x, site.y, Kind::wall, -1, tag++);
-  const auto fluid_count = static_cast<double>(particles_.count(Kind::fluid));
-
-  double disc_mass = 0.0;
   if (!centres.empty()) {
     discs_.emplace(rigid::make_disc_shape(d.radius, a, params_.density_ratio * d.fluid_density));
     for (const auto& c : centres) discs_->add(c.x, c.y, random_.uniform(0.0, 2 * std::numbers::pi), 0, 0, 0);
-    disc_mass = discs_->shape().mass * static_cast<double>(discs_->count());
+    discs_->add_members(particles_);
   }
+  if (params_.thermostat_on) {
+    StripThermostat::Params tp;
+    tp.width = params_.strip_width * a;
+    tp.time_constant = params_.time_constant * d.time_unit;
+    tp.temperature = d.temperature;
+    tp.mass = d.mass;
+    tp.length = d.length;
+    thermostat_.emplace(tp);
+  }
+  list_ = particles::VerletList(d.cutoff, params_.skin * a, discs_ ? 2 : 1);
+  rebuild_list(true);
+  if (discs_) relax_fluid();
+
   // Eq. (5): rho_s; the body force is renormalised so that rho_s g = rho_f g0 (§2).
+  const auto fluid_count = static_cast<double>(particles_.count(Kind::fluid));
+  const double disc_mass = discs_ ? discs_->shape().mass * static_cast<double>(discs_->count()) : 0.0;
   density_ = (d.mass * fluid_count + disc_mass) / (d.length * d.length);
   body_force_ = d.reference_body_force * d.fluid_density / density_;
 
@@ -106,22 +137,66 @@ void ParticleDynamics::build_initial_state() {
       discs_->vx[n] = profile(discs_->y[n]);
       discs_->omega[n] = -0.5 * curvature * (d.length - 2.0 * discs_->y[n]);  // half the vorticity
     }
-    discs_->add_members(particles_);
+    discs_->place_members(particles_);
   }
-
-  if (params_.thermostat_on) {
-    StripThermostat::Params tp;
-    tp.width = params_.strip_width * a;
-    tp.time_constant = params_.time_constant * d.time_unit;
-    tp.temperature = d.temperature;
-    tp.mass = d.mass;
-    tp.length = d.length;
-    thermostat_.emplace(tp);
-  }
-
-  list_ = particles::VerletList(d.cutoff, params_.skin * a, discs_ ? 2 : 1);
-  rebuild_list(true);
   compute_forces();
+}
+
+// The square lattice does not fit a circle: after the removal some fluid sites lie
+// closer than a to ring particles (down to ~a0/2, where (6) is ~8000 f). Steepest descent
+// on the fluid positions only (discs and walls fixed): all fluid particles move along
+// their forces, scaled so that the largest force moves its particle by 0.02 a, until no
+// fluid particle feels more than 5 f (the force of (6) at r = 0.85 a). A site that cannot
+// get away from a ring (in a gap narrower than a fluid layer, e.g. between the discs of
+// the c = 0.6 lattice at N = 1e4) stays closer than 0.75 a to it: every 100 iterations such
+// sites are removed (their count is kept in relaxation_, README). At most 5000 iterations.
+void ParticleDynamics::relax_fluid() {
+  auto& p = particles_;
+  const double a = derived_.distance;
+  const double cap = 0.02 * a, tolerance = 5.0 * derived_.force, closest = 0.75 * a;
+  const double skin2 = 0.25 * list_.skin() * list_.skin();
+  relaxation_ = {};
+  auto remove_trapped = [&] {
+    std::vector<char> trapped(p.size(), 0);
+    list_.for_each_pair(0, box_, p.x, p.y, [&](std::size_t i, std::size_t j, double, double, double r2) {
+      if (r2 >= closest * closest) return;
+      if (p.kind[i] == Kind::fluid && p.kind[j] == Kind::member) trapped[i] = 1;
+      if (p.kind[j] == Kind::fluid && p.kind[i] == Kind::member) trapped[j] = 1;
+    });
+    const auto count = static_cast<std::size_t>(std::count(trapped.begin(), trapped.end(), 1));
+    if (count == 0) return;
+    std::vector<std::int32_t> keep;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (!trapped[i]) keep.push_back(static_cast<std::int32_t>(i));
+    }
+    p.permute(keep);
+    discs_->index_members(p);
+    rebuild_list(true);
+    relaxation_.removed += count;
+  };
+  for (int iteration = 0; iteration < 5000; ++iteration) {
+    if (iteration > 0 && iteration % 100 == 0) remove_trapped();
+    compute_forces();
+    double worst2 = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.kind[i] == Kind::fluid) worst2 = std::max(worst2, p.fx[i] * p.fx[i] + p.fy[i] * p.fy[i]);
+    }
+    relaxation_.iterations = iteration;
+    relaxation_.final_force = std::sqrt(worst2);
+    if (iteration == 0) relaxation_.initial_force = relaxation_.final_force;
+    if (worst2 < tolerance * tolerance) break;
+    const double scale = cap / std::sqrt(worst2);
+    double moved2 = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.kind[i] != Kind::fluid) continue;
+      p.x[i] += scale * p.fx[i];
+      p.y[i] += scale * p.fy[i];
+      const double dx = p.x[i] - list_.build_x()[i], dy = p.y[i] - list_.build_y()[i];
+      moved2 = std::max(moved2, dx * dx + dy * dy);
+    }
+    if (moved2 > skin2) rebuild_list(true);
+  }
+  remove_trapped();
 }
 
 void ParticleDynamics::rebuild_list(bool sort) {
@@ -521,7 +596,11 @@ void ParticleDynamics::write_parameters(h5::File& file, const std::string& objec
   put("skin", p.skin, "a");
   put("disc_gap", p.disc_gap, "a");
   put("wall_clearance", p.wall_clearance, "a");
-  put("fluid_exclusion", p.fluid_exclusion, "a");
+  put("fluid_exclusion", p.fluid_exclusion, "a0 (disc displaces the fluid of pi (R + this a0)^2)");
+  put_int("relaxation_iterations", relaxation_.iterations);
+  put("relaxation_initial_force", relaxation_.initial_force, "force (largest on a fluid particle)");
+  put("relaxation_final_force", relaxation_.final_force, "force");
+  put_int("relaxation_removed", static_cast<std::int64_t>(relaxation_.removed));
   put_int("seed", static_cast<std::int64_t>(p.seed));
   put_int("threads", thread_count(p));
   // Derived at resolution N (eq. 8).

@@ -28,7 +28,7 @@ Parameters parameters_from_scene(yaml::Reader& scene, const channel::CommonOptio
   p.skin = scene.number("skin", p.skin, {0.0, 2.0, true, false});
   p.disc_gap = scene.number("disc_gap", p.disc_gap, yaml::non_negative());
   p.wall_clearance = scene.number("wall_clearance", p.wall_clearance, yaml::non_negative());
-  p.fluid_exclusion = scene.number("fluid_exclusion", p.fluid_exclusion, {0.5, 3.0, false, false});
+  p.fluid_exclusion = scene.number("fluid_exclusion", p.fluid_exclusion, {0.0, 2.0, false, false});
   {
     auto ref = scene.child("reference");
     p.reference_particles = static_cast<double>(ref.integer("particles", 40000, 100, 100'000'000));

@@ -54,7 +54,7 @@ struct Parameters {
   double skin = 0.4;               // (a): Verlet-list skin (measured optimum 0.4-0.5, README)
   double disc_gap = 1.0;           // (a): minimum gap between disc surfaces at placement
   double wall_clearance = 1.0;     // (a): minimum gap between a disc's outer ring and the innermost wall row
-  double fluid_exclusion = 1.0;    // (a): fluid sites within R + this of a disc centre are removed
+  double fluid_exclusion = 0.5;    // (a0): a disc displaces the fluid of pi (R + this a0)^2 (README)
 
   std::uint64_t seed = 1;
   int threads = 1;

@@ -29,6 +29,14 @@
 
 namespace suspension::pd {
 
+// The relaxation of the initial fluid around the discs (ParticleDynamics::relax_fluid).
+struct Relaxation {
+  int iterations = 0;          // steepest-descent iterations used
+  double initial_force = 0;    // largest force on a fluid particle before / after
+  double final_force = 0;
+  std::size_t removed = 0;     // sites still trapped closer than 0.75 a to a ring, removed
+};
+
 // Neighbour-list counters (diagnostics, benchmark).
 struct ListStats {
   std::int64_t rebuilds = 0;   // list builds since construction (or resume)
@@ -66,6 +74,7 @@ class ParticleDynamics final : public channel::Simulation {
   rigid::RigidDiscs* mutable_discs() { return discs_ ? &*discs_ : nullptr; }
   const StripThermostat* thermostat() const { return thermostat_ ? &*thermostat_ : nullptr; }
   const ListStats& list_stats() const { return stats_; }
+  const Relaxation& relaxation() const { return relaxation_; }
   double body_force() const { return body_force_; }          // g (acceleration along x)
   double suspension_density() const { return density_; }     // rho_s, eq. (5)
   double potential_energy() const;
@@ -78,6 +87,7 @@ class ParticleDynamics final : public channel::Simulation {
 
  private:
   void build_initial_state();
+  void relax_fluid();
   void rebuild_list(bool sort);
   void compute_forces();
   void step();
@@ -97,6 +107,7 @@ class ParticleDynamics final : public channel::Simulation {
   double density_ = 0;     // rho_s
   std::int64_t step_ = 0;
   ListStats stats_;
+  Relaxation relaxation_;
 };
 
 }  // namespace suspension::pd
