@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   sp.fluid_particles = n;
   sp.threads = threads;
   sp.seed = 7;
+  if (const char* skin = std::getenv("SPH_SKIN")) sp.skin = std::atof(skin);  // tuning only
   suspension::sph::SphSimulation sph(sp);
   sph.prepare();
   sph.advance(warmup);

@@ -26,6 +26,8 @@ target_link_libraries(suspension_sph
   PRIVATE $<BUILD_INTERFACE:suspension_common>
           $<BUILD_INTERFACE:$<TARGET_NAME_IF_EXISTS:suspension_channel>>)
 suspension_target_defaults(suspension_sph)
+# sqrt without the errno branch in the pair loops (arguments are sums of squares, never < 0).
+target_compile_options(suspension_sph PRIVATE -fno-math-errno)
 if(SUSPENSION_INSTALL)
   install(TARGETS suspension_sph EXPORT suspensionTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endif()

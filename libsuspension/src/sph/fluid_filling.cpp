@@ -78,4 +78,19 @@ std::vector<particles::LatticeSite> fill_free_space(const particles::ChannelBox&
   return out;
 }
 
+FluidLattice fluid_at_rest_density(const particles::ChannelBox& box, int columns, double spacing, double radius,
+                                   const std::vector<rigid::DiscCentre>& discs) {
+  FluidLattice best{columns, fill_free_space(box, particles::make_channel_lattice(columns, spacing, 1).fluid,
+                                             spacing, radius, discs)};
+  if (discs.empty()) return best;
+  const auto target = static_cast<double>(fluid_capacity(box.length, spacing, radius, discs.size()));
+  auto miss = [&](std::size_t count) { return std::abs(static_cast<double>(count) - target); };
+  for (int n = columns + 1; n <= columns + std::max(1, columns / 10) && static_cast<double>(best.sites.size()) < target;
+       ++n) {
+    auto sites = fill_free_space(box, particles::make_channel_lattice(n, box.length / n, 1).fluid, spacing, radius, discs);
+    if (miss(sites.size()) < miss(best.sites.size())) best = {n, std::move(sites)};
+  }
+  return best;
+}
+
 }  // namespace suspension::sph

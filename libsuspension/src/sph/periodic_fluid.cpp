@@ -41,7 +41,7 @@ PeriodicFluid::PeriodicFluid(const Params& params) : p_(params) {
   // The reference density that gives the perfect lattice the background pressure.
   rebuild();
   density_acc_.reset(n, 1, 1);
-  add_density(pairs_, box_, x.data(), y.data(), no_kinds_, DensitySides::both, law_.kernel, m, density_acc_, 0);
+  add_density<DensitySides::both>(pairs_, box_, x.data(), y.data(), no_kinds_, law_.kernel, m, density_acc_, 0);
   density_acc_.reduce(0, density, 1);
   rho_lattice_ = m * law_.kernel.self_value() + density[0];
   const double target = p_.background_pressure * eos_.bulk_modulus();
@@ -65,7 +65,7 @@ void PeriodicFluid::compute_forces(const std::vector<double>& ux, const std::vec
   const double m = p_.mass;
   // 1. density by summation, self term included
   density_acc_.reset(n, 1, chunks);
-  add_density(pairs_, box_, x.data(), y.data(), no_kinds_, DensitySides::both, law_.kernel, m, density_acc_, 0);
+  add_density<DensitySides::both>(pairs_, box_, x.data(), y.data(), no_kinds_, law_.kernel, m, density_acc_, 0);
   density_acc_.reduce(0, density, chunks);
   const double self = m * law_.kernel.self_value();
   // 2. equation of state

@@ -67,26 +67,15 @@ void SphSimulation::build_initial_state() {
                   ? rigid::place_random(box_, count, rule, random_)
                   : rigid::place_lattice(box_, count, rule, random_);
   }
-  // The free space holds the fluid at rho0 (fluid_filling.hpp): the crowded first layer,
-  // and if that is not enough (narrow gaps between discs at high c) a lattice up to 10%
-  // finer, n' columns of spacing L/n'.
-  std::vector<particles::LatticeSite> kept;
-  fluid_columns_ = d.columns;
-  if (!params_.fill_voids || centres.empty()) {
-    kept = free_lattice_sites(box_, lattice.fluid, d.radius + params_.fluid_exclusion * a, centres);
+  // The free space holds the fluid at rho0 (fluid_filling.hpp).
+  FluidLattice fluid{d.columns, {}};
+  if (params_.fill_voids) {
+    fluid = fluid_at_rest_density(box_, d.columns, d.spacing, d.radius, centres);
   } else {
-    const auto target = fluid_capacity(d.length, d.spacing, d.radius, centres.size());
-    for (int n = d.columns; n <= d.columns + std::max(1, d.columns / 10); ++n) {
-      const auto finer = particles::make_channel_lattice(n, d.length / n, 1).fluid;
-      auto sites = fill_free_space(box_, finer, d.spacing, d.radius, centres);
-      const auto miss = [&](std::size_t count) { return std::abs(static_cast<double>(count) - static_cast<double>(target)); };
-      if (n == d.columns || miss(sites.size()) < miss(kept.size())) {
-        kept = std::move(sites);
-        fluid_columns_ = n;
-      }
-      if (static_cast<std::int64_t>(kept.size()) >= target) break;
-    }
+    fluid.sites = free_lattice_sites(box_, lattice.fluid, d.radius + params_.fluid_exclusion * a, centres);
   }
+  fluid_columns_ = fluid.columns;
+  const auto& kept = fluid.sites;
   std::int32_t tag = 0;
   for (const auto& site : kept) particles_.add(site.x, site.y, Kind::fluid, -1, tag++);
   for (const auto& site : lattice.walls) particles_.add(site.x, site.y, Kind::wall, -1, tag++);
@@ -170,19 +159,22 @@ void SphSimulation::compute_fields() {
   // 1. Density by summation (self term included): fluid-fluid both ends; fluid-wall and
   //    fluid-member: the fluid end (walls get theirs in 3; members have none).
   density_acc_.reset(n, 1, chunks);
-  add_density(list_.pairs(fluid_fluid), image, p.x.data(), p.y.data(), p.kind.data(), DensitySides::both,
+  add_density<DensitySides::both>(list_.pairs(fluid_fluid), image, p.x.data(), p.y.data(), p.kind.data(),
               law_.kernel, m, density_acc_, 0);
-  add_density(list_.pairs(fluid_wall), image, p.x.data(), p.y.data(), p.kind.data(), DensitySides::fluid_only,
+  add_density<DensitySides::fluid_only>(list_.pairs(fluid_wall), image, p.x.data(), p.y.data(), p.kind.data(),
               law_.kernel, m, density_acc_, 0);
-  add_density(list_.pairs(with_member), image, p.x.data(), p.y.data(), p.kind.data(), DensitySides::fluid_only,
+  add_density<DensitySides::fluid_only>(list_.pairs(with_member), image, p.x.data(), p.y.data(), p.kind.data(),
               law_.kernel, m, density_acc_, 0);
   density_acc_.reduce(0, density_, chunks);
   // 2. Equation of state (fluid).
-  pressure_.assign(n, 0.0);
-  pressure_term_.assign(n, 0.0);
+  pressure_.resize(n);
+  pressure_term_.resize(n);
   const double self = m * law_.kernel.self_value();
   for (std::size_t i = 0; i < n; ++i) {
-    if (p.kind[i] != Kind::fluid) continue;
+    if (p.kind[i] != Kind::fluid) {
+      pressure_[i] = pressure_term_[i] = 0.0;  // walls: set in 3; members: none
+      continue;
+    }
     density_[i] += self;
     pressure_[i] = eos_.pressure(density_[i]);
     pressure_term_[i] = pressure_[i] / (density_[i] * density_[i]);
@@ -192,12 +184,11 @@ void SphSimulation::compute_fields() {
   wall_acc_.reset(n, 2, chunks);
   add_wall_sums(list_.pairs(fluid_wall), image, p.x.data(), p.y.data(), p.kind.data(), pressure_.data(),
                 law_.kernel, wall_acc_);
-  std::vector<double> weight, weighted;
-  wall_acc_.reduce(0, weight, chunks);
-  wall_acc_.reduce(1, weighted, chunks);
+  wall_acc_.reduce(0, wall_weight_, chunks);
+  wall_acc_.reduce(1, wall_pressure_, chunks);
   for (std::size_t i = 0; i < n; ++i) {
     if (p.kind[i] != Kind::wall) continue;
-    const double pw = weight[i] > 0 ? weighted[i] / weight[i] : 0.0;
+    const double pw = wall_weight_[i] > 0 ? wall_pressure_[i] / wall_weight_[i] : 0.0;
     pressure_[i] = pw;
     density_[i] = eos_.density(pw);
     pressure_term_[i] = pw / (density_[i] * density_[i]);

@@ -12,8 +12,8 @@
 // between R + a0/2 and R + 0.9 a0 are moved radially out to R + 0.9 a0 (where (6) is
 // still mild, |F| < 2 f); a moved site that lands within 0.9 a0 of another disc's ring,
 // 0.6 a0 of a kept site or 0.4 a0 of a wall plane is dropped. Where the gaps between discs
-// are too narrow to hold their share (c = 0.6), the simulation lays a lattice up to 10%
-// finer (sph_simulation.cpp). The equilibration (rho_ref = 0.8 times the density of the
+// are too narrow to hold their share (c = 0.6), a lattice up to 10% finer is laid
+// (fluid_at_rest_density). The equilibration (rho_ref = 0.8 times the density of the
 // lattice laid, then raised) relaxes the crowded first layer.
 #pragma once
 
@@ -41,5 +41,15 @@ std::vector<particles::LatticeSite> fill_free_space(const particles::ChannelBox&
                                                     const std::vector<particles::LatticeSite>& lattice,
                                                     double spacing, double radius,
                                                     const std::vector<rigid::DiscCentre>& discs);
+
+// fill_free_space on the n x n lattice of spacing a0 = L/n, or, if that holds fewer than
+// fluid_capacity (narrow gaps between discs), on the lattice of n' <= 1.1 n columns whose
+// count comes closest. Without discs: the n x n lattice.
+struct FluidLattice {
+  int columns = 0;  // n' (spacing L / n')
+  std::vector<particles::LatticeSite> sites;
+};
+FluidLattice fluid_at_rest_density(const particles::ChannelBox& box, int columns, double spacing, double radius,
+                                   const std::vector<rigid::DiscCentre>& discs);
 
 }  // namespace suspension::sph

@@ -15,6 +15,7 @@
 //   (1/r) dw/dr = -(12 sigma / h^4) (1 - q)^2.
 #pragma once
 
+#include <algorithm>
 #include <numbers>
 
 namespace suspension::sph {
@@ -59,9 +60,15 @@ class SmoothingKernel {
     return value_scale_ * inv_h_ * LucyKernel::derivative(r * inv_h_);
   }
   // -(1/r) dw/dr >= 0 (the positive gradient magnitude per unit separation), from r.
+  // Branch-free (0 beyond h), so that the pair loops need no cut-off test.
   double gradient_over_r(double r) const noexcept {
-    const double t = 1.0 - r * inv_h_;
-    return t > 0.0 ? gradient_scale_ * t * t : 0.0;
+    const double t = std::max(1.0 - r * inv_h_, 0.0);
+    return gradient_scale_ * t * t;
+  }
+  // w(r), branch-free (0 beyond h): the density pass.
+  double value_clamped(double r) const noexcept {
+    const double q = std::min(r * inv_h_, 1.0), t = 1.0 - q;
+    return value_scale_ * (1.0 + 3.0 * q) * t * t * t;
   }
   // w(r) from r (no range check beyond W's).
   double value_scale() const noexcept { return value_scale_; }

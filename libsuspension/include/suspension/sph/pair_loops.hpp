@@ -74,32 +74,35 @@ enum class DensitySides { both, fluid_only };
 
 // rho += m w(r) over the pairs of `list` (the self term is added by the caller). With
 // fluid_only, only an end of kind fluid receives (fluid-wall, fluid-member lists).
-template <class Image>
+// Branch-free over the skin candidates (w = 0 beyond h).
+template <DensitySides sides, class Image>
 void add_density(const particles::PairList& list, const Image& image, const double* x, const double* y,
-                 const particles::Kind* kind, DensitySides sides, const SmoothingKernel& kernel,
-                 double mass, ScalarAccumulator& acc, int field) {
+                 const particles::Kind* kind, const SmoothingKernel& kernel, double mass, ScalarAccumulator& acc,
+                 int field) {
   if (list.pair_count() == 0) return;
   const int chunks = acc.chunks();
-  const double h2 = kernel.support2();
 #pragma omp parallel num_threads(chunks) if (chunks > 1)
   {
     for (int t = omp_get_thread_num(); t < chunks; t += omp_get_num_threads()) {
-      double* rho = acc.data(t, field);
+      double* __restrict rho = acc.data(t, field);
+      const double* __restrict px = x;
+      const double* __restrict py = y;
       const auto [first, last] = list.chunk(t, chunks);
       for (std::size_t i = first; i < last; ++i) {
-        const double xi = x[i], yi = y[i];
-        const bool i_receives = sides == DensitySides::both || kind[i] == particles::Kind::fluid;
+        const double xi = px[i], yi = py[i];
         double sum_i = 0.0;
         for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
           const auto j = static_cast<std::size_t>(list.neighbours[k]);
-          const double dx = image.dx(xi - x[j]), dy = image.dy(yi - y[j]);
-          const double r2 = dx * dx + dy * dy;
-          if (r2 >= h2) continue;
-          const double w = mass * kernel.value(std::sqrt(r2));
+          const double dx = image.dx(xi - px[j]), dy = image.dy(yi - py[j]);
+          const double w = mass * kernel.value_clamped(std::sqrt(dx * dx + dy * dy));
           sum_i += w;
-          if (sides == DensitySides::both || kind[j] == particles::Kind::fluid) rho[j] += w;
+          if constexpr (sides == DensitySides::both) {
+            rho[j] += w;
+          } else if (kind[j] == particles::Kind::fluid) {
+            rho[j] += w;
+          }
         }
-        if (i_receives) rho[i] += sum_i;
+        if (sides == DensitySides::both || kind[i] == particles::Kind::fluid) rho[i] += sum_i;
       }
     }
   }
@@ -111,24 +114,31 @@ void add_fluid_forces(const particles::PairList& list, const Image& image, const
                       const SphPairLaw& law, particles::ForceAccumulator& acc) {
   if (list.pair_count() == 0) return;
   const int chunks = acc.chunks();
-  const double h2 = law.kernel.support2();
 #pragma omp parallel num_threads(chunks) if (chunks > 1)
   {
     for (int t = omp_get_thread_num(); t < chunks; t += omp_get_num_threads()) {
-      double* fx = acc.fx(t);
-      double* fy = acc.fy(t);
+      // Restrict-qualified views: the force buffers never alias the inputs, so the loads of
+      // the next pair need not wait for the stores of this one.
+      double* __restrict fx = acc.fx(t);
+      double* __restrict fy = acc.fy(t);
+      const double* __restrict px = v.x;
+      const double* __restrict py = v.y;
+      const double* __restrict pvx = v.vx;
+      const double* __restrict pvy = v.vy;
+      const double* __restrict prho = v.density;
+      const double* __restrict pp = v.pressure_term;
       const auto [first, last] = list.chunk(t, chunks);
       for (std::size_t i = first; i < last; ++i) {
-        const double xi = v.x[i], yi = v.y[i], vxi = v.vx[i], vyi = v.vy[i];
-        const double rho_i = v.density[i], p_i = v.pressure_term[i];
+        const double xi = px[i], yi = py[i], vxi = pvx[i], vyi = pvy[i];
+        const double rho_i = prho[i], p_i = pp[i];
         double fxi = 0.0, fyi = 0.0;
+        // Branch-free over the skin candidates: the law vanishes beyond its support.
         for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
           const auto j = static_cast<std::size_t>(list.neighbours[k]);
-          const double dx = image.dx(xi - v.x[j]), dy = image.dy(yi - v.y[j]);
+          const double dx = image.dx(xi - px[j]), dy = image.dy(yi - py[j]);
           const double r2 = dx * dx + dy * dy;
-          if (r2 >= h2) continue;
-          const double v_dot_r = (vxi - v.vx[j]) * dx + (vyi - v.vy[j]) * dy;
-          const double s = law.force_over_r(r2, rho_i, v.density[j], p_i, v.pressure_term[j], v_dot_r);
+          const double v_dot_r = (vxi - pvx[j]) * dx + (vyi - pvy[j]) * dy;
+          const double s = law.force_over_r(r2, rho_i, prho[j], p_i, pp[j], v_dot_r);
           fxi += s * dx;
           fyi += s * dy;
           fx[j] -= s * dx;

@@ -140,6 +140,7 @@ class SphSimulation final : public channel::Simulation {
   particles::ForceAccumulator forces_;
   ScalarAccumulator density_acc_, wall_acc_;
   std::vector<double> density_, pressure_, pressure_term_, ux_, uy_;
+  std::vector<double> wall_weight_, wall_pressure_;  // scratch of the wall extrapolation
   particles::Random random_;
   int fluid_columns_ = 0;  // columns of the fluid lattice laid (n, or up to 10% more)
   double body_force_ = 0;  // g(c)
