@@ -12,10 +12,11 @@ suspension_add_test(campaign_unit_tests
   TIMEOUT 120)
 target_compile_definitions(campaign_unit_tests PRIVATE SUSPENSION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# Real PD runs: seconds in a Release build, minutes under AddressSanitizer.
 suspension_add_test(campaign_run_tests
   SOURCES test_campaign.cpp
   LIBRARIES suspension_campaign suspension_common
-  LABELS campaign
+  LABELS campaign no-sanitize
   TIMEOUT 240)
 add_dependencies(campaign_run_tests campaign_runner)
 target_compile_definitions(campaign_run_tests PRIVATE CAMPAIGN_RUNNER="$<TARGET_FILE:campaign_runner>")

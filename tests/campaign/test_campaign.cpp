@@ -1,4 +1,4 @@
-// Tiny real campaigns (PD, N = 400, a few thousand steps per run, seconds in all): the
+// Tiny real campaigns (PD, N = 400, 12000 steps per run, seconds in all): the
 // products and their layout, the per-c statistics from the run files, a campaign killed
 // with kill -9 and started again (no finished run lost, the unfinished one resumed from its
 // checkpoint, the same table as uninterrupted), the lock, and a complete campaign started
@@ -37,7 +37,7 @@ methods: [pd]
 fluid_particles: 400
 concentrations: [0, 0.2, 0.3]
 realizations: 2
-steps: 4000
+steps: 12000
 checkpoint_interval: 0.25
 base: {radius_over_length: 0.15, sample_interval: 10, time_step: 0.005}
 fit: {bootstrap_samples: 50}
@@ -169,8 +169,11 @@ TEST_F(TinyCampaign, KillMinus9ThenRestartLosesNothingAndGivesTheSameTable) {
   std::map<std::string, std::string> finished_before;
   bool ready = false;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(90);
-  while (!ready && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  bool child_ended = false;
+  while (!ready && !child_ended && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    int child_status = 0;
+    child_ended = waitpid(child, &child_status, WNOHANG) == child;
     if (!fs::exists(runs_dir)) continue;
     int finished = 0;
     bool checkpointed = false;
@@ -186,6 +189,12 @@ TEST_F(TinyCampaign, KillMinus9ThenRestartLosesNothingAndGivesTheSameTable) {
       }
     }
     ready = finished >= 1 && checkpointed;
+  }
+  if (child_ended || !ready) {
+    kill(child, SIGKILL);
+    waitpid(child, nullptr, 0);
+    FAIL() << (child_ended ? "the child campaign ended before it could be killed (runs too short?)"
+                           : "the child campaign did not reach a checkpoint in time");
   }
   // Meanwhile a second campaign on the same file is refused by the lock.
   {

@@ -322,7 +322,7 @@ void write_campaign_file(const CampaignScene& scene, const std::vector<RunRecord
 std::string table_csv(const CampaignScene& scene, const CampaignTable& table) {
   std::ostringstream out;
   out << "# suspension campaign " << scene.name << ": mu_s(c) by eq. (5), N = " << scene.fluid_particles << ", "
-      << scene.realizations << " realizations per c, " << scene.steps << " steps per run"
+      << scene.realizations << (scene.realizations == 1 ? " realization" : " realizations") << " per c, " << scene.steps << " steps per run"
       << (scene.target_error > 0 ? " (cap; target_error " + g(scene.target_error) + ")" : "") << "\n";
   out << "# mu_s in model mass/time; mu_r = mu_s/mu0 (mu0: c = 0 of the same method); std: between realizations;"
          " stderr: of the mean; within_run/placement: the two parts of the error of the mean\n";
@@ -386,7 +386,8 @@ void plot_figure3(const CampaignScene& scene, const CampaignTable& table, const 
   std::string methods;
   for (const auto& m : scene.methods) methods += (methods.empty() ? "" : " + ") + m;
   fig.title = "Relative viscosity: " + scene.name + " (" + methods + ", N = " + std::to_string(scene.fluid_particles) +
-              ", " + std::to_string(scene.realizations) + " realizations, bars: mean +- std)";
+              ", " + std::to_string(scene.realizations) + (scene.realizations == 1 ? " realization" : " realizations") +
+              ", bars: mean +- std)";
   fig.x_label = "proppant concentration c";
   fig.y_label = "mu_s / mu_s(0)";
   fig.x_range = "[-0.01:0.63]";
@@ -471,7 +472,7 @@ std::string table_report(const CampaignScene& scene, const CampaignTable& table)
       o.bootstrap_samples = scene.fit.bootstrap_samples;
       o.scale_errors = scene.fit.scale_errors;
       o.seed = scene.fit.seed;
-      o.criterion = closure::criterion_from_string(scene.fit.criterion);
+      o.criterion = closure::criterion_from_string(set.fits.front().statistics.criterion);
       out << closure::fit_report(set.fits, set.data, o);
     }
     if (!set.problem.empty()) out << "  note: " << set.problem << "\n";

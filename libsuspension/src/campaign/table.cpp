@@ -105,13 +105,25 @@ FitSet fit_set(const std::string& name, closure::FitData data, const FitSettings
       set.problem += (set.problem.empty() ? "" : "; ") + model + ": " + e.what();
     }
   }
+  // AICc is undefined (infinite) for a model with n <= k + 1 points: with so few points
+  // it would rank the parameter-free Einstein law first whatever its chi2. Rank by AIC then.
+  auto criterion = options.criterion;
+  for (const auto& fit : set.fits) {
+    if (!std::isfinite(closure::criterion_value(fit.statistics, criterion)) &&
+        std::isfinite(closure::criterion_value(fit.statistics, closure::Criterion::aic))) {
+      criterion = closure::Criterion::aic;
+    }
+  }
+  if (criterion != options.criterion) {
+    set.problem += std::string(set.problem.empty() ? "" : "; ") + "ranked by aic, not " + settings.criterion +
+                   " (undefined with " + std::to_string(set.data.c.size()) + " points for some models)";
+  }
   std::stable_sort(set.fits.begin(), set.fits.end(), [&](const closure::ModelFit& a, const closure::ModelFit& b) {
-    return closure::criterion_value(a.statistics, options.criterion) <
-           closure::criterion_value(b.statistics, options.criterion);
+    return closure::criterion_value(a.statistics, criterion) < closure::criterion_value(b.statistics, criterion);
   });
   for (std::size_t i = 0; i < set.fits.size(); ++i) {
     set.fits[i].statistics.rank = static_cast<int>(i + 1);
-    set.fits[i].statistics.criterion = settings.criterion;
+    set.fits[i].statistics.criterion = closure::to_string(criterion);
   }
   return set;
 }
