@@ -421,7 +421,7 @@ void write_products(const CampaignScene& scene, const std::vector<RunRecord>& re
   write_text_atomically(p.error_vs_cost_csv, error_vs_cost_csv(cost));
   out.made.emplace_back("stderr of c*_MP against CPU-hours (CSV)", p.error_vs_cost_csv);
   if (can_plot && cost.fit_valid) {
-    plot_error_vs_cost(cost, scene.name + ": uncertainty of c*_MP against compute", p.error_vs_cost_png);
+    plot_error_vs_cost(cost, scene.name + ": uncertainty of c*_{MP} against compute", p.error_vs_cost_png);
     out.made.emplace_back("stderr of c*_MP against CPU-hours (PNG)", p.error_vs_cost_png);
   }
 }

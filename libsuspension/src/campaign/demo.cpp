@@ -8,9 +8,9 @@ std::string demo_campaign_scene() {
   // end (runs in parallel, mu0 at the same N, mu_r with errors, fits, Fig. 3) in about
   // 2-3 minutes on 2 cores. Its numbers are a demonstration of the pipeline, not a
   // result: at N = 2500 a disc of R = L/20 is only 2.4 a across its radius (about 16
-  // particles on its outer ring), and the runs are short (tables/README.md has what PD
-  // gives at this N). c <= 0.3 keeps the random placement (c <= 0.4 in the paper) possible
-  // with the PD placement gaps of one a at this small R.
+  // particles on its outer ring), and the runs are short (README.md: measured numbers).
+  // c <= 0.3 keeps the random placement (c <= 0.4 in the paper) possible with the PD
+  // placement gaps of one a at this small R.
   return R"(# suspension demo campaign (embedded; libsuspension/src/campaign/demo.cpp)
 # PD, N = 2500, c = 0 ... 0.3, 2 realizations: about 2-3 minutes on 2 cores
 name: demo-campaign

@@ -190,7 +190,7 @@ void plot_error_vs_cost(const ErrorVsCost& table, const std::string& title, cons
   plot::Figure fig;
   fig.title = title;
   fig.x_label = "CPU-hours";
-  fig.y_label = "standard error of c*_MP";
+  fig.y_label = "standard error of c*_{MP}";
   fig.log_x = fig.log_y = true;
   std::map<int, plot::Series> by_k;
   double t_min = 0, t_max = 0;
