@@ -55,6 +55,25 @@ TEST(CampaignScene, PureFluidIsAlwaysMeasured) {
   EXPECT_DOUBLE_EQ(s.concentrations[2], 0.3);
 }
 
+TEST(CampaignScene, StepsPerMethodOverrideStepsForThatMethodOnly) {
+  // SPH's time step is twice PD's: the same model time takes half the steps.
+  const auto s = read_campaign_scene(
+      "methods: [pd, sph]\nfluid_particles: 900\nconcentrations: [0, 0.2]\nrealizations: 1\n"
+      "steps: 6000\nsteps_per_method: {sph: 3000}\n",
+      "t.yaml");
+  EXPECT_EQ(s.steps_of("pd"), 6000);
+  EXPECT_EQ(s.steps_of("sph"), 3000);
+  EXPECT_EQ(s.steps_text(), "pd 6000, sph 3000 steps per run");
+  for (const auto& r : campaign::plan_runs(s)) {
+    EXPECT_EQ(YAML::Load(r.scene_text)["steps"].as<int>(), r.method == "sph" ? 3000 : 6000) << r.label;
+  }
+  // min_steps is checked against the fewest steps of any method.
+  EXPECT_THROW(read_campaign_scene("methods: [pd, sph]\nfluid_particles: 900\nsteps: 6000\n"
+                                   "steps_per_method: {sph: 3000}\ntarget_error: 0.01\nmin_steps: 4000\n",
+                                   "t.yaml"),
+               InputError);
+}
+
 TEST(CampaignScene, PlanGivesEveryRunItsOwnSeedFileAndScene) {
   const auto s = read_campaign_scene(R"(
 name: t
@@ -150,6 +169,8 @@ TEST(CampaignScene, BadScenesGiveClearErrors) {
       {"fluid_particles: 900\nbase: 3\n", {"base", "a map", "bad.yaml"}},
       {"fluid_particles: 900\nper_method: {sph: {a: 1}}\n", {"per_method.sph", "not a method of this campaign", "one of"}},
       {"fluid_particles: 900\nsteps: 100\nmin_steps: 200\n", {"min_steps", "200", "larger than steps"}},
+      {"fluid_particles: 900\nsteps_per_method: {sph: 100}\n", {"steps_per_method.sph", "not a method of this campaign", "one of"}},
+      {"fluid_particles: 900\nsteps_per_method: {pd: 0}\n", {"steps_per_method.pd", "'0'", "[1, "}},
       {"fluid_particles: 900\nconcentrations: [0.1, 0.1004]\n", {"concentrations", "0.001 apart", "too close"}},
       {"fluid_particles: 900\nfit: {models: [maron-pierce, carreau]}\n", {"fit.models", "carreau", "maron-pierce"}},
       {"fluid_particles: 900\nfit: {criterion: r2}\n", {"fit.criterion", "r2", "aicc | aic | bic"}},

@@ -16,6 +16,17 @@
 namespace suspension::campaign {
 namespace {
 
+// mu_r of a fitted law at c, or NaN where the law cannot be evaluated in double precision
+// (Mooney's exp(A c / (1 - c/c*)) overflows a little below c*, which plots and the curve
+// datasets must survive: they end there).
+double finite_relative_viscosity(const closure::Closure& law, double c) {
+  try {
+    return law.relative_viscosity(c);
+  } catch (const closure::DomainError&) {
+    return std::nan("");
+  }
+}
+
 const char* viscosity_units = "model mass/time (2D dynamic viscosity, paper units at the campaign's N)";
 
 std::string utc_now() {
@@ -58,6 +69,7 @@ void write_scene_parameters(h5::File& f, const CampaignScene& s) {
   f.set_attribute(p, "seed_rule", "seed + (r - 1) + 100 round(1000 c), realization r = 1 ...");
   f.set_attribute(p, "steps", s.steps);
   f.set_attribute(p, "steps_units", "steps per run (the cap when target_error > 0)");
+  for (const auto& [m, n] : s.steps_per_method) f.set_attribute(p, "steps_" + m, n);
   f.set_attribute(p, "target_error", s.target_error);
   f.set_attribute(p, "target_error_units", "1 (relative standard error of mu_s per run; 0 = off)");
   f.set_attribute(p, "min_steps", s.min_steps);
@@ -250,8 +262,10 @@ void write_fits(h5::File& f, const FitSet& set) {
     const double end = std::min(0.65, fit.closure->critical_concentration() * 0.999);
     for (int i = 0; i <= 130; ++i) {
       const double c = end * i / 130.0;
+      const double mu = finite_relative_viscosity(*fit.closure, c);
+      if (!std::isfinite(mu)) break;  // a law that overflows before c* (Mooney): the curve ends
       cs.push_back(c);
-      mus.push_back(fit.closure->relative_viscosity(c));
+      mus.push_back(mu);
     }
     f.write(m + "/curve_c", cs, "1");
     f.write(m + "/curve_mu_r", mus, "1");
@@ -322,7 +336,7 @@ void write_campaign_file(const CampaignScene& scene, const std::vector<RunRecord
 std::string table_csv(const CampaignScene& scene, const CampaignTable& table) {
   std::ostringstream out;
   out << "# suspension campaign " << scene.name << ": mu_s(c) by eq. (5), N = " << scene.fluid_particles << ", "
-      << scene.realizations << (scene.realizations == 1 ? " realization" : " realizations") << " per c, " << scene.steps << " steps per run"
+      << scene.realizations << (scene.realizations == 1 ? " realization" : " realizations") << " per c, " << scene.steps_text()
       << (scene.target_error > 0 ? " (cap; target_error " + g(scene.target_error) + ")" : "") << "\n";
   out << "# mu_s in model mass/time; mu_r = mu_s/mu0 (mu0: c = 0 of the same method); std: between realizations;"
          " stderr: of the mean; within_run/placement: the two parts of the error of the mean\n";
@@ -375,7 +389,7 @@ void write_closure_file(const CampaignScene& scene, const CampaignTable& table, 
   file.provenance.notes = "suspension campaign " + scene.name + ": " + methods + ", N = " +
                           std::to_string(scene.fluid_particles) + ", " + std::to_string(scene.realizations) +
                           " realizations x " + std::to_string(scene.concentrations.size()) + " concentrations, " +
-                          std::to_string(scene.steps) + " steps per run; best of " +
+                          scene.steps_text() + "; best of " +
                           std::to_string(set->fits.size()) + " models by " + scene.fit.criterion +
                           (table.runs_finished + table.runs_failed < table.runs_planned ? " (campaign incomplete)" : "");
   closure::save(file, path);
@@ -434,8 +448,10 @@ void plot_figure3(const CampaignScene& scene, const CampaignTable& table, const 
         const double end = std::min(0.62, 0.985 * fit.closure->critical_concentration());
         for (int i = 0; i <= 124; ++i) {
           const double c = end * i / 124.0;
+          const double mu = finite_relative_viscosity(*fit.closure, c);
+          if (!std::isfinite(mu)) break;  // Mooney can overflow double precision before c*
           s.x.push_back(c);
-          s.y.push_back(fit.closure->relative_viscosity(c));
+          s.y.push_back(mu);
         }
         fig.series.push_back(s);
       }

@@ -147,9 +147,27 @@ CampaignScene read_campaign_scene(const std::string& text, const std::string& fi
   s.realizations = static_cast<int>(root.integer("realizations", s.realizations, 1, 100));
   s.seed = static_cast<std::uint64_t>(root.integer("seed", 1, 0, std::numeric_limits<std::int64_t>::max() / 2));
   s.steps = root.integer("steps", s.steps, 1, std::numeric_limits<std::int64_t>::max());
+  {
+    auto per = root.child("steps_per_method");
+    const YAML::Node& node = per.node();
+    if (node && node.IsMap()) {
+      for (const auto& item : node) {
+        const auto method = item.first.as<std::string>();
+        if (std::find(s.methods.begin(), s.methods.end(), method) == s.methods.end()) {
+          per.fail(method, item.second.IsScalar() ? item.second.Scalar() : "<a map>", "one of the campaign's methods",
+                   "is not a method of this campaign");
+        }
+        s.steps_per_method.emplace_back(method,
+                                        per.integer(method, s.steps, 1, std::numeric_limits<std::int64_t>::max()));
+      }
+    }
+    per.finish();
+  }
   s.target_error = root.number("target_error", 0.0, yaml::Range{0.0, 1.0, false, true});
   s.min_steps = root.integer("min_steps", 0, 0, std::numeric_limits<std::int64_t>::max());
-  if (s.min_steps > s.steps) {
+  std::int64_t fewest_steps = s.steps;
+  for (const auto& [m, n] : s.steps_per_method) fewest_steps = std::min(fewest_steps, n);
+  if (s.min_steps > fewest_steps) {
     root.fail("min_steps", std::to_string(s.min_steps), "[0, steps = " + std::to_string(s.steps) + "]",
               "is larger than steps (the cap of every run)");
   }
@@ -215,6 +233,20 @@ CampaignScene load_campaign_scene(const std::filesystem::path& path) {
   return read_campaign_scene(text.str(), path.string(), path.parent_path());
 }
 
+std::int64_t CampaignScene::steps_of(const std::string& method) const {
+  for (const auto& [m, n] : steps_per_method) {
+    if (m == method) return n;
+  }
+  return steps;
+}
+
+std::string CampaignScene::steps_text() const {
+  if (steps_per_method.empty()) return std::to_string(steps) + " steps per run";
+  std::string out;
+  for (const auto& m : methods) out += (out.empty() ? "" : ", ") + m + " " + std::to_string(steps_of(m));
+  return out + " steps per run";
+}
+
 std::filesystem::path runs_directory(const CampaignScene& scene) {
   return scene.output_directory / (scene.name + ".runs");
 }
@@ -240,7 +272,7 @@ std::vector<RunSpec> plan_runs(const CampaignScene& scene) {
         out << YAML::Key << "fluid_particles" << YAML::Value << scene.fluid_particles;
         out << YAML::Key << "concentration" << YAML::Value << number_text(c);
         out << YAML::Key << "seed" << YAML::Value << run.seed;
-        out << YAML::Key << "steps" << YAML::Value << scene.steps;
+        out << YAML::Key << "steps" << YAML::Value << scene.steps_of(method);
         if (scene.target_error > 0) {
           out << YAML::Key << "target_error" << YAML::Value << number_text(scene.target_error);
           out << YAML::Key << "min_steps" << YAML::Value << scene.min_steps;

@@ -44,6 +44,9 @@ struct CampaignScene {
   int realizations = 5;
   std::uint64_t seed = 1;            // first seed (run seeds: run_seed())
   std::int64_t steps = 2000000;      // per run (the cap when target_error > 0)
+  // Per-method step counts overriding `steps` (key steps_per_method): SPH's time step is
+  // twice PD's (0.02 t* against 0.01 t*), so the same model time takes half the steps.
+  std::vector<std::pair<std::string, std::int64_t>> steps_per_method;
   double target_error = 0;           // relative stderr of mu_s at which a run stops (0: off)
   std::int64_t min_steps = 0;        // with target_error
   int threads_per_run = 1;           // OpenMP threads of each run (fixed: reproducibility)
@@ -53,6 +56,11 @@ struct CampaignScene {
   std::string base_yaml;             // the `base` map (YAML text, may be empty)
   std::vector<std::pair<std::string, std::string>> per_method_yaml;  // method -> map text
   FitSettings fit;
+
+  // The steps of one run of `method` (steps_per_method, else steps).
+  std::int64_t steps_of(const std::string& method) const;
+  // "150000 steps per run" or "pd 150000, sph 75000 steps per run".
+  std::string steps_text() const;
 };
 
 // Read a campaign scene. `file` names it in errors; relative `output_directory` is taken
