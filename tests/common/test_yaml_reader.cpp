@@ -71,3 +71,16 @@ TEST(YamlReader, BrokenYamlAndMissingFilesAreErrors) {
   EXPECT_THROW(Reader::load_file("/nonexistent/scene.yaml"), InputError);
   EXPECT_THROW(Reader::load_string("just a string", "scalar.yaml"), InputError);
 }
+
+TEST(YamlReader, RepeatedKeysAreErrorsAtAnyDepth) {
+  // yaml-cpp would keep both and return the first: "steps: 10 ... steps: 1000" must not
+  // silently run 10 steps.
+  expect_input_error([] { (void)Reader::load_string("steps: 10\nseed: 1\nsteps: 1000\n", "s.yaml"); },
+                     {"s.yaml", "'steps'", "1000", "at most once", "line 3"});
+  expect_input_error(
+      [] { (void)Reader::load_string("thermostat:\n  time_constant: 1\n  time_constant: 2\n", "s.yaml"); },
+      {"thermostat.time_constant", "'2'"});
+  expect_input_error([] { (void)Reader::load_string("runs:\n  - {c: 0.1}\n  - {c: 0.2, c: 0.3}\n", "s.yaml"); },
+                     {"runs[1].c", "'0.3'"});
+  EXPECT_NO_THROW((void)Reader::load_string("a: {x: 1}\nb: {x: 2}\n", "s.yaml"));  // same key, different maps
+}

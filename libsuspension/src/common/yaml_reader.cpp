@@ -3,6 +3,7 @@
 #include <suspension/common/yaml_reader.hpp>
 
 #include <cmath>
+#include <set>
 #include <sstream>
 
 namespace suspension::yaml {
@@ -22,6 +23,31 @@ std::string describe(const YAML::Node& node) {
   if (node.IsSequence()) return "<a list>";
   if (node.IsMap()) return "<a map>";
   return "<null>";
+}
+
+// yaml-cpp keeps both entries of a repeated key and node[key] returns the first, so a
+// scene with "steps: 10" and later "steps: 1000" would silently run 10 steps: reject it.
+void reject_repeated_keys(const YAML::Node& node, const std::string& file, const std::string& path) {
+  if (!node) return;
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      reject_repeated_keys(node[i], file, path + "[" + std::to_string(i) + "]");
+    }
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::set<std::string> seen;
+  for (const auto& item : node) {
+    const std::string key = item.first.IsScalar() ? item.first.Scalar() : describe(item.first);
+    const std::string full = path.empty() ? key : path + "." + key;
+    if (!seen.insert(key).second) {
+      const auto mark = item.first.Mark();
+      throw InputError(file, full, describe(item.second), "each key at most once per map",
+                       "appears again" + (mark.line >= 0 ? " at line " + std::to_string(mark.line + 1) : std::string()) +
+                           " (a repeated key would silently use only one of the values)");
+    }
+    reject_repeated_keys(item.second, file, full);
+  }
 }
 
 }  // namespace
@@ -63,6 +89,7 @@ Reader::Reader(YAML::Node node, std::string file, std::string key_path)
   if (node_ && !node_.IsNull() && !node_.IsMap() && !node_.IsSequence() && path_.empty()) {
     throw InputError(file_, "<document>", describe(node_), "a map of keys", "is not a map");
   }
+  if (path_.empty()) reject_repeated_keys(node_, file_, "");
 }
 
 std::string Reader::key_of(const std::string& key) const {
