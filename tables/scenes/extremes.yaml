@@ -1,6 +1,7 @@
 # Extreme cases (issue 6): does the PD channel run to a sane result, or stop with a clear
 # message, far from the paper's conditions? Each case is one run plus a pure-fluid reference
 # under the same conditions (mu0 for mu_r); see libsuspension/src/campaign/README.md.
+# A case may set its own fluid_particles and steps (its reference run uses the same).
 #   suspension campaign tables/scenes/extremes.yaml        -> tables/extremes.txt, .csv
 name: extremes
 methods: [pd]
@@ -13,6 +14,11 @@ cases:
   - name: jamming-c0.6
     what: "c = 0.6 near jamming (square lattice of discs, c > 0.4 as in the paper)"
     concentration: 0.6
+  - name: jamming-c0.6-N1e4
+    what: "c = 0.6 near jamming at N = 1e4 (R = 4.9 a): the 76 discs fit the 9 x 9 lattice with the default gaps; the production's steps"
+    concentration: 0.6
+    fluid_particles: 10000
+    steps: 150000
   - name: density-ratio-10
     what: "rho_p/rho_f = 10 (the paper: 2) at c = 0.3"
     concentration: 0.3

@@ -230,6 +230,27 @@ cases:
   EXPECT_EQ(p2.runs.size(), 3u);
   EXPECT_EQ(p2.reference_run[0], p2.reference_run[1]);
 
+  // A case with its own N and steps: its run and its reference take them; it shares no
+  // reference with the cases at the scene's N.
+  const auto u = campaign::read_extreme_scene(R"(
+name: ext3
+fluid_particles: 900
+steps: 1000
+cases:
+  - {name: a, concentration: 0.6}
+  - {name: big, concentration: 0.6, fluid_particles: 1600, steps: 3000}
+)",
+                                              "ext3.yaml");
+  const auto p3 = campaign::plan_extremes(u);
+  EXPECT_EQ(p3.runs.size(), 4u);
+  EXPECT_NE(p3.reference_run[0], p3.reference_run[1]);
+  for (std::size_t run : {p3.case_run[1], p3.reference_run[1]}) {
+    const YAML::Node scene = YAML::Load(p3.runs[run].scene_text);
+    EXPECT_EQ(scene["fluid_particles"].as<int>(), 1600);
+    EXPECT_EQ(scene["steps"].as<int>(), 3000);
+  }
+  EXPECT_EQ(YAML::Load(p3.runs[p3.case_run[0]].scene_text)["fluid_particles"].as<int>(), 900);
+
   try {
     campaign::read_extreme_scene("fluid_particles: 900\ncases:\n  - {name: a}\n", "e.yaml");
     FAIL() << "no error for a case without concentration";

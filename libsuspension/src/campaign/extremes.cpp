@@ -62,6 +62,9 @@ CampaignScene single(const ExtremeScene& scene, const ExtremeCase& c, double con
   CampaignScene s = scene.common;
   s.concentrations = {concentration};
   s.realizations = 1;
+  s.fluid_particles = c.fluid_particles;
+  s.steps = c.steps;
+  s.steps_per_method.clear();
   YAML::Node base = s.base_yaml.empty() ? YAML::Node(YAML::NodeType::Map) : YAML::Load(s.base_yaml);
   if (!c.keys_yaml.empty()) {
     for (const auto& item : YAML::Load(c.keys_yaml)) base[item.first.as<std::string>()] = YAML::Clone(item.second);
@@ -119,6 +122,8 @@ ExtremeScene read_extreme_scene(const std::string& text, const std::string& file
     }
     c.concentration = item.number_required("concentration", yaml::closed(0.0, 0.7));
     c.what = item.string("what", c.name);
+    c.fluid_particles = item.integer("fluid_particles", s.common.fluid_particles, 100, 100000000);
+    c.steps = item.integer("steps", s.common.steps, 1, std::numeric_limits<std::int64_t>::max());
     auto keys = item.child("keys");
     if (keys.node() && keys.node().IsMap() && keys.node().size() > 0) {
       for (const auto& k : keys.node()) {
@@ -325,17 +330,18 @@ ExtremeOutcome run_extremes(const ExtremeScene& scene, const CampaignControl& co
   }
 
   std::ostringstream text, csv;
-  text << "extreme cases " << common.name << " (" << common.methods.front() << ", N = " << common.fluid_particles
-       << ", " << common.steps << " steps per run)\n";
+  text << "extreme cases " << common.name << " (" << common.methods.front()
+       << "; N and steps per case, each with a pure-fluid reference run of the same N and steps)\n";
   char line[1024];
-  std::snprintf(line, sizeof line, "%-22s %-9s %5s %11s %9s %8s %8s %8s %7s %6s  %s\n", "case", "status", "c", "mu_s",
-                "stderr", "mu_r", "stderr", "MP 0.77", "Re", "T/T0", "verdict");
+  std::snprintf(line, sizeof line, "%-22s %-9s %6s %7s %5s %11s %9s %8s %8s %8s %7s %6s  %s\n", "case", "status", "N",
+                "steps", "c", "mu_s", "stderr", "mu_r", "stderr", "MP 0.77", "Re", "T/T0", "verdict");
   text << line;
-  csv << "case,what,status,concentration,mu_s,mu_s_stderr,mu0,mu0_stderr,mu_r,mu_r_stderr,mu_r_maron_pierce_0.77,"
+  csv << "case,what,status,fluid_particles,planned_steps,concentration,mu_s,mu_s_stderr,mu0,mu0_stderr,mu_r,mu_r_stderr,mu_r_maron_pierce_0.77,"
          "reynolds,temperature_ratio,steps,discs,cpu_seconds,sane,verdict,message\n";
   for (const auto& r : out.results) {
-    std::snprintf(line, sizeof line, "%-22s %-9s %5.2f %11.5g %9.3g %8.4g %8.3g %8.4g %7.3g %6.3g  %s\n",
-                  r.spec.name.c_str(), r.status.c_str(), r.spec.concentration, r.mu_s, r.mu_s_stderr, r.mu_r,
+    std::snprintf(line, sizeof line, "%-22s %-9s %6lld %7lld %5.2f %11.5g %9.3g %8.4g %8.3g %8.4g %7.3g %6.3g  %s\n",
+                  r.spec.name.c_str(), r.status.c_str(), static_cast<long long>(r.spec.fluid_particles),
+                  static_cast<long long>(r.spec.steps), r.spec.concentration, r.mu_s, r.mu_s_stderr, r.mu_r,
                   r.mu_r_stderr, r.mu_r_maron_pierce, r.reynolds, r.temperature_ratio, r.verdict.c_str());
     text << line;
     if (r.status == "failed") text << "    message: " << r.message << "\n";
@@ -346,8 +352,10 @@ ExtremeOutcome run_extremes(const ExtremeScene& scene, const CampaignControl& co
       }
       return "\"" + s + "\"";
     };
-    std::snprintf(line, sizeof line, "%s,%s,%s,%.4g,%.8g,%.4g,%.8g,%.4g,%.6g,%.4g,%.6g,%.4g,%.4g,%lld,%lld,%.4g,%d,%s,%s\n",
-                  r.spec.name.c_str(), quoted(r.spec.what).c_str(), r.status.c_str(), r.spec.concentration, r.mu_s,
+    std::snprintf(line, sizeof line, "%s,%s,%s,%lld,%lld,%.4g,%.8g,%.4g,%.8g,%.4g,%.6g,%.4g,%.6g,%.4g,%.4g,%lld,%lld,%.4g,%d,%s,%s\n",
+                  r.spec.name.c_str(), quoted(r.spec.what).c_str(), r.status.c_str(),
+                  static_cast<long long>(r.spec.fluid_particles), static_cast<long long>(r.spec.steps),
+                  r.spec.concentration, r.mu_s,
                   r.mu_s_stderr, r.mu0, r.mu0_stderr, r.mu_r, r.mu_r_stderr, r.mu_r_maron_pierce, r.reynolds,
                   r.temperature_ratio, static_cast<long long>(r.steps), static_cast<long long>(r.discs),
                   r.cpu_seconds, r.sane ? 1 : 0, quoted(r.verdict).c_str(), quoted(r.message).c_str());

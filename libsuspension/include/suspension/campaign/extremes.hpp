@@ -33,6 +33,8 @@ struct ExtremeCase {
   std::string name, what;
   double concentration = 0;
   std::string keys_yaml;  // extra run keys (map), also given to its reference run
+  std::int64_t fluid_particles = 0;  // N of this case and its reference (the scene's when not given)
+  std::int64_t steps = 0;            // steps of this case and its reference (the scene's when not given)
 };
 
 struct ExtremeScene {
