@@ -42,9 +42,21 @@ TEST_F(Driver, ResultFileHoldsTheLayoutAndEquationFive) {
   const auto time = f.read_doubles("/series/time");
   ASSERT_EQ(time.size(), 2001u);
   EXPECT_DOUBLE_EQ(time.back(), 2000.0);
-  for (const char* name : {"/series/v_av", "/series/wall_time", "/series/kinetic_energy", "/series/potential_energy",
-                           "/series/temperature", "/series/momentum_x", "/series/momentum_y"}) {
+  for (const char* name : {"/series/v_av", "/series/wall_time", "/series/cpu_time", "/series/kinetic_energy",
+                           "/series/potential_energy", "/series/temperature", "/series/momentum_x",
+                           "/series/momentum_y"}) {
     EXPECT_EQ(f.read_doubles(name).size(), 2001u) << name;
+  }
+  // CPU seconds (1 thread: the run's thread clock) grow, never faster than the wall clock.
+  {
+    const auto wall = f.read_doubles("/series/wall_time"), cpu = f.read_doubles("/series/cpu_time");
+    for (std::size_t i = 1; i < cpu.size(); ++i) {
+      ASSERT_GE(cpu[i], cpu[i - 1]) << i;
+      ASSERT_LE(cpu[i] - cpu[0], wall[i] - wall[0] + 1e-3) << i;
+    }
+    EXPECT_GT(cpu.back(), cpu.front());
+    EXPECT_TRUE(f.has_attribute("/series/cpu_time", "units"));
+    EXPECT_NEAR(f.read_scalar("/performance/cpu_seconds"), cpu.back(), 1e-2 + 0.1 * cpu.back());
   }
   for (const char* name : {"/series/time", "/series/v_av", "/profile/y", "/profile/vx", "/profile/temperature",
                            "/result/viscosity", "/result/viscosity_stderr", "/result/viscosity_profile",

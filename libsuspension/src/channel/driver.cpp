@@ -13,6 +13,8 @@
 #include <bit>
 #include <chrono>
 #include <cmath>
+#include <ctime>
+#include <limits>
 #include <optional>
 
 #include "estimator.hpp"
@@ -41,6 +43,17 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+// CPU seconds of the run: at 1 thread the calling thread's CPU clock (exact also when a
+// campaign runs several runs as threads of one process); with more OpenMP threads the
+// process's CPU clock (all threads; inside a campaign it includes the other runs).
+double cpu_seconds(int threads) {
+  timespec t{};
+  if (clock_gettime(threads == 1 ? CLOCK_THREAD_CPUTIME_ID : CLOCK_PROCESS_CPUTIME_ID, &t) != 0) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 // The running analysis (progress line, adaptive stop) is redone at sample counts that
@@ -83,6 +96,12 @@ class Driver {
   RunOutcome loop();
   void take_sample();
   double wall() const { return wall_before_ + seconds_since(segment_start_); }
+  double cpu() const { return cpu_before_ + cpu_seconds(threads_) - segment_cpu_start_; }
+  void start_segment() {
+    segment_start_ = Clock::now();
+    segment_cpu_start_ = cpu_seconds(threads_);
+    segment_started_ = true;
+  }
   double sample_time() const { return sim_->time_step() * static_cast<double>(options_.sample_interval); }
   void write(const std::string& status, const std::string& message, Estimates& estimates,
              std::optional<ProfileEstimate>& profile);
@@ -105,6 +124,9 @@ class Driver {
   ProfileAccumulator profile_;
   std::optional<H5mdWriter> snapshots_;
   double wall_before_ = 0;  // wall seconds of the earlier segments
+  double cpu_before_ = 0;   // CPU seconds of the earlier segments (NaN: not recorded)
+  double segment_cpu_start_ = 0;
+  bool segment_started_ = false;
   std::int64_t segments_ = 1;
   Clock::time_point segment_start_ = Clock::now(), last_checkpoint_ = Clock::now(),
                     last_progress_ = Clock::now();
@@ -158,7 +180,7 @@ RunOutcome Driver::start(const std::string& scene_text, const std::string& scene
     }
   }
   open_snapshots(0);
-  segment_start_ = Clock::now();
+  start_segment();
   take_sample();  // the initial state, t = 0
   if (snapshots_ && options_.snapshot_interval > 0) snapshots_->add(0, sim_->time(), sim_->snapshot());
   Estimates e;
@@ -204,6 +226,8 @@ RunOutcome Driver::resume(const std::filesystem::path& result) {
     series_ = Series::read(f, "/series");
     profile_ = ProfileAccumulator::read(f, "/checkpoint/profile");
     wall_before_ = f.attribute_double(d, "wall_seconds");
+    cpu_before_ = f.has_attribute(d, "cpu_seconds") ? f.attribute_double(d, "cpu_seconds")
+                                                     : std::numeric_limits<double>::quiet_NaN();
     segments_ = f.attribute_int(d, "segments") + 1;
     frames = f.attribute_int(d, "snapshot_frames");
     const auto step = f.attribute_int(d, "step");
@@ -222,7 +246,7 @@ RunOutcome Driver::resume(const std::filesystem::path& result) {
 
 void Driver::take_sample() {
   const auto sample = sim_->sample();
-  series_.append(sim_->step_count(), wall(), sample);
+  series_.append(sim_->step_count(), wall(), cpu(), sample);
   if (profile_.bins() == 0) profile_ = ProfileAccumulator(constants_.length, options_.profile_bins);
   sim_->add_to_profile(profile_.current());
   profile_.end_sample(static_cast<std::int64_t>(series_.size()) - 1);
@@ -234,7 +258,10 @@ bool Driver::target_reached(const Estimates& e) const {
 }
 
 RunOutcome Driver::loop() {
-  segment_start_ = Clock::now();
+  // A fresh run's segment began before its first sample (wall and CPU clocks continuous
+  // from it); a resumed run's begins here.
+  if (!segment_started_) start_segment();
+  segment_started_ = false;
   last_checkpoint_ = last_progress_ = segment_start_;
   progress_step_ = sim_->step_count();
   omp_set_num_threads(threads_);
@@ -344,7 +371,8 @@ void Driver::write(const std::string& status, const std::string& message, Estima
                               segments_,
                               snapshots_ ? snapshots_->frames() : 0,
                               target_reached_,
-                              analysis_error_};
+                              analysis_error_,
+                              cpu()};
   write_result_file(output_, content);
   last_checkpoint_ = Clock::now();
 }

@@ -139,6 +139,8 @@ void write_results(h5::File& f, const ResultContent& c) {
   f.write_scalar(pf + "/steps_per_second", rate, "steps/s");
   f.write_scalar(pf + "/particle_steps_per_second", rate * static_cast<double>(c.constants.fluid_particles),
                  "fluid-particle steps/s");
+  f.write_scalar(pf + "/cpu_seconds", c.cpu_seconds,
+                 "s (CPU time of computing, all segments: the run's thread at 1 thread, else the process)");
   f.set_attribute(pf, "segments", c.segments);
   f.set_attribute(pf, "threads", static_cast<std::int64_t>(c.threads));
 }
@@ -150,6 +152,7 @@ void write_checkpoint(h5::File& f, const ResultContent& c) {
   f.set_attribute(d, "time", c.simulation.time());
   f.set_attribute(d, "samples", static_cast<std::int64_t>(c.series.size()));
   f.set_attribute(d, "wall_seconds", c.wall_seconds);
+  f.set_attribute(d, "cpu_seconds", c.cpu_seconds);
   f.set_attribute(d, "segments", c.segments);
   f.set_attribute(d, "snapshot_frames", c.snapshot_frames);
   f.set_attribute(d, "threads", static_cast<std::int64_t>(c.threads));

@@ -38,6 +38,7 @@ struct ResultContent {
   std::int64_t snapshot_frames = 0;
   bool target_reached = false;
   std::string analysis_error;  // empty, or why the estimates could not be made
+  double cpu_seconds = 0;      // CPU seconds of computing, all segments (NaN: not recorded)
 };
 
 // Write the whole file atomically (temporary file + rename). On an exception the old
