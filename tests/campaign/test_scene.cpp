@@ -263,7 +263,7 @@ cases:
 
 namespace {
 
-// The scenes shipped in tables/scenes all read without error, and the embedded demo scene
+// The campaign scenes shipped in tables/scenes all read without error, and the embedded demo scene
 // is the same as its shipped copy.
 TEST(ShippedScenes, AllReadAndTheDemoCopyIsTheEmbeddedScene) {
   const std::filesystem::path dir = std::filesystem::path(SUSPENSION_SOURCE_DIR) / "tables" / "scenes";
@@ -274,7 +274,13 @@ TEST(ShippedScenes, AllReadAndTheDemoCopyIsTheEmbeddedScene) {
     std::ifstream in(entry.path());
     std::stringstream text;
     text << in.rdbuf();
-    if (suspension::campaign::is_extreme_scene(text.str())) {
+    const YAML::Node top = YAML::Load(text.str());
+    if (top.IsMap() && top["method"]) {
+      // A run scene (`suspension run`): validated by the run tests of its method; here
+      // only that it names one.
+      const auto m = top["method"].as<std::string>();
+      EXPECT_TRUE(m == "pd" || m == "sph") << entry.path() << ": method " << m;
+    } else if (suspension::campaign::is_extreme_scene(text.str())) {
       EXPECT_NO_THROW(suspension::campaign::load_extreme_scene(entry.path())) << entry.path();
     } else {
       EXPECT_NO_THROW(suspension::campaign::load_campaign_scene(entry.path())) << entry.path();

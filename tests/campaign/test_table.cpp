@@ -145,6 +145,21 @@ TEST(CampaignTable, FitsRecoverMaronPierceFromBothMethods) {
   }
 }
 
+TEST(CampaignTable, FitMaxConcentrationLeavesTheTableWhole) {
+  // fit.max_concentration: the fits see only c <= 0.5 (10 of 12 concentrations per method),
+  // the table keeps every c.
+  auto scene = scene_for({"pd", "sph"}, campaign::default_concentrations(), 5);
+  scene.fit.max_concentration = 0.5;
+  const auto records = maron_pierce_records(scene.methods);
+  const auto table = campaign::build_table(scene, records, records.size());
+  ASSERT_EQ(table.fit_sets.size(), 3u);
+  EXPECT_EQ(table.fit_sets[0].data.c.size(), 20u);
+  for (const auto& set : table.fit_sets) {
+    for (double c : set.data.c) EXPECT_LE(c, 0.5);
+  }
+  EXPECT_EQ(table.methods[0].rows.size(), 13u);
+}
+
 TEST(CampaignTable, ProductsAreReadableByTheClosureLibrary) {
   campaign_test::TempDir dir("products");
   auto scene = scene_for({"pd", "sph"}, campaign::default_concentrations(), 5);

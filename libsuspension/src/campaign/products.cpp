@@ -83,6 +83,7 @@ void write_scene_parameters(h5::File& f, const CampaignScene& s) {
   f.set_attribute(p, "fit_models", models);
   f.set_attribute(p, "fit_criterion", s.fit.criterion);
   f.set_attribute(p, "fit_bootstrap_samples", static_cast<std::int64_t>(s.fit.bootstrap_samples));
+  f.set_attribute(p, "fit_max_concentration", s.fit.max_concentration);
   f.set_attribute(p, "fit_scale_errors", static_cast<std::int64_t>(s.fit.scale_errors));
   f.set_attribute(p, "fit_seed", static_cast<std::int64_t>(s.fit.seed));
 }

@@ -216,6 +216,7 @@ CampaignScene read_campaign_scene(const std::string& text, const std::string& fi
     s.fit.bootstrap_samples = static_cast<int>(fit.integer("bootstrap_samples", s.fit.bootstrap_samples, 0, 100000));
     s.fit.scale_errors = fit.boolean("scale_errors", s.fit.scale_errors);
     s.fit.seed = static_cast<std::uint64_t>(fit.integer("seed", 20131010, 0, std::numeric_limits<std::int64_t>::max()));
+    s.fit.max_concentration = fit.number("max_concentration", 1.0, yaml::Range{0.0, 1.0, true, false});
     fit.finish();
   }
   root.finish();

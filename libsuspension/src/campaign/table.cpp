@@ -130,11 +130,11 @@ FitSet fit_set(const std::string& name, closure::FitData data, const FitSettings
 
 }  // namespace
 
-closure::FitData MethodTable::fit_data() const {
+closure::FitData MethodTable::fit_data(double max_concentration) const {
   closure::FitData d;
   d.source = method;
   for (const auto& row : rows) {
-    if (row.concentration <= 0) continue;
+    if (row.concentration <= 0 || row.concentration > max_concentration) continue;
     if (!std::isfinite(row.mu_r) || !std::isfinite(row.mu_r_stderr) || !(row.mu_r_stderr > 0)) continue;
     d.c.push_back(row.concentration);
     d.mu_r.push_back(row.mu_r);
@@ -185,7 +185,7 @@ CampaignTable build_table(const CampaignScene& scene, const std::vector<RunRecor
     closure::FitData all;
     all.source = scene.name + " (all methods)";
     for (const auto& mt : table.methods) {
-      const auto d = mt.fit_data();
+      const auto d = mt.fit_data(scene.fit.max_concentration);
       all.c.insert(all.c.end(), d.c.begin(), d.c.end());
       all.mu_r.insert(all.mu_r.end(), d.mu_r.begin(), d.mu_r.end());
       all.sigma.insert(all.sigma.end(), d.sigma.begin(), d.sigma.end());
@@ -193,7 +193,7 @@ CampaignTable build_table(const CampaignScene& scene, const std::vector<RunRecor
     table.fit_sets.push_back(fit_set("all", std::move(all), scene.fit));
   }
   for (const auto& mt : table.methods) {
-    auto d = mt.fit_data();
+    auto d = mt.fit_data(scene.fit.max_concentration);
     d.source = scene.name + " (" + mt.method + ")";
     table.fit_sets.push_back(fit_set(mt.method, std::move(d), scene.fit));
   }

@@ -32,6 +32,7 @@ struct FitSettings {
   int bootstrap_samples = 1000;       // parametric bootstrap of the 95% interval
   bool scale_errors = false;          // covariance x chi2/dof
   std::uint64_t seed = 20131010;      // of the bootstrap
+  double max_concentration = 1.0;     // fit only c <= this (the table keeps every c)
 };
 
 struct CampaignScene {

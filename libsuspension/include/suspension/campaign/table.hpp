@@ -41,7 +41,8 @@ struct MethodTable {
   std::vector<ConcentrationRow> rows;     // sorted by c; rows[0] is c = 0 when measured
   double mu0 = 0, mu0_stderr = 0;         // mean mu_s at c = 0 (NaN when not yet measured)
   // The (c, mu_r, stderr) points for the fits: c > 0 rows with a finite mu_r and stderr > 0.
-  closure::FitData fit_data() const;
+  // The fit input: c > 0 with a measured mu_r and error, c <= max_concentration.
+  closure::FitData fit_data(double max_concentration = 1.0) const;
 };
 
 struct FitSet {
