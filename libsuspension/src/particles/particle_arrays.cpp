@@ -1,5 +1,6 @@
 // Per-particle arrays (see particle_arrays.hpp).
 #include <suspension/particles/particle_arrays.hpp>
+#include <suspension/particles/team.hpp>
 
 #include <algorithm>
 
@@ -27,6 +28,50 @@ void ParticleArrays::permute(const std::vector<std::int32_t>& order) {
   apply_permutation(order, kind);
   apply_permutation(order, body);
   apply_permutation(order, tag);
+}
+
+void ParticleArrays::permute_team(const std::vector<std::int32_t>& order, ParticleArrays& scratch, int chunks) {
+  const std::size_t n = order.size();
+#pragma omp single
+  {
+    scratch.x.resize(n);
+    scratch.y.resize(n);
+    scratch.vx.resize(n);
+    scratch.vy.resize(n);
+    scratch.fx.resize(n);
+    scratch.fy.resize(n);
+    scratch.kind.resize(n);
+    scratch.body.resize(n);
+    scratch.tag.resize(n);
+  }
+  for_own_chunks(chunks, [&](int c) {
+    const auto [first, last] = chunk_range(n, c, chunks);
+    for (std::size_t p = first; p < last; ++p) {
+      const auto o = static_cast<std::size_t>(order[p]);
+      scratch.x[p] = x[o];
+      scratch.y[p] = y[o];
+      scratch.vx[p] = vx[o];
+      scratch.vy[p] = vy[o];
+      scratch.fx[p] = fx[o];
+      scratch.fy[p] = fy[o];
+      scratch.kind[p] = kind[o];
+      scratch.body[p] = body[o];
+      scratch.tag[p] = tag[o];
+    }
+  });
+#pragma omp barrier
+#pragma omp single
+  {
+    x.swap(scratch.x);
+    y.swap(scratch.y);
+    vx.swap(scratch.vx);
+    vy.swap(scratch.vy);
+    fx.swap(scratch.fx);
+    fy.swap(scratch.fy);
+    kind.swap(scratch.kind);
+    body.swap(scratch.body);
+    tag.swap(scratch.tag);
+  }
 }
 
 std::size_t ParticleArrays::count(Kind k) const {

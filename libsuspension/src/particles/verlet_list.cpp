@@ -8,6 +8,8 @@ namespace suspension::particles {
 VerletList::VerletList(double cutoff, double skin, int classes)
     : cutoff_(cutoff), skin_(skin), lists_(static_cast<std::size_t>(std::clamp(classes, 1, static_cast<int>(max_classes)))) {}
 
+void VerletList::setup(const ChannelBox& box) { grid_.setup(box, cutoff_ + skin_); }
+
 std::pair<std::size_t, std::size_t> PairList::chunk(int t, int chunks) const {
   const std::size_t n = offsets.empty() ? 0 : offsets.size() - 1;
   const std::size_t total = pair_count();

@@ -22,6 +22,20 @@ namespace {
 int thread_count(const Parameters& p) { return p.threads < 1 ? 1 : p.threads; }
 
 std::string step_text(std::int64_t step) { return "step " + std::to_string(step); }
+
+// Pair classes: 0 = eq. (6) (fluid with anything, disc member with wall), 1 = the
+// repulsive disc-disc law; frozen pairs (wall-wall) and same-disc pairs do not interact.
+struct PairClasses {
+  const Kind* kind;
+  const std::int32_t* body;
+  int operator()(std::size_t i, std::size_t j) const {
+    if (kind[i] == Kind::wall && kind[j] == Kind::wall) return -1;
+    if (kind[i] == Kind::member && kind[j] == Kind::member) return body[i] == body[j] ? -1 : 1;
+    return 0;
+  }
+  // A fluid particle's pairs are all of class 0.
+  int row_class(std::size_t i) const { return kind[i] == Kind::fluid ? 0 : -1; }
+};
 }  // namespace
 
 ParticleDynamics::ParticleDynamics(const Parameters& params)
@@ -96,6 +110,8 @@ void ParticleDynamics::build_initial_state() {
     thermostat_.emplace(tp);
   }
   list_ = particles::VerletList(d.cutoff, params_.skin * a, discs_ ? 2 : 1);
+  list_.setup(box_);  // these two throw if the box is narrower than 3 interaction ranges
+  sort_grid_.setup(box_, list_.cutoff() + list_.skin());
   rebuild_list(true);
   if (discs_) relax_fluid();
 
@@ -199,68 +215,110 @@ void ParticleDynamics::relax_fluid() {
   remove_trapped();
 }
 
-void ParticleDynamics::rebuild_list(bool sort) {
-  auto& p = particles_;
+void ParticleDynamics::ensure_buffers() {
   const int threads = thread_count(params_);
+  const std::size_t n = particles_.size();
+  if (forces_.chunks() != threads || forces_.size() != n) forces_.reset(n, threads);
+  if (moved_.size() != static_cast<std::size_t>(threads)) moved_.assign(static_cast<std::size_t>(threads), {});
+  if (thermostat_) thermostat_->prepare(threads);
+}
+
+void ParticleDynamics::rebuild_list(bool sort) {
+  ensure_buffers();
+  const int threads = thread_count(params_);
+#pragma omp parallel num_threads(threads) if (threads > 1)
+  rebuild_team(sort);
+}
+
+// Called by every thread of the team; ends with a barrier.
+void ParticleDynamics::rebuild_team(bool sort) {
+  auto& p = particles_;
+  const int chunks = thread_count(params_);
   if (sort) {
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      if (p.kind[i] == Kind::fluid) p.x[i] = box_.wrap(p.x[i]);
-    }
     if (discs_) {
-      discs_->wrap(box_);
-      discs_->place_members(p);
+#pragma omp single
+      {
+        discs_->wrap(box_);
+        discs_->place_members(p);
+      }
     }
-    p.permute(particles::spatial_order(box_, list_.cutoff() + list_.skin(), p.x, p.y));
-    if (discs_) discs_->index_members(p);
+    particles::for_own_chunks(chunks, [&](int c) {
+      const auto [first, last] = particles::chunk_range(p.size(), c, chunks);
+      for (std::size_t i = first; i < last; ++i) {
+        if (p.kind[i] == Kind::fluid) p.x[i] = box_.wrap(p.x[i]);
+      }
+    });
+#pragma omp barrier
+    sort_grid_.bin_team(p.x, p.y, chunks);
+    p.permute_team(sort_grid_.sorted(), scratch_, chunks);
+    if (discs_) {
+#pragma omp single
+      discs_->index_members(p);
+    }
   }
-  // Pair classes: 0 = eq. (6) (fluid with anything, disc member with wall), 1 = the
-  // repulsive disc-disc law; frozen pairs (wall-wall) and same-disc pairs do not interact.
-  const auto* kind = p.kind.data();
-  const auto* body = p.body.data();
-  auto classify = [kind, body](std::size_t i, std::size_t j) -> int {
-    if (kind[i] == Kind::wall && kind[j] == Kind::wall) return -1;
-    if (kind[i] == Kind::member && kind[j] == Kind::member) return body[i] == body[j] ? -1 : 1;
-    return 0;
-  };
-  list_.build(box_, p.x, p.y, classify, threads);
+  const PairClasses classify{p.kind.data(), p.body.data()};
+  // After the sort the particles are in the cell order of sort_grid_: its bins are reused.
+  list_.build_team(box_, p.x, p.y, classify, chunks, sort ? &sort_grid_ : nullptr);
   // The strip particles until the next rebuild are among those within skin/2 of it now.
-  if (thermostat_) thermostat_->select_candidates(p, p.x, box_, 0.5 * list_.skin());
-  ++stats_.rebuilds;
-  stats_.pairs = 0;
-  for (int c = 0; c < list_.classes(); ++c) stats_.pairs += list_.pairs(c).pair_count();
+  if (thermostat_) {
+    particles::for_own_chunks(chunks, [&](int c) {
+      thermostat_->select_candidates_team(p, p.x, box_, 0.5 * list_.skin(), c);
+    });
+  }
+#pragma omp single
+  {
+    ++stats_.rebuilds;
+    stats_.pairs = 0;
+    for (int c = 0; c < list_.classes(); ++c) stats_.pairs += list_.pairs(c).pair_count();
+  }
 }
 
 void ParticleDynamics::compute_forces() {
   auto& p = particles_;
+  ensure_buffers();
   const int threads = thread_count(params_);
-  if (forces_.chunks() != threads || forces_.size() != p.size()) forces_.reset(p.size(), threads);
-  if (discs_) {
-    particles::compute_pair_forces(list_, box_, p.x, p.y, forces_, fluid_law_, contact_law_);
-  } else {
-    particles::compute_pair_forces(list_, box_, p.x, p.y, forces_, fluid_law_);
+#pragma omp parallel num_threads(threads) if (threads > 1)
+  {
+    if (discs_) {
+      particles::compute_pair_forces_team(list_, box_, p.x, p.y, forces_, fluid_law_, contact_law_);
+    } else {
+      particles::compute_pair_forces_team(list_, box_, p.x, p.y, forces_, fluid_law_);
+    }
+#pragma omp barrier
+    particles::for_own_chunks(threads, [&](int c) {
+      const auto [first, last] = particles::chunk_range(p.size(), c, threads);
+      for (std::size_t i = first; i < last; ++i) particles::touched_force(list_, forces_, i, p.fx[i], p.fy[i]);
+    });
   }
-  forces_.reduce(p.fx, p.fy);
   if (discs_) discs_->gather_forces(p);
 }
 
-// The leap-frog step in kick-drift-kick form, with the loops fused so that a step has
-// three parallel loops: (kick + drift + displacement check), (pair forces), and
-// (reduction + kick). Discs (at most a few hundred bodies) are integrated serially.
-void ParticleDynamics::step() {
+// One leap-frog step in kick-drift-kick form, called by every thread of the team. The
+// per-particle loops cut the particles into the same fixed chunks, so a thread works on
+// the same particles from the thermostat scaling of one step to the displacement check of
+// the next without a barrier in between. Barriers (pure fluid): after the displacement
+// check (the rebuild decision and the pair loop need all positions), after the pair
+// forces, after the thermostat's partial sums: three per step. Discs (at most a few
+// hundred bodies) are integrated by one thread (omp single: one more barrier each).
+void ParticleDynamics::step_team() {
   auto& p = particles_;
   const double dt = derived_.time_step, half = 0.5 * dt;
   const double inv_mass = 1.0 / derived_.mass, g = body_force_;
-  const int threads = thread_count(params_);
-  const long n = static_cast<long>(p.size());
+  const int chunks = thread_count(params_);
+  const std::size_t n = p.size();
 
   // First half kick and drift. Discs first: their members' new positions enter the
   // displacement check below.
   if (discs_) {
-    discs_->kick(half, g, 0.0);
-    discs_->drift(dt);
-    discs_->place_members(p);
+#pragma omp single
+    {
+      discs_->kick(half, g, 0.0);
+      discs_->drift(dt);
+      discs_->place_members(p);
+    }
   }
-  {
+  particles::for_own_chunks(chunks, [&](int c) {
+    const auto [first, last] = particles::chunk_range(n, c, chunks);
     double* x = p.x.data();
     double* y = p.y.data();
     double* vx = p.vx.data();
@@ -270,9 +328,8 @@ void ParticleDynamics::step() {
     const Kind* kind = p.kind.data();
     const double* x0 = list_.build_x().data();
     const double* y0 = list_.build_y().data();
-    double moved2 = 0.0;  // max is exact and order-independent: deterministic
-#pragma omp parallel for schedule(static) reduction(max : moved2) num_threads(threads) if (threads > 1)
-    for (long i = 0; i < n; ++i) {
+    double moved2 = 0.0;
+    for (std::size_t i = first; i < last; ++i) {
       if (kind[i] == Kind::fluid) {
         vx[i] += (fx[i] * inv_mass + g) * half;
         vy[i] += fy[i] * inv_mass * half;
@@ -282,45 +339,62 @@ void ParticleDynamics::step() {
       const double dx = x[i] - x0[i], dy = y[i] - y0[i];
       moved2 = std::max(moved2, dx * dx + dy * dy);
     }
-    // Rebuild (and re-sort) when a particle may have crossed the skin.
-    if (moved2 > 0.25 * list_.skin() * list_.skin()) rebuild_list(true);
-  }
+    moved_[static_cast<std::size_t>(c)].value = moved2;
+  });
+#pragma omp barrier
+  double moved2 = 0.0;  // max is exact and order-independent: every thread gets the same
+  for (const auto& m : moved_) moved2 = std::max(moved2, m.value);
+  // Rebuild (and re-sort) when a particle may have crossed the skin (the same decision
+  // on every thread).
+  if (moved2 > 0.25 * list_.skin() * list_.skin()) rebuild_team(true);
 
-  // Pair forces, then the reduction fused with the second half kick.
-  if (forces_.chunks() != threads || forces_.size() != p.size()) forces_.reset(p.size(), threads);
+  // Pair forces, then the reduction fused with the second half kick and the thermostat's
+  // partial sums.
   if (discs_) {
-    particles::compute_pair_forces(list_, box_, p.x, p.y, forces_, fluid_law_, contact_law_);
+    particles::compute_pair_forces_team(list_, box_, p.x, p.y, forces_, fluid_law_, contact_law_);
   } else {
-    particles::compute_pair_forces(list_, box_, p.x, p.y, forces_, fluid_law_);
+    particles::compute_pair_forces_team(list_, box_, p.x, p.y, forces_, fluid_law_);
   }
-  {
-    const particles::ForceAccumulator& acc = forces_;
+#pragma omp barrier
+  particles::for_own_chunks(chunks, [&](int c) {
+    const auto [first, last] = particles::chunk_range(n, c, chunks);
     double* vx = p.vx.data();
     double* vy = p.vy.data();
     double* fx = p.fx.data();
     double* fy = p.fy.data();
     const Kind* kind = p.kind.data();
-#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
-    for (long i = 0; i < n; ++i) {
-      const auto u = static_cast<std::size_t>(i);
-      acc.reduce_one(u, fx[u], fy[u]);
+    for (std::size_t i = first; i < last; ++i) {
+      particles::touched_force(list_, forces_, i, fx[i], fy[i]);
       if (kind[i] == Kind::fluid) {
         vx[i] += (fx[i] * inv_mass + g) * half;
         vy[i] += fy[i] * inv_mass * half;
       }
     }
+    if (thermostat_) thermostat_->partial_sums(p, box_, c);
+  });
+  if (discs_ || thermostat_) {
+#pragma omp barrier
   }
   if (discs_) {
-    discs_->gather_forces(p);
-    discs_->kick(half, g, 0.0);
-    discs_->place_members(p);  // member velocities (positions unchanged)
+#pragma omp single
+    {
+      discs_->gather_forces(p);
+      discs_->kick(half, g, 0.0);
+      discs_->place_members(p);  // member velocities (positions unchanged)
+    }
   }
-  if (thermostat_) thermostat_->apply(p, box_, dt);
-  ++step_;
+  if (thermostat_) {
+    particles::for_own_chunks(chunks, [&](int c) { thermostat_->scale(p, dt, c); });
+  }
 }
 
 void ParticleDynamics::advance(std::int64_t steps) {
-  for (std::int64_t s = 0; s < steps; ++s) step();
+  if (steps <= 0) return;
+  ensure_buffers();
+  const int threads = thread_count(params_);
+#pragma omp parallel num_threads(threads) if (threads > 1)
+  for (std::int64_t s = 0; s < steps; ++s) step_team();
+  step_ += steps;
 }
 
 void ParticleDynamics::refresh() {

@@ -23,6 +23,16 @@ class CellGrid {
   // suspension::Error if the box is narrower than 3 cells.
   void build(const ChannelBox& box, double min_cell_size, const std::vector<double>& x,
              const std::vector<double>& y);
+  // The two halves of build() for use inside a parallel region: setup() fixes the grid
+  // (outside the region: it throws like build()); bin_team(), called by every thread of
+  // the team, bins the particles, chunk c (particle_range of `chunks`) counting its own
+  // particles per cell, then a prefix in (cell, chunk) order: the same stable result as
+  // build() for any chunk count. Ends with a barrier.
+  void setup(const ChannelBox& box, double min_cell_size);
+  void bin_team(const std::vector<double>& x, const std::vector<double>& y, int chunks);
+  // In a region (every thread): this grid for particles reordered to grid.sorted(): the
+  // same cells, sorted() the identity. Ends with a barrier.
+  void adopt_sorted_team(const CellGrid& grid, int chunks);
 
   int columns() const { return columns_; }
   int rows() const { return rows_; }
@@ -31,6 +41,8 @@ class CellGrid {
   // particle index (the counting sort is stable).
   const std::vector<std::int32_t>& cell_start() const { return start_; }
   const std::vector<std::int32_t>& sorted() const { return sorted_; }
+  // Cell of particle i (as binned).
+  const std::vector<std::int32_t>& particle_cell() const { return cell_; }
   int cell_of(double x, double y) const;
 
   // Half stencil of cell c: its forward neighbour cells (periodic in x, none outside
@@ -47,7 +59,8 @@ class CellGrid {
   ChannelBox box_;
   int columns_ = 0, rows_ = 0;
   double cell_width_ = 1, cell_height_ = 1;
-  std::vector<std::int32_t> start_, sorted_;
+  std::vector<std::int32_t> start_, sorted_, cell_;
+  std::vector<std::int32_t> counts_;  // bin_team scratch: per chunk and cell
 };
 
 // The permutation that sorts particles by cell: new particle p is old order[p].

@@ -15,6 +15,7 @@
 
 #include <suspension/particles/channel_box.hpp>
 #include <suspension/particles/simd.hpp>
+#include <suspension/particles/team.hpp>
 #include <suspension/particles/verlet_list.hpp>
 
 #include <omp.h>
@@ -36,6 +37,8 @@ class ForceAccumulator {
   std::size_t size() const { return n_; }
   double* fx(int chunk) { return fx_[static_cast<std::size_t>(chunk)].data(); }
   double* fy(int chunk) { return fy_[static_cast<std::size_t>(chunk)].data(); }
+  const double* fx(int chunk) const { return fx_[static_cast<std::size_t>(chunk)].data(); }
+  const double* fy(int chunk) const { return fy_[static_cast<std::size_t>(chunk)].data(); }
   // fx = sum over chunks in order 0..chunks-1 (overwrites fx, fy).
   void reduce(std::vector<double>& fx, std::vector<double>& fy) const;
   // The same for particle i only (to fuse the reduction into another loop).
@@ -152,6 +155,44 @@ void compute_pair_forces(const VerletList& list, const ChannelBox& box, const st
       (add_chunk_forces(list.pairs(k++), t, chunks, box, px, py, laws, fx, fy), ...);
     }
   }
+}
+
+// compute_pair_forces inside a parallel region (every thread of the team calls it; no
+// barrier at the end: the caller synchronises before reading the buffers). `acc` must be
+// sized for x.size() particles with list.touched_chunks() chunks; buffer t is zeroed and
+// written only on the particles chunk t touches (list.touched(t)): with two threads each
+// buffer is about half used, so zeroing and summing move half the memory.
+template <class... Evaluators>
+void compute_pair_forces_team(const VerletList& list, const ChannelBox& box, const std::vector<double>& x,
+                              const std::vector<double>& y, ForceAccumulator& acc, const Evaluators&... laws) {
+  const int chunks = acc.chunks();
+  const double* px = x.data();
+  const double* py = y.data();
+  for_own_chunks(chunks, [&](int t) {
+    const auto [lo, hi] = list.touched(t);
+    double* fx = acc.fx(t);
+    double* fy = acc.fy(t);
+    std::fill(fx + lo, fx + hi, 0.0);
+    std::fill(fy + lo, fy + hi, 0.0);
+    int k = 0;
+    (add_chunk_forces(list.pairs(k++), t, chunks, box, px, py, laws, fx, fy), ...);
+  });
+}
+
+// The pair force on particle i after compute_pair_forces_team: the buffers of the
+// chunks that touch i, summed in chunk order (deterministic).
+inline void touched_force(const VerletList& list, const ForceAccumulator& acc, std::size_t i, double& fx,
+                          double& fy) {
+  double sx = 0.0, sy = 0.0;
+  for (int t = 0; t < acc.chunks(); ++t) {
+    const auto [lo, hi] = list.touched(t);
+    if (i >= lo && i < hi) {
+      sx += acc.fx(t)[i];
+      sy += acc.fy(t)[i];
+    }
+  }
+  fx = sx;
+  fy = sy;
 }
 
 // Add the forces of one pair class of `list`, evaluated by `pair`, into `acc`

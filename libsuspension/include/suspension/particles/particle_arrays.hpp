@@ -29,6 +29,10 @@ struct ParticleArrays {
   void add(double px, double py, Kind k, std::int32_t body_index, std::int32_t tag_value);
   // Reorder all arrays: new particle p is old particle order[p].
   void permute(const std::vector<std::int32_t>& order);
+  // The same inside a parallel region (every thread calls it; chunk c of `chunks` moves
+  // its share of the new order), through `scratch`, whose arrays are swapped in (no
+  // allocation once scratch has the size). Ends with a barrier.
+  void permute_team(const std::vector<std::int32_t>& order, ParticleArrays& scratch, int chunks);
   // Number of particles of one kind.
   std::size_t count(Kind k) const;
 };

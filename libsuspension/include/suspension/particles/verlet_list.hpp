@@ -15,7 +15,9 @@
 
 #include <suspension/particles/cell_grid.hpp>
 #include <suspension/particles/channel_box.hpp>
+#include <suspension/particles/team.hpp>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <utility>
@@ -46,9 +48,28 @@ class VerletList {
   std::size_t builds() const { return builds_; }
 
   // Build from positions. classify(i, j) -> pair class in [0, classes) or -1 (skip).
+  // A classifier may also have row_class(i): a class >= 0 that every pair of row i has
+  // (the loop then skips classify for that row), or < 0 (ask per pair).
   template <class Classify>
   void build(const ChannelBox& box, const std::vector<double>& x, const std::vector<double>& y,
              Classify&& classify, int threads);
+
+  // The same inside a parallel region, called by every thread of the team (build() is
+  // setup() plus a region around this). setup(box) must have been called (outside the
+  // region: it throws if the box is narrower than 3 interaction ranges). `sorted_by`
+  // (optional): a grid set up with the range cutoff + skin whose bins were made from
+  // these particles before they were reordered to its sorted() order; its cells are
+  // then reused instead of binning again. Ends with a barrier. Also fills touched().
+  void setup(const ChannelBox& box);
+  template <class Classify>
+  void build_team(const ChannelBox& box, const std::vector<double>& x, const std::vector<double>& y,
+                  Classify&& classify, int chunks, const CellGrid* sorted_by = nullptr);
+
+  // Particles [first, second) whose forces chunk t of the pair loop writes (rows of
+  // chunk t of every class, PairList::chunk, and their neighbours), for the chunk count
+  // of the last build; a chunk's force buffer need only be zeroed and summed there.
+  int touched_chunks() const { return static_cast<int>(touched_.size()); }
+  std::pair<std::size_t, std::size_t> touched(int t) const { return touched_[static_cast<std::size_t>(t)]; }
 
   // True if some particle moved more than skin/2 since the last build.
   bool needs_rebuild(const std::vector<double>& x, const std::vector<double>& y, int threads) const;
@@ -70,52 +91,82 @@ class VerletList {
   std::vector<double> x_build_, y_build_;
   std::size_t builds_ = 0;
   CellGrid grid_;
+  // build_team scratch, kept between builds (no allocation per build).
+  std::vector<std::int32_t> slot_, row_lo_, row_hi_;
+  std::vector<std::vector<std::vector<std::int32_t>>> local_;  // per chunk and class
+  std::vector<std::size_t> used_, base_;                       // per chunk x max_classes
+  std::vector<std::pair<std::size_t, std::size_t>> touched_;
 };
 
 // ----------------------------------------------------------------------------------
 template <class Classify>
 void VerletList::build(const ChannelBox& box, const std::vector<double>& x, const std::vector<double>& y,
                        Classify&& classify, int threads) {
+  setup(box);
+  const int chunks = threads < 1 ? 1 : threads;
+#pragma omp parallel num_threads(chunks) if (chunks > 1)
+  build_team(box, x, y, classify, chunks);
+}
+
+template <class Classify>
+void VerletList::build_team(const ChannelBox& box, const std::vector<double>& x, const std::vector<double>& y,
+                            Classify&& classify, int chunks, const CellGrid* sorted_by) {
   const double range = cutoff_ + skin_;
   const double range2 = range * range;
-  grid_.build(box, range, x, y);
   const std::size_t n = x.size();
+  const std::size_t classes = lists_.size();
+  const auto chunk_count = static_cast<std::size_t>(chunks);
+  if (sorted_by) {
+    grid_.adopt_sorted_team(*sorted_by, chunks);
+  } else {
+    grid_.bin_team(x, y, chunks);
+  }
+#pragma omp single
+  {
+    slot_.resize(n);
+    row_lo_.resize(n);
+    row_hi_.resize(n);
+    local_.resize(chunk_count);
+    for (auto& l : local_) l.resize(classes);
+    used_.assign(chunk_count * max_classes, 0);
+    base_.assign(chunk_count * max_classes, 0);
+    for (auto& list : lists_) list.offsets.resize(n + 1);
+    x_build_.resize(n);
+    y_build_.resize(n);
+    touched_.assign(chunk_count, {0, 0});
+    ++builds_;
+  }
   const auto& start = grid_.cell_start();
   const auto& sorted = grid_.sorted();
+  const auto& cell = grid_.particle_cell();
   // Slot of each particle in the cell order, to know which same-cell partners follow it.
-  std::vector<std::int32_t> slot(n), cell(n);
-  for (int c = 0; c < grid_.cell_count(); ++c) {
-    for (int s = start[c]; s < start[c + 1]; ++s) {
-      slot[static_cast<std::size_t>(sorted[s])] = s;
-      cell[static_cast<std::size_t>(sorted[s])] = c;
-    }
-  }
-  const auto classes = lists_.size();
-  const int chunks = threads < 1 ? 1 : threads;
-  // Per chunk of rows and per class: the neighbours (flat, with spare room) and their count.
-  std::vector<std::vector<std::vector<std::int32_t>>> local(
-      static_cast<std::size_t>(chunks), std::vector<std::vector<std::int32_t>>(classes));
-  std::vector<std::vector<std::size_t>> used(static_cast<std::size_t>(chunks), std::vector<std::size_t>(classes, 0));
-  for (auto& list : lists_) list.offsets.assign(n + 1, 0);
-#pragma omp parallel for schedule(static, 1) num_threads(chunks) if (chunks > 1)
-  for (int t = 0; t < chunks; ++t) {
-    const std::size_t first = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(chunks);
-    const std::size_t last = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(chunks);
-    auto& out = local[static_cast<std::size_t>(t)];
-    auto& count = used[static_cast<std::size_t>(t)];
+  for_own_chunks(chunks, [&](int t) {
+    const auto [first, last] = chunk_range(n, t, chunks);
+    for (std::size_t s = first; s < last; ++s) slot_[static_cast<std::size_t>(sorted[s])] = static_cast<std::int32_t>(s);
+  });
+#pragma omp barrier
+  // Rows of chunk t into its own buffers (per class: the neighbours, flat, with spare room).
+  for_own_chunks(chunks, [&](int t) {
+    const auto [first, last] = chunk_range(n, t, chunks);
+    auto& out = local_[static_cast<std::size_t>(t)];
+    std::size_t count[max_classes] = {};
     int forward[4];
+    int nf = 0, previous_cell = -1;
     for (std::size_t i = first; i < last; ++i) {
       const double xi = x[i], yi = y[i];
       const int c = cell[i];
-      const int nf = grid_.forward_neighbours(c, forward);
+      if (c != previous_cell) {  // rows come in cell order after a sort
+        nf = grid_.forward_neighbours(c, forward);
+        previous_cell = c;
+      }
       // Candidate ranges in the cell order: the rest of the own cell, the forward cells.
       int lo[5], hi[5];
-      lo[0] = slot[i] + 1;
-      hi[0] = start[c + 1];
+      lo[0] = slot_[i] + 1;
+      hi[0] = start[static_cast<std::size_t>(c) + 1];
       std::size_t candidates = static_cast<std::size_t>(hi[0] - lo[0]);
       for (int m = 0; m < nf; ++m) {
-        lo[m + 1] = start[forward[m]];
-        hi[m + 1] = start[forward[m] + 1];
+        lo[m + 1] = start[static_cast<std::size_t>(forward[m])];
+        hi[m + 1] = start[static_cast<std::size_t>(forward[m]) + 1];
         candidates += static_cast<std::size_t>(hi[m + 1] - lo[m + 1]);
       }
       for (std::size_t k = 0; k < classes; ++k) {
@@ -123,43 +174,100 @@ void VerletList::build(const ChannelBox& box, const std::vector<double>& x, cons
       }
       std::size_t before[max_classes];
       for (std::size_t k = 0; k < classes; ++k) before[k] = count[k];
-      for (int r = 0; r <= nf; ++r) {
-        for (int s = lo[r]; s < hi[r]; ++s) {
-          const std::int32_t js = sorted[s];
-          const auto j = static_cast<std::size_t>(js);
-          const double dx = box.minimum_image(xi - x[j]);
-          const double dy = yi - y[j];
-          // Branch-free stream compaction: write the candidate, keep it by advancing
-          // the count (about half of the candidates are beyond the range: a branch on
-          // the distance would be mispredicted half of the time).
-          const int near = static_cast<int>(dx * dx + dy * dy < range2);  // setcc, no jump
-          const int k = classify(i, j) | (near - 1);  // -1 unless near (classify >= -1)
-          for (std::size_t q = 0; q < classes; ++q) {
-            out[q][count[q]] = js;
-            count[q] += static_cast<std::size_t>(k == static_cast<int>(q));
+      auto low = static_cast<std::int32_t>(i), high = static_cast<std::int32_t>(i);  // particles this row touches
+      int uniform = -2;  // >= 0: every pair of row i is of this class (the classifier says so)
+      if constexpr (requires { classify.row_class(i); }) uniform = classify.row_class(i);
+      if (uniform >= 0) {
+        // One class for the whole row (PD: a fluid particle): no classification per pair.
+        std::int32_t* o = out[static_cast<std::size_t>(uniform)].data();
+        std::size_t m = count[static_cast<std::size_t>(uniform)];
+        for (int r = 0; r <= nf; ++r) {
+          for (int s = lo[r]; s < hi[r]; ++s) {
+            const std::int32_t js = sorted[static_cast<std::size_t>(s)];
+            const auto j = static_cast<std::size_t>(js);
+            const double dx = box.minimum_image(xi - x[j]);
+            const double dy = yi - y[j];
+            o[m] = js;
+            m += static_cast<std::size_t>(dx * dx + dy * dy < range2);
+            low = std::min(low, js);
+            high = std::max(high, js);
+          }
+        }
+        count[static_cast<std::size_t>(uniform)] = m;
+      } else {
+        for (int r = 0; r <= nf; ++r) {
+          for (int s = lo[r]; s < hi[r]; ++s) {
+            const std::int32_t js = sorted[static_cast<std::size_t>(s)];
+            const auto j = static_cast<std::size_t>(js);
+            const double dx = box.minimum_image(xi - x[j]);
+            const double dy = yi - y[j];
+            // Branch-free stream compaction: write the candidate, keep it by advancing
+            // the count (about half of the candidates are beyond the range: a branch on
+            // the distance would be mispredicted half of the time).
+            const int near = static_cast<int>(dx * dx + dy * dy < range2);  // setcc, no jump
+            const int k = classify(i, j) | (near - 1);  // -1 unless near (classify >= -1)
+            for (std::size_t q = 0; q < classes; ++q) {
+              out[q][count[q]] = js;
+              count[q] += static_cast<std::size_t>(k == static_cast<int>(q));
+            }
+            low = std::min(low, js);  // a candidate bound (a superset of the pairs)
+            high = std::max(high, js);
           }
         }
       }
-      for (std::size_t k = 0; k < classes; ++k) {
-        lists_[k].offsets[i + 1] = count[k] - before[k];
+      row_lo_[i] = low;
+      row_hi_[i] = high;
+      for (std::size_t k = 0; k < classes; ++k) lists_[k].offsets[i + 1] = count[k] - before[k];
+    }
+    for (std::size_t k = 0; k < classes; ++k) used_[static_cast<std::size_t>(t) * max_classes + k] = count[k];
+  });
+#pragma omp barrier
+#pragma omp single
+  {
+    for (std::size_t k = 0; k < classes; ++k) {
+      std::size_t at = 0;
+      for (std::size_t t = 0; t < chunk_count; ++t) {
+        base_[t * max_classes + k] = at;
+        at += used_[t * max_classes + k];
+      }
+      lists_[k].neighbours.resize(at);
+      lists_[k].offsets[0] = 0;
+    }
+  }
+  // Each chunk turns its row counts into offsets and copies its rows into place.
+  for_own_chunks(chunks, [&](int t) {
+    const auto [first, last] = chunk_range(n, t, chunks);
+    const auto tt = static_cast<std::size_t>(t);
+    for (std::size_t k = 0; k < classes; ++k) {
+      auto& list = lists_[k];
+      std::size_t at = base_[tt * max_classes + k];
+      const std::size_t m = used_[tt * max_classes + k];
+      std::copy(local_[tt][k].begin(), local_[tt][k].begin() + static_cast<std::ptrdiff_t>(m),
+                list.neighbours.begin() + static_cast<std::ptrdiff_t>(at));
+      for (std::size_t i = first; i < last; ++i) {
+        at += list.offsets[i + 1];
+        list.offsets[i + 1] = at;
       }
     }
-  }
-  for (std::size_t k = 0; k < classes; ++k) {
-    auto& list = lists_[k];
-    for (std::size_t i = 0; i < n; ++i) list.offsets[i + 1] += list.offsets[i];
-    list.neighbours.resize(list.offsets[n]);
-    std::size_t at = 0;
-    for (int t = 0; t < chunks; ++t) {
-      const auto& part = local[static_cast<std::size_t>(t)][k];
-      const std::size_t m = used[static_cast<std::size_t>(t)][k];
-      std::copy(part.begin(), part.begin() + static_cast<std::ptrdiff_t>(m), list.neighbours.begin() + static_cast<std::ptrdiff_t>(at));
-      at += m;
+    std::copy(x.begin() + static_cast<std::ptrdiff_t>(first), x.begin() + static_cast<std::ptrdiff_t>(last),
+              x_build_.begin() + static_cast<std::ptrdiff_t>(first));
+    std::copy(y.begin() + static_cast<std::ptrdiff_t>(first), y.begin() + static_cast<std::ptrdiff_t>(last),
+              y_build_.begin() + static_cast<std::ptrdiff_t>(first));
+  });
+#pragma omp barrier
+  // Particles touched by each chunk of the pair loop.
+  for_own_chunks(chunks, [&](int t) {
+    std::size_t low = n, high = 0;
+    for (std::size_t k = 0; k < classes; ++k) {
+      const auto [first, last] = lists_[k].chunk(t, chunks);
+      for (std::size_t i = first; i < last; ++i) {
+        low = std::min(low, static_cast<std::size_t>(row_lo_[i]));
+        high = std::max(high, static_cast<std::size_t>(row_hi_[i]) + 1);
+      }
     }
-  }
-  x_build_ = x;
-  y_build_ = y;
-  ++builds_;
+    touched_[static_cast<std::size_t>(t)] = low < high ? std::make_pair(low, high) : std::make_pair(std::size_t{0}, std::size_t{0});
+  });
+#pragma omp barrier
 }
 
 template <class F>

@@ -14,10 +14,12 @@
 #pragma once
 
 #include <suspension/channel/simulation.hpp>
+#include <suspension/particles/cell_grid.hpp>
 #include <suspension/particles/channel_box.hpp>
 #include <suspension/particles/pair_forces.hpp>
 #include <suspension/particles/particle_arrays.hpp>
 #include <suspension/particles/random.hpp>
+#include <suspension/particles/team.hpp>
 #include <suspension/particles/verlet_list.hpp>
 #include <suspension/pd/parameters.hpp>
 #include <suspension/pd/spline_pair.hpp>
@@ -88,9 +90,13 @@ class ParticleDynamics final : public channel::Simulation {
  private:
   void build_initial_state();
   void relax_fluid();
-  void rebuild_list(bool sort);
-  void compute_forces();
-  void step();
+  // The step and its parts run inside one parallel region per advance() (the *_team
+  // methods are called by every thread of the team; see README "Performance").
+  void ensure_buffers();
+  void rebuild_list(bool sort);       // rebuild_team in its own region
+  void rebuild_team(bool sort);
+  void compute_forces();              // pair forces into particles.fx/fy, disc forces
+  void step_team();
 
   Parameters params_;
   Derived derived_;
@@ -102,6 +108,9 @@ class ParticleDynamics final : public channel::Simulation {
   RepulsivePair contact_law_;
   particles::VerletList list_;
   particles::ForceAccumulator forces_;
+  particles::CellGrid sort_grid_;      // the spatial sort's bins, reused by the list build
+  particles::ParticleArrays scratch_;  // permutation target (swapped in)
+  std::vector<particles::PaddedDouble> moved_;  // per chunk: largest squared displacement
   particles::Random random_;
   double body_force_ = 0;  // g(c) = g0 rho_f / rho_s
   double density_ = 0;     // rho_s

@@ -47,6 +47,20 @@ class StripThermostat {
   // Apply one thermostat step of length dt to the fluid particles in the strip.
   // Returns the strip temperature before scaling (0 if the strip has < 2 particles per bin).
   double apply(particles::ParticleArrays& particles, const particles::ChannelBox& box, double dt);
+
+  // apply() split for a parallel region whose per-particle loops cut the particles into
+  // `chunks` (particles::chunk_range): prepare(chunks) outside the region; in it, chunk
+  // c selects its candidates (select_candidates_team, at a list rebuild), sums its strip
+  // particles per bin (partial_sums), and after a barrier every thread combines the
+  // partial sums in chunk order (the same bits on every thread) and scales the strip
+  // particles of its own chunks (scale). Between partial_sums and scale of one step and
+  // the partial_sums of the next there must be a barrier. With chunks = 1 the result is
+  // bit-identical to apply().
+  void prepare(int chunks);
+  void select_candidates_team(const particles::ParticleArrays& particles, const std::vector<double>& x,
+                              const particles::ChannelBox& box, double margin, int c);
+  void partial_sums(const particles::ParticleArrays& particles, const particles::ChannelBox& box, int c);
+  void scale(particles::ParticleArrays& particles, double dt, int c);
   // Strip temperature without changing anything.
   double measure(const particles::ParticleArrays& particles, const particles::ChannelBox& box) const;
   double last_lambda() const { return lambda_; }
@@ -56,8 +70,11 @@ class StripThermostat {
   Params p_;
   int bins_ = 1;
   double lambda_ = 1, temperature_ = 0;
-  std::vector<int> strip_;       // scratch: (particle index, bin) of the strip particles
-  std::vector<int> candidates_;  // select_candidates(); empty = scan all particles
+  int chunks_ = 0;
+  // Per chunk of particles: candidates (select_candidates*), (particle, bin) of the strip
+  // particles and the bin sums of the last partial_sums, the combined sums (scratch).
+  std::vector<std::vector<int>> candidates_, strip_;
+  std::vector<std::vector<double>> partial_, combined_;
   bool selected_ = false;
 };
 
