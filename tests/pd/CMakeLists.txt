@@ -11,3 +11,5 @@ suspension_add_test(pd_simulation_tests
   LIBRARIES ${pd_libs}
   LABELS slow no-sanitize
   TIMEOUT 300)
+# test_neighbours.cpp instantiates the 4-lane pair loop (fully inlined; see src/pd/CMakeLists.txt).
+set_source_files_properties(test_neighbours.cpp PROPERTIES COMPILE_OPTIONS -Wno-psabi)

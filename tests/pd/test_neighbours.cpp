@@ -233,3 +233,74 @@ TEST(PairForces, MatchBruteForceAndNewtonsThirdLaw) {
     EXPECT_LT(std::abs(sum_y), 1e-12 * scale * static_cast<double>(n));
   }
 }
+
+// The PD step's pair loop (interleaved layout, four pairs per evaluation, force buffers
+// zeroed and summed only where a chunk writes, inside one parallel region): the same
+// forces as the SoA loop above to rounding (1e-12 of the largest force), whatever the
+// chunk count; the AVX2 and the baseline builds of the loop give the same bits. Both
+// pair laws (the repulsive one is 0 for most listed pairs: the masked tail must be too).
+TEST(PairForces, PackedTeamLoopMatchesTheSoaLoop) {
+  const double a = 0.3, f = 0.3;
+  const suspension::pd::SplinePair spline(suspension::pd::SplinePair::make(a, f, 2.1));
+  const suspension::pd::RepulsivePair repulsive(suspension::pd::RepulsivePair::make(a, f));
+  Config c;
+  const auto lattice = make_channel_lattice(24, 0.98 * a, 2);
+  c.box = lattice.box;
+  Random rng(13);
+  for (const auto& s : lattice.fluid) {
+    c.x.push_back(s.x + rng.uniform(-0.12, 0.12) * a);
+    c.y.push_back(s.y + rng.uniform(-0.12, 0.12) * a);
+  }
+  const std::size_t n = c.x.size();
+  std::vector<double> xy(2 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    xy[2 * i] = c.x[i];
+    xy[2 * i + 1] = c.y[i];
+  }
+  // Class 0: spline (most rows), class 1: repulsive (every third row's pairs).
+  auto classify = [](std::size_t i, std::size_t) { return i % 3 == 0 ? 1 : 0; };
+  for (int chunks : {1, 2, 3}) {
+    VerletList list(2.1 * a, 0.4 * a, 2);
+    list.build(c.box, c.x, c.y, classify, chunks);
+    ForceAccumulator soa;
+    soa.reset(n, chunks);
+    add_pair_forces(list, 0, c.box, c.x, c.y, spline, soa);
+    add_pair_forces(list, 1, c.box, c.x, c.y, repulsive, soa);
+    std::vector<double> fx, fy;
+    soa.reduce(fx, fy);
+    PackedForces packed;
+    packed.reset(n, chunks);
+    std::vector<double> gx(n), gy(n);
+#pragma omp parallel num_threads(chunks)
+    {
+      compute_packed_forces_team(list, c.box, xy.data(), packed, spline, repulsive);
+#pragma omp barrier
+#pragma omp for
+      for (std::size_t i = 0; i < n; ++i) touched_force(list, packed, i, gx[i], gy[i]);
+    }
+    double scale = 0.0;
+    for (std::size_t i = 0; i < n; ++i) scale = std::max({scale, std::abs(fx[i]), std::abs(fy[i])});
+    for (std::size_t i = 0; i < n; ++i) {
+      ASSERT_NEAR(gx[i], fx[i], 1e-12 * scale) << "chunks " << chunks << " particle " << i;
+      ASSERT_NEAR(gy[i], fy[i], 1e-12 * scale) << "chunks " << chunks << " particle " << i;
+    }
+  }
+#if defined(__x86_64__) || defined(__i386__)
+  if (cpu_has_avx2()) {
+    VerletList list(2.1 * a, 0.4 * a, 2);
+    list.build(c.box, c.x, c.y, classify, 1);
+    std::vector<double> base(2 * n, 0.0), wide(2 * n, 0.0);
+    for (int k = 0; k < 2; ++k) {
+      const auto& pl = list.pairs(k);
+      if (k == 0) {
+        packed_rows4_baseline(pl, 0, n, c.box, xy.data(), spline, base.data());
+        packed_rows4_avx2(pl, 0, n, c.box, xy.data(), spline, wide.data());
+      } else {
+        packed_rows4_baseline(pl, 0, n, c.box, xy.data(), repulsive, base.data());
+        packed_rows4_avx2(pl, 0, n, c.box, xy.data(), repulsive, wide.data());
+      }
+    }
+    EXPECT_EQ(base, wide);
+  }
+#endif
+}

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <numbers>
 
@@ -195,6 +196,46 @@ TEST(PdSimulation, DeterministicForSeedAndThreads) {
   p.seed = 6;
   pd::ParticleDynamics c(p);
   EXPECT_NE(c.discs()->x, a.discs()->x);
+}
+
+// The pure fluid (the benchmark's system, thermostat on): two runs with the same seed
+// and 2 threads are bit-identical; 1 and 2 threads differ only by rounding (the chunked
+// sums differ in order): after 100 steps (~15 list rebuilds, thermostat every step) the
+// positions agree to 1e-9 a (rounding differences grow through the dynamics; measured
+// 2.5e-14 a after 100 steps; 1e-9 leaves room and still catches any real difference,
+// e.g. a force or a thermostat step missing on one chunk, which moves particles by >1e-6 a).
+TEST(PdSimulation, PureFluidDeterministicAndThreadCountOnlyRounds) {
+  pd::Parameters p;
+  p.fluid_particles = 3600;
+  p.concentration = 0.0;
+  p.seed = 9;
+  p.threads = 2;
+  pd::ParticleDynamics a(p), b(p);
+  a.advance(60);
+  a.advance(40);  // two advance() calls (two parallel regions) = one of 100 steps
+  b.advance(100);
+  EXPECT_EQ(a.particles().x, b.particles().x);
+  EXPECT_EQ(a.particles().y, b.particles().y);
+  EXPECT_EQ(a.particles().vx, b.particles().vx);
+  EXPECT_EQ(a.thermostat()->last_lambda(), b.thermostat()->last_lambda());
+  p.threads = 1;
+  pd::ParticleDynamics one(p);
+  one.advance(100);
+  ASSERT_EQ(one.particles().size(), a.particles().size());
+  const double a0 = a.derived().distance;
+  double worst = 0.0;
+  // The same particle order: the sort depends on positions only (equal to rounding, and
+  // a particle on a cell boundary could differ: compare by tag).
+  std::vector<std::size_t> at(a.particles().size());
+  for (std::size_t i = 0; i < at.size(); ++i) at[static_cast<std::size_t>(a.particles().tag[i])] = i;
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    const std::size_t k = at[static_cast<std::size_t>(one.particles().tag[i])];
+    worst = std::max({worst, std::abs(one.particles().x[i] - a.particles().x[k]),
+                      std::abs(one.particles().y[i] - a.particles().y[k])});
+  }
+  std::printf("1 vs 2 threads after 100 steps: largest position difference %.2e a\n", worst / a0);
+  EXPECT_LT(worst, 1e-9 * a0);
+  EXPECT_GT(a.list_stats().rebuilds, 5);
 }
 
 // Checkpoint after 150 steps, continue 150 steps; a fresh simulation resumed from the

@@ -17,6 +17,10 @@ target_link_libraries(suspension_pd
   PRIVATE $<BUILD_INTERFACE:suspension_common>
           $<BUILD_INTERFACE:$<TARGET_NAME_IF_EXISTS:suspension_channel>>)
 suspension_target_defaults(suspension_pd)
+# The 4-lane pair loop (particles/pair_forces.hpp, packed_rows4) instantiated here is
+# fully inlined; GCC's note that a 32-byte vector argument would change the ABI without
+# AVX does not apply (no such call is emitted).
+set_source_files_properties(particle_dynamics.cpp PROPERTIES COMPILE_OPTIONS -Wno-psabi)
 if(SUSPENSION_INSTALL)
   install(TARGETS suspension_pd EXPORT suspensionTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endif()

@@ -219,6 +219,7 @@ void ParticleDynamics::ensure_buffers() {
   const int threads = thread_count(params_);
   const std::size_t n = particles_.size();
   if (forces_.chunks() != threads || forces_.size() != n) forces_.reset(n, threads);
+  xy_.resize(2 * n);
   if (moved_.size() != static_cast<std::size_t>(threads)) moved_.assign(static_cast<std::size_t>(threads), {});
   if (thermostat_) thermostat_->prepare(threads);
 }
@@ -251,6 +252,10 @@ void ParticleDynamics::rebuild_team(bool sort) {
 #pragma omp barrier
     sort_grid_.bin_team(p.x, p.y, chunks);
     p.permute_team(sort_grid_.sorted(), scratch_, chunks);
+    particles::for_own_chunks(chunks, [&](int c) {
+      const auto [first, last] = particles::chunk_range(p.size(), c, chunks);
+      pack_positions(first, last);  // read by the pair loop after the list build's barrier
+    });
     if (discs_) {
 #pragma omp single
       discs_->index_members(p);
@@ -273,16 +278,29 @@ void ParticleDynamics::rebuild_team(bool sort) {
   }
 }
 
+void ParticleDynamics::pack_positions(std::size_t first, std::size_t last) {
+  const auto& p = particles_;
+  for (std::size_t i = first; i < last; ++i) {
+    xy_[2 * i] = p.x[i];
+    xy_[2 * i + 1] = p.y[i];
+  }
+}
+
 void ParticleDynamics::compute_forces() {
   auto& p = particles_;
   ensure_buffers();
   const int threads = thread_count(params_);
 #pragma omp parallel num_threads(threads) if (threads > 1)
   {
+    particles::for_own_chunks(threads, [&](int c) {
+      const auto [first, last] = particles::chunk_range(p.size(), c, threads);
+      pack_positions(first, last);
+    });
+#pragma omp barrier
     if (discs_) {
-      particles::compute_pair_forces_team(list_, box_, p.x, p.y, forces_, fluid_law_, contact_law_);
+      particles::compute_packed_forces_team(list_, box_, xy_.data(), forces_, fluid_law_, contact_law_);
     } else {
-      particles::compute_pair_forces_team(list_, box_, p.x, p.y, forces_, fluid_law_);
+      particles::compute_packed_forces_team(list_, box_, xy_.data(), forces_, fluid_law_);
     }
 #pragma omp barrier
     particles::for_own_chunks(threads, [&](int c) {
@@ -328,6 +346,7 @@ void ParticleDynamics::step_team() {
     const Kind* kind = p.kind.data();
     const double* x0 = list_.build_x().data();
     const double* y0 = list_.build_y().data();
+    double* xy = xy_.data();
     double moved2 = 0.0;
     for (std::size_t i = first; i < last; ++i) {
       if (kind[i] == Kind::fluid) {
@@ -336,6 +355,8 @@ void ParticleDynamics::step_team() {
         x[i] += vx[i] * dt;
         y[i] += vy[i] * dt;
       }
+      xy[2 * i] = x[i];
+      xy[2 * i + 1] = y[i];
       const double dx = x[i] - x0[i], dy = y[i] - y0[i];
       moved2 = std::max(moved2, dx * dx + dy * dy);
     }
@@ -351,9 +372,9 @@ void ParticleDynamics::step_team() {
   // Pair forces, then the reduction fused with the second half kick and the thermostat's
   // partial sums.
   if (discs_) {
-    particles::compute_pair_forces_team(list_, box_, p.x, p.y, forces_, fluid_law_, contact_law_);
+    particles::compute_packed_forces_team(list_, box_, xy_.data(), forces_, fluid_law_, contact_law_);
   } else {
-    particles::compute_pair_forces_team(list_, box_, p.x, p.y, forces_, fluid_law_);
+    particles::compute_packed_forces_team(list_, box_, xy_.data(), forces_, fluid_law_);
   }
 #pragma omp barrier
   particles::for_own_chunks(chunks, [&](int c) {

@@ -195,6 +195,168 @@ inline void touched_force(const VerletList& list, const ForceAccumulator& acc, s
   fy = sy;
 }
 
+// ---------------------------------------------------------------- interleaved layout
+// The pair loop of the PD step: positions interleaved, xy = (x0, y0, x1, y1, ...), and
+// interleaved per-chunk force buffers (a neighbour's x, y and fx, fy share one cache
+// line instead of lying in four arrays), four pairs per evaluation (packed_rows4).
+class PackedForces {
+ public:
+  // Size for n particles and `chunks` chunks (contents unspecified: the team loop zeroes
+  // what it uses).
+  void reset(std::size_t n, int chunks) {
+    chunks_ = chunks < 1 ? 1 : chunks;
+    n_ = n;
+    f_.resize(static_cast<std::size_t>(chunks_));
+    for (auto& b : f_) b.assign(2 * n, 0.0);
+  }
+  int chunks() const { return chunks_; }
+  std::size_t size() const { return n_; }
+  double* f(int chunk) { return f_[static_cast<std::size_t>(chunk)].data(); }
+  const double* f(int chunk) const { return f_[static_cast<std::size_t>(chunk)].data(); }
+
+ private:
+  int chunks_ = 1;
+  std::size_t n_ = 0;
+  std::vector<std::vector<double>> f_;
+};
+
+// Rows [first, last), four pairs of a row per evaluation (Double4 lanes; the evaluator's
+// force_over_r is a template over the real type). A row's last 1-3 pairs go through one
+// more evaluation whose unused lanes are the particle itself (distance 0) with r^2
+// replaced by 4 cut-off^2, where every evaluator is exactly 0. The four lanes are summed
+// separately and combined as (0 + 1) + (2 + 3): the order is fixed by the list alone.
+template <class Evaluator>
+[[gnu::always_inline]] inline void packed_rows4(const PairList& pl, std::size_t first, std::size_t last,
+                                                const ChannelBox& box, const double* xy, const Evaluator& pair,
+                                                double* f) {
+  const std::size_t* offsets = pl.offsets.data();
+  const std::int32_t* neighbours = pl.neighbours.data();
+  const Double4 length = {box.length, box.length, box.length, box.length};
+  const Double4 half = 0.5 * length;
+  const Double4 minus_half = -half;
+  const double far2 = 4.0 * pair.cutoff2();
+  const Double4 far = {far2, far2, far2, far2};
+  for (std::size_t i = first; i < last; ++i) {
+    const double xi = xy[2 * i], yi = xy[2 * i + 1];
+    const Double4 xi4 = {xi, xi, xi, xi}, yi4 = {yi, yi, yi, yi};
+    Double4 sum_x = {0.0, 0.0, 0.0, 0.0}, sum_y = {0.0, 0.0, 0.0, 0.0};
+    std::size_t k = offsets[i];
+    const std::size_t end = offsets[i + 1];
+    for (; k + 3 < end; k += 4) {
+      const auto j0 = static_cast<std::size_t>(neighbours[k]);
+      const auto j1 = static_cast<std::size_t>(neighbours[k + 1]);
+      const auto j2 = static_cast<std::size_t>(neighbours[k + 2]);
+      const auto j3 = static_cast<std::size_t>(neighbours[k + 3]);
+      Double4 dx = xi4 - Double4{xy[2 * j0], xy[2 * j1], xy[2 * j2], xy[2 * j3]};
+      dx = dx - select(dx > half, length) + select(dx < minus_half, length);  // minimum image
+      const Double4 dy = yi4 - Double4{xy[2 * j0 + 1], xy[2 * j1 + 1], xy[2 * j2 + 1], xy[2 * j3 + 1]};
+      const Double4 s = pair.force_over_r(dx * dx + dy * dy);
+      const Double4 gx = s * dx, gy = s * dy;
+      sum_x += gx;
+      sum_y += gy;
+      f[2 * j0] -= gx[0];
+      f[2 * j0 + 1] -= gy[0];
+      f[2 * j1] -= gx[1];
+      f[2 * j1 + 1] -= gy[1];
+      f[2 * j2] -= gx[2];
+      f[2 * j2 + 1] -= gy[2];
+      f[2 * j3] -= gx[3];
+      f[2 * j3 + 1] -= gy[3];
+    }
+    if (k < end) {
+      const std::size_t m = end - k;  // 1, 2 or 3 pairs left
+      const auto j0 = static_cast<std::size_t>(neighbours[k]);
+      const std::size_t j1 = m > 1 ? static_cast<std::size_t>(neighbours[k + 1]) : i;
+      const std::size_t j2 = m > 2 ? static_cast<std::size_t>(neighbours[k + 2]) : i;
+      const std::int64_t on1 = m > 1 ? -1 : 0, on2 = m > 2 ? -1 : 0;
+      const Mask4 used = {-1, on1, on2, 0};
+      Double4 dx = xi4 - Double4{xy[2 * j0], xy[2 * j1], xy[2 * j2], xi};
+      dx = dx - select(dx > half, length) + select(dx < minus_half, length);
+      const Double4 dy = yi4 - Double4{xy[2 * j0 + 1], xy[2 * j1 + 1], xy[2 * j2 + 1], yi};
+      const Double4 r2 = select(used, dx * dx + dy * dy) + select(~used, far);
+      const Double4 s = pair.force_over_r(r2);
+      const Double4 gx = s * dx, gy = s * dy;  // 0 in the unused lanes (dx = dy = 0)
+      sum_x += gx;
+      sum_y += gy;
+      f[2 * j0] -= gx[0];
+      f[2 * j0 + 1] -= gy[0];
+      if (m > 1) {
+        f[2 * j1] -= gx[1];
+        f[2 * j1 + 1] -= gy[1];
+      }
+      if (m > 2) {
+        f[2 * j2] -= gx[2];
+        f[2 * j2 + 1] -= gy[2];
+      }
+    }
+    f[2 * i] += (sum_x[0] + sum_x[1]) + (sum_x[2] + sum_x[3]);
+    f[2 * i + 1] += (sum_y[0] + sum_y[1]) + (sum_y[2] + sum_y[3]);
+  }
+}
+
+// The same loop compiled twice, chosen at run time: with AVX2 (one 4-lane register per
+// Double4; no FMA, so the same bits as the baseline build) and for baseline x86-64.
+template <class Evaluator>
+void packed_rows4_baseline(const PairList& pl, std::size_t first, std::size_t last, const ChannelBox& box,
+                           const double* xy, const Evaluator& pair, double* f) {
+  packed_rows4(pl, first, last, box, xy, pair, f);
+}
+#if defined(__x86_64__) || defined(__i386__)
+template <class Evaluator>
+__attribute__((target("avx2"))) void packed_rows4_avx2(const PairList& pl, std::size_t first, std::size_t last,
+                                                       const ChannelBox& box, const double* xy, const Evaluator& pair,
+                                                       double* f) {
+  packed_rows4(pl, first, last, box, xy, pair, f);
+}
+inline bool cpu_has_avx2() {
+  static const bool yes = __builtin_cpu_supports("avx2");
+  return yes;
+}
+#endif
+
+template <class Evaluator>
+void add_chunk_forces_packed(const PairList& pl, int t, int chunks, const ChannelBox& box_ref, const double* xy,
+                             const Evaluator& pair_ref, double* f) {
+  const ChannelBox box = box_ref;   // local copies (see add_chunk_forces)
+  const Evaluator pair = pair_ref;
+  const auto [first, last] = pl.chunk(t, chunks);
+#if defined(__x86_64__) || defined(__i386__)
+  if (cpu_has_avx2()) {
+    packed_rows4_avx2(pl, first, last, box, xy, pair, f);
+    return;
+  }
+#endif
+  packed_rows4_baseline(pl, first, last, box, xy, pair, f);
+}
+
+// compute_pair_forces_team on the interleaved layout (every thread of a region calls it;
+// no barrier at the end). `acc` sized for the list's particles, list.touched_chunks() chunks.
+template <class... Evaluators>
+void compute_packed_forces_team(const VerletList& list, const ChannelBox& box, const double* xy,
+                                PackedForces& acc, const Evaluators&... laws) {
+  const int chunks = acc.chunks();
+  for_own_chunks(chunks, [&](int t) {
+    const auto [lo, hi] = list.touched(t);
+    double* f = acc.f(t);
+    std::fill(f + 2 * lo, f + 2 * hi, 0.0);
+    int k = 0;
+    (add_chunk_forces_packed(list.pairs(k++), t, chunks, box, xy, laws, f), ...);
+  });
+}
+
+inline void touched_force(const VerletList& list, const PackedForces& acc, std::size_t i, double& fx, double& fy) {
+  double sx = 0.0, sy = 0.0;
+  for (int t = 0; t < acc.chunks(); ++t) {
+    const auto [lo, hi] = list.touched(t);
+    if (i >= lo && i < hi) {
+      sx += acc.f(t)[2 * i];
+      sy += acc.f(t)[2 * i + 1];
+    }
+  }
+  fx = sx;
+  fy = sy;
+}
+
 // Add the forces of one pair class of `list`, evaluated by `pair`, into `acc`
 // (which must be sized and zeroed: reset()).
 template <class Evaluator>

@@ -96,6 +96,7 @@ class ParticleDynamics final : public channel::Simulation {
   void rebuild_list(bool sort);       // rebuild_team in its own region
   void rebuild_team(bool sort);
   void compute_forces();              // pair forces into particles.fx/fy, disc forces
+  void pack_positions(std::size_t first, std::size_t last);  // xy_ from x, y
   void step_team();
 
   Parameters params_;
@@ -107,7 +108,8 @@ class ParticleDynamics final : public channel::Simulation {
   SplinePair fluid_law_;
   RepulsivePair contact_law_;
   particles::VerletList list_;
-  particles::ForceAccumulator forces_;
+  std::vector<double> xy_;             // positions interleaved for the pair loop (x0, y0, x1, ...)
+  particles::PackedForces forces_;     // per-chunk interleaved force buffers
   particles::CellGrid sort_grid_;      // the spatial sort's bins, reused by the list build
   particles::ParticleArrays scratch_;  // permutation target (swapped in)
   std::vector<particles::PaddedDouble> moved_;  // per chunk: largest squared displacement

@@ -50,7 +50,7 @@ class SplinePair {
   // |F|/r (> 0 repulsive) from r^2; exactly 0 for r >= a_cut. Real = double, or
   // particles::Double2 for two pairs at once (the same formula).
   template <class Real>
-  Real force_over_r(Real r2) const noexcept {
+  [[gnu::always_inline]] Real force_over_r(Real r2) const noexcept {
     const Real s = p_.a2 / r2;
     const Real s2 = s * s;
     const Real s4 = s2 * s2;
@@ -71,12 +71,12 @@ class SplinePair {
   // so a branch here is unpredictable (measured: ~30% of the pair-loop time). Exact at
   // both ends for x in [-inf, 2] (Sterbenz), within 2e-16 of x inside.
   template <class Real>
-  static Real clamp_unit(Real x) noexcept {
+  [[gnu::always_inline]] static Real clamp_unit(Real x) noexcept {
     using particles::absolute;
     return 0.5 * (absolute(x) - absolute(x - 1.0) + 1.0);
   }
   template <class Real>
-  static Real square(Real x) noexcept { return x * x; }
+  [[gnu::always_inline]] static Real square(Real x) noexcept { return x * x; }
 
  private:
   Params p_;
@@ -98,7 +98,7 @@ class RepulsivePair {
   double cutoff2() const { return p_.a2; }
 
   template <class Real>
-  Real force_over_r(Real r2) const noexcept {
+  [[gnu::always_inline]] Real force_over_r(Real r2) const noexcept {
     const Real s = particles::maximum(Real(p_.a2 / r2), 1.0);  // s = 1 (r >= a) gives exactly 0
     const Real s2 = s * s;
     const Real s4 = s2 * s2;
