@@ -77,6 +77,8 @@ ErrorVsTimeEntry read_entry(const std::filesystem::path& path, const ErrorVsTime
   e.steady_start_time = f.read_scalar("/result/steady_start_time");
   e.steady_start_wall = f.read_scalar("/result/steady_start_wall_time");
   e.relaxation_time = f.read_scalar("/result/relaxation_time");
+  e.relaxation_fit_valid = f.has_attribute("/result", "relaxation_fit_valid") &&
+                           f.attribute_int("/result", "relaxation_fit_valid") != 0;
   e.viscosity = f.read_scalar("/result/viscosity");
   e.viscosity_stderr_file = f.read_scalar("/result/viscosity_stderr");
   e.temperature = f.exists("/result/temperature") ? f.read_scalar("/result/temperature") : nan;
@@ -247,6 +249,8 @@ void make_groups(ErrorVsTimeReport& r) {
       g.error_at_common_time += e.error_at_common_time / k;
       g.seconds_for_target += e.seconds_for_target / k;
       g.relaxation_time += e.relaxation_time / k;
+      g.relaxation_fits_valid = g.relaxation_fits_valid && e.relaxation_fit_valid;
+      g.steady_start_time += e.steady_start_time / k;
       g.steady_start_seconds += e.steady_start_seconds / k;
       g.tau_int_model_time += e.tau_int * e.sample_interval / k;
       g.all_reliable = g.all_reliable && e.rows.front().reliable;
@@ -345,7 +349,8 @@ std::string format_table(const ErrorVsTimeReport& r) {
          "\n";
     s += "  relaxation: steady from t = " + fmt("%.5g", e.steady_start_time) + " (" + fmt("%.4g", e.steady_start_seconds) +
          " " + unit + ", " + fmt("%.4g", e.steady_start_wall) + " wall s), relaxation time " +
-         fmt("%.4g", e.relaxation_time) + " (model time)\n";
+         fmt("%.4g", e.relaxation_time) + " (model time; exponential fit " +
+         (e.relaxation_fit_valid ? "valid" : "NOT valid") + ")\n";
     s += "  steady window: " + std::to_string(e.steady_samples) + " samples = " + fmt("%.5g", e.steady_model_time) +
          " model time = " + fmt("%.4g", e.steady_seconds) + " " + unit + "; tau_int = " + fmt("%.4g", e.tau_int) +
          " samples = " + fmt("%.4g", e.tau_int * e.sample_interval) + " model time (Sokal " +
@@ -382,29 +387,32 @@ std::string format_table(const ErrorVsTimeReport& r) {
        unit + " of steady averaging, and the " + unit + " a " + fmt("%.3g", 100 * o.target_error) +
        "% error needs (per run, from the whole-window error and the t^-1/2 law):\n";
   s += "  method c      N       runs discs  mu_s        +-         mu_s*sqrt(N/N0) +-       T/T0     rel.err@common "
-       "" + unit + " for target relax. time tau_int  steady from (" + unit + ") reliable\n";
+       "" + unit + " for target tau_int  steady from (t, " + unit + ")  relax. fit  reliable\n";
   for (const auto& g : r.groups) {
     char line[320];
     std::snprintf(line, sizeof line,
-                  "  %-6s %-6s %-7lld %-4zu %-6.1f %-11.5g %-10.3g %-15.5g %-8.3g %-8s %-14.4g %-13.4g %-12.4g %-8.4g "
-                  "%-19.4g %s\n",
+                  "  %-6s %-6s %-7lld %-4zu %-6.1f %-11.5g %-10.3g %-15.5g %-8.3g %-8s %-14.4g %-13.4g %-8.4g %-8.4g "
+                  "%-11.4g %-10s %s\n",
                   g.method.c_str(), concentration_text(g.concentration).c_str(),
                   static_cast<long long>(g.scene_particles), g.members.size(), g.discs, g.viscosity,
                   g.viscosity_error, g.scaled_viscosity, g.scaled_viscosity_error,
                   std::isfinite(g.temperature_ratio) ? fmt("%.4f", g.temperature_ratio).c_str() : "-",
-                  g.error_at_common_time, g.seconds_for_target, g.relaxation_time, g.tau_int_model_time,
-                  g.steady_start_seconds, g.all_reliable ? "yes" : "no");
+                  g.error_at_common_time, g.seconds_for_target, g.tau_int_model_time, g.steady_start_time,
+                  g.steady_start_seconds,
+                  (fmt("%.4g", g.relaxation_time) + (g.relaxation_fits_valid ? "" : "*")).c_str(),
+                  g.all_reliable ? "yes" : "no");
     s += line;
   }
-  s += "  (mu_s +-: the larger of the runs' combined error and the scatter of the realizations; relax. time and "
-       "tau_int in model time)\n";
+  s += "  (mu_s +-: the larger of the runs' combined error and the scatter of the realizations; tau_int, the steady "
+       "start t and the relaxation time of the exponential fit in model time, * = a fit the driver marked not valid; "
+       "reliable: every run's whole window n >= " + fmt("%g", o.min_length_in_tau) + " tau_int)\n";
   return s;
 }
 
 std::string format_csv(const ErrorVsTimeReport& r) {
   std::string s =
       "file,commit,method,scene_particles,fluid_particles,discs,concentration,time_basis,cpu_per_wall,"
-      "steady_start_time,steady_start_seconds,steady_start_wall_s,relaxation_time,tau_int_samples,tau_int_model_time,"
+      "steady_start_time,steady_start_seconds,steady_start_wall_s,relaxation_time,relaxation_fit_valid,tau_int_samples,tau_int_model_time,"
       "steady_samples,viscosity,viscosity_stderr,temperature_ratio,windows,samples,model_time,seconds,wall_s,"
       "effective_samples,relative_error,relative_error_uncertainty,model_relative_error,reliable,fit_exponent,"
       "fit_exponent_stderr,fit_points,error_at_common_seconds,common_seconds,seconds_for_target,target_error\n";
@@ -417,12 +425,13 @@ std::string format_csv(const ErrorVsTimeReport& r) {
     for (const auto& row : e.rows) {
       char line[1024];
       std::snprintf(line, sizeof line,
-                    "%s,%s,%s,%lld,%lld,%lld,%.6g,%s,%.6g,%.9g,%.6g,%.6g,%.6g,%.6g,%.6g,%zu,%.9g,%.6g,%.6g,%zu,%zu,%.9g,"
+                    "%s,%s,%s,%lld,%lld,%lld,%.6g,%s,%.6g,%.9g,%.6g,%.6g,%.6g,%d,%.6g,%.6g,%zu,%.9g,%.6g,%.6g,%zu,%zu,%.9g,"
                     "%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%.6g,%.6g,%zu,%.6g,%.6g,%.6g,%.6g\n",
                     e.file.string().c_str(), e.commit.c_str(), e.method.c_str(),
                     static_cast<long long>(e.scene_particles), static_cast<long long>(e.fluid_particles),
                     static_cast<long long>(e.discs), e.concentration, basis(e.time_basis).c_str(), e.cpu_per_wall,
-                    e.steady_start_time, e.steady_start_seconds, e.steady_start_wall, e.relaxation_time, e.tau_int,
+                    e.steady_start_time, e.steady_start_seconds, e.steady_start_wall, e.relaxation_time,
+                    e.relaxation_fit_valid ? 1 : 0, e.tau_int,
                     e.tau_int * e.sample_interval, e.steady_samples, e.viscosity, e.relative_error * e.viscosity,
                     e.temperature_ratio, row.blocks, row.samples, row.model_time, row.seconds, row.wall_seconds,
                     row.effective_samples, row.relative_error, row.relative_error_uncertainty, row.model_relative_error,
@@ -478,12 +487,12 @@ void plot_report(const ErrorVsTimeReport& r, const std::filesystem::path& png) {
   }
   plot::Figure n;
   n.title = "error after " + fmt("%.3g", r.common_seconds) + " " + unit + " of steady averaging, against N";
-  n.x_label = "N (scene fluid_particles)";
+  n.x_label = "N (scene fluid particles)";
   n.y_label = "stderr(mu_s) / mu_s";
   n.log_x = n.log_y = true;
   plot::Figure m;
   m.title = "mu_s sqrt(N/N0) against N (eq. 8: independent of N)";
-  m.x_label = "N (scene fluid_particles)";
+  m.x_label = "N (scene fluid particles)";
   m.y_label = "mu_s sqrt(N/N0)";
   m.log_x = true;
   bool several_n = false;

@@ -81,6 +81,7 @@ struct ErrorVsTimeEntry {
   double steady_start_wall = 0;       // wall seconds to reach the steady state
   double steady_start_seconds = 0;    // the same in the report's time basis
   double relaxation_time = 0;         // model time, exponential fit
+  bool relaxation_fit_valid = false;  // the driver's verdict on that fit
   double sample_interval = 0;         // model time between samples
   std::int64_t sample_steps = 0;      // steps between samples
   std::size_t steady_samples = 0;
@@ -117,7 +118,8 @@ struct ErrorVsTimeGroup {  // files of one (method, concentration, N)
   double temperature_ratio = 0;
   double error_at_common_time = 0;   // per run, mean over members
   double seconds_for_target = 0;     // per run, mean over members
-  double relaxation_time = 0, steady_start_seconds = 0;  // mean over members
+  double relaxation_time = 0, steady_start_time = 0, steady_start_seconds = 0;  // mean over members
+  bool relaxation_fits_valid = true;  // every member's exponential fit valid
   double tau_int_model_time = 0;     // mean over members
   bool all_reliable = true;          // every member's whole-window estimate reliable
 };
