@@ -40,13 +40,12 @@ void CellGrid::setup(const ChannelBox& box, double min_cell_size) {
 void CellGrid::bin_team(const std::vector<double>& x, const std::vector<double>& y, int chunks) {
   const std::size_t n = x.size();
   const auto cells = static_cast<std::size_t>(cell_count());
-#pragma omp single
-  {
+  team_single([&] {
     cell_.resize(n);
     sorted_.resize(n);
     start_.resize(cells + 1);
     counts_.assign(cells * static_cast<std::size_t>(chunks), 0);
-  }
+  });
   for_own_chunks(chunks, [&](int c) {
     const auto [first, last] = chunk_range(n, c, chunks);
     std::int32_t* count = counts_.data() + static_cast<std::size_t>(c) * cells;
@@ -55,9 +54,8 @@ void CellGrid::bin_team(const std::vector<double>& x, const std::vector<double>&
       ++count[cell_[i]];
     }
   });
-#pragma omp barrier
-#pragma omp single
-  {
+  team_barrier();
+  team_single([&] {
     // Start of (cell, chunk) in the cell order: chunk c's particles of a cell follow
     // those of chunks < c, so the order inside a cell is the particle order (stable).
     std::int32_t at = 0;
@@ -71,19 +69,18 @@ void CellGrid::bin_team(const std::vector<double>& x, const std::vector<double>&
       }
     }
     start_[cells] = at;
-  }
+  });
   for_own_chunks(chunks, [&](int c) {
     const auto [first, last] = chunk_range(n, c, chunks);
     std::int32_t* fill = counts_.data() + static_cast<std::size_t>(c) * cells;
     for (std::size_t i = first; i < last; ++i) sorted_[static_cast<std::size_t>(fill[cell_[i]]++)] = static_cast<std::int32_t>(i);
   });
-#pragma omp barrier
+  team_barrier();
 }
 
 void CellGrid::adopt_sorted_team(const CellGrid& grid, int chunks) {
   const std::size_t n = grid.sorted_.size();
-#pragma omp single
-  {
+  team_single([&] {
     box_ = grid.box_;
     columns_ = grid.columns_;
     rows_ = grid.rows_;
@@ -92,7 +89,7 @@ void CellGrid::adopt_sorted_team(const CellGrid& grid, int chunks) {
     start_ = grid.start_;
     sorted_.resize(n);
     cell_.resize(n);
-  }
+  });
   for_own_chunks(chunks, [&](int c) {
     const auto [first, last] = chunk_range(n, c, chunks);
     for (std::size_t p = first; p < last; ++p) {
@@ -100,7 +97,7 @@ void CellGrid::adopt_sorted_team(const CellGrid& grid, int chunks) {
       cell_[p] = grid.cell_[static_cast<std::size_t>(grid.sorted_[p])];
     }
   });
-#pragma omp barrier
+  team_barrier();
 }
 
 int CellGrid::forward_neighbours(int c, int out[4]) const {

@@ -32,8 +32,7 @@ void ParticleArrays::permute(const std::vector<std::int32_t>& order) {
 
 void ParticleArrays::permute_team(const std::vector<std::int32_t>& order, ParticleArrays& scratch, int chunks) {
   const std::size_t n = order.size();
-#pragma omp single
-  {
+  team_single([&] {
     scratch.x.resize(n);
     scratch.y.resize(n);
     scratch.vx.resize(n);
@@ -43,7 +42,7 @@ void ParticleArrays::permute_team(const std::vector<std::int32_t>& order, Partic
     scratch.kind.resize(n);
     scratch.body.resize(n);
     scratch.tag.resize(n);
-  }
+  });
   for_own_chunks(chunks, [&](int c) {
     const auto [first, last] = chunk_range(n, c, chunks);
     for (std::size_t p = first; p < last; ++p) {
@@ -59,9 +58,8 @@ void ParticleArrays::permute_team(const std::vector<std::int32_t>& order, Partic
       scratch.tag[p] = tag[o];
     }
   });
-#pragma omp barrier
-#pragma omp single
-  {
+  team_barrier();
+  team_single([&] {
     x.swap(scratch.x);
     y.swap(scratch.y);
     vx.swap(scratch.vx);
@@ -71,7 +69,7 @@ void ParticleArrays::permute_team(const std::vector<std::int32_t>& order, Partic
     kind.swap(scratch.kind);
     body.swap(scratch.body);
     tag.swap(scratch.tag);
-  }
+  });
 }
 
 std::size_t ParticleArrays::count(Kind k) const {

@@ -237,11 +237,10 @@ void ParticleDynamics::rebuild_team(bool sort) {
   const int chunks = thread_count(params_);
   if (sort) {
     if (discs_) {
-#pragma omp single
-      {
+      particles::team_single([&] {
         discs_->wrap(box_);
         discs_->place_members(p);
-      }
+      });
     }
     particles::for_own_chunks(chunks, [&](int c) {
       const auto [first, last] = particles::chunk_range(p.size(), c, chunks);
@@ -249,7 +248,7 @@ void ParticleDynamics::rebuild_team(bool sort) {
         if (p.kind[i] == Kind::fluid) p.x[i] = box_.wrap(p.x[i]);
       }
     });
-#pragma omp barrier
+    particles::team_barrier();
     sort_grid_.bin_team(p.x, p.y, chunks);
     p.permute_team(sort_grid_.sorted(), scratch_, chunks);
     particles::for_own_chunks(chunks, [&](int c) {
@@ -257,8 +256,7 @@ void ParticleDynamics::rebuild_team(bool sort) {
       pack_positions(first, last);  // read by the pair loop after the list build's barrier
     });
     if (discs_) {
-#pragma omp single
-      discs_->index_members(p);
+      particles::team_single([&] { discs_->index_members(p); });
     }
   }
   const PairClasses classify{p.kind.data(), p.body.data()};
@@ -270,12 +268,11 @@ void ParticleDynamics::rebuild_team(bool sort) {
       thermostat_->select_candidates_team(p, p.x, box_, 0.5 * list_.skin(), c);
     });
   }
-#pragma omp single
-  {
+  particles::team_single([&] {
     ++stats_.rebuilds;
     stats_.pairs = 0;
     for (int c = 0; c < list_.classes(); ++c) stats_.pairs += list_.pairs(c).pair_count();
-  }
+  });
 }
 
 void ParticleDynamics::pack_positions(std::size_t first, std::size_t last) {
@@ -296,13 +293,13 @@ void ParticleDynamics::compute_forces() {
       const auto [first, last] = particles::chunk_range(p.size(), c, threads);
       pack_positions(first, last);
     });
-#pragma omp barrier
+    particles::team_barrier();
     if (discs_) {
       particles::compute_packed_forces_team(list_, box_, xy_.data(), forces_, fluid_law_, contact_law_);
     } else {
       particles::compute_packed_forces_team(list_, box_, xy_.data(), forces_, fluid_law_);
     }
-#pragma omp barrier
+    particles::team_barrier();
     particles::for_own_chunks(threads, [&](int c) {
       const auto [first, last] = particles::chunk_range(p.size(), c, threads);
       for (std::size_t i = first; i < last; ++i) particles::touched_force(list_, forces_, i, p.fx[i], p.fy[i]);
@@ -328,12 +325,11 @@ void ParticleDynamics::step_team() {
   // First half kick and drift. Discs first: their members' new positions enter the
   // displacement check below.
   if (discs_) {
-#pragma omp single
-    {
+    particles::team_single([&] {
       discs_->kick(half, g, 0.0);
       discs_->drift(dt);
       discs_->place_members(p);
-    }
+    });
   }
   particles::for_own_chunks(chunks, [&](int c) {
     const auto [first, last] = particles::chunk_range(n, c, chunks);
@@ -362,7 +358,7 @@ void ParticleDynamics::step_team() {
     }
     moved_[static_cast<std::size_t>(c)].value = moved2;
   });
-#pragma omp barrier
+  particles::team_barrier();
   double moved2 = 0.0;  // max is exact and order-independent: every thread gets the same
   for (const auto& m : moved_) moved2 = std::max(moved2, m.value);
   // Rebuild (and re-sort) when a particle may have crossed the skin (the same decision
@@ -376,7 +372,7 @@ void ParticleDynamics::step_team() {
   } else {
     particles::compute_packed_forces_team(list_, box_, xy_.data(), forces_, fluid_law_);
   }
-#pragma omp barrier
+  particles::team_barrier();
   particles::for_own_chunks(chunks, [&](int c) {
     const auto [first, last] = particles::chunk_range(n, c, chunks);
     double* vx = p.vx.data();
@@ -393,16 +389,13 @@ void ParticleDynamics::step_team() {
     }
     if (thermostat_) thermostat_->partial_sums(p, box_, c);
   });
-  if (discs_ || thermostat_) {
-#pragma omp barrier
-  }
+  if (discs_ || thermostat_) particles::team_barrier();
   if (discs_) {
-#pragma omp single
-    {
+    particles::team_single([&] {
       discs_->gather_forces(p);
       discs_->kick(half, g, 0.0);
       discs_->place_members(p);  // member velocities (positions unchanged)
-    }
+    });
   }
   if (thermostat_) {
     particles::for_own_chunks(chunks, [&](int c) { thermostat_->scale(p, dt, c); });
@@ -414,7 +407,13 @@ void ParticleDynamics::advance(std::int64_t steps) {
   ensure_buffers();
   const int threads = thread_count(params_);
 #pragma omp parallel num_threads(threads) if (threads > 1)
-  for (std::int64_t s = 0; s < steps; ++s) step_team();
+  {
+    // The step's barriers: a short spin, then sleep (particles::TeamBarrier).
+#pragma omp single
+    barrier_.emplace(omp_get_num_threads());
+    const particles::TeamBarrierScope scope(*barrier_);
+    for (std::int64_t s = 0; s < steps; ++s) step_team();
+  }
   step_ += steps;
 }
 

@@ -121,8 +121,7 @@ void VerletList::build_team(const ChannelBox& box, const std::vector<double>& x,
   } else {
     grid_.bin_team(x, y, chunks);
   }
-#pragma omp single
-  {
+  team_single([&] {
     slot_.resize(n);
     row_lo_.resize(n);
     row_hi_.resize(n);
@@ -135,7 +134,7 @@ void VerletList::build_team(const ChannelBox& box, const std::vector<double>& x,
     y_build_.resize(n);
     touched_.assign(chunk_count, {0, 0});
     ++builds_;
-  }
+  });
   const auto& start = grid_.cell_start();
   const auto& sorted = grid_.sorted();
   const auto& cell = grid_.particle_cell();
@@ -144,7 +143,7 @@ void VerletList::build_team(const ChannelBox& box, const std::vector<double>& x,
     const auto [first, last] = chunk_range(n, t, chunks);
     for (std::size_t s = first; s < last; ++s) slot_[static_cast<std::size_t>(sorted[s])] = static_cast<std::int32_t>(s);
   });
-#pragma omp barrier
+  team_barrier();
   // Rows of chunk t into its own buffers (per class: the neighbours, flat, with spare room).
   for_own_chunks(chunks, [&](int t) {
     const auto [first, last] = chunk_range(n, t, chunks);
@@ -221,9 +220,8 @@ void VerletList::build_team(const ChannelBox& box, const std::vector<double>& x,
     }
     for (std::size_t k = 0; k < classes; ++k) used_[static_cast<std::size_t>(t) * max_classes + k] = count[k];
   });
-#pragma omp barrier
-#pragma omp single
-  {
+  team_barrier();
+  team_single([&] {
     for (std::size_t k = 0; k < classes; ++k) {
       std::size_t at = 0;
       for (std::size_t t = 0; t < chunk_count; ++t) {
@@ -233,7 +231,7 @@ void VerletList::build_team(const ChannelBox& box, const std::vector<double>& x,
       lists_[k].neighbours.resize(at);
       lists_[k].offsets[0] = 0;
     }
-  }
+  });
   // Each chunk turns its row counts into offsets and copies its rows into place.
   for_own_chunks(chunks, [&](int t) {
     const auto [first, last] = chunk_range(n, t, chunks);
@@ -254,7 +252,7 @@ void VerletList::build_team(const ChannelBox& box, const std::vector<double>& x,
     std::copy(y.begin() + static_cast<std::ptrdiff_t>(first), y.begin() + static_cast<std::ptrdiff_t>(last),
               y_build_.begin() + static_cast<std::ptrdiff_t>(first));
   });
-#pragma omp barrier
+  team_barrier();
   // Particles touched by each chunk of the pair loop.
   for_own_chunks(chunks, [&](int t) {
     std::size_t low = n, high = 0;
@@ -267,7 +265,7 @@ void VerletList::build_team(const ChannelBox& box, const std::vector<double>& x,
     }
     touched_[static_cast<std::size_t>(t)] = low < high ? std::make_pair(low, high) : std::make_pair(std::size_t{0}, std::size_t{0});
   });
-#pragma omp barrier
+  team_barrier();
 }
 
 template <class F>

@@ -112,7 +112,8 @@ class ParticleDynamics final : public channel::Simulation {
   particles::PackedForces forces_;     // per-chunk interleaved force buffers
   particles::CellGrid sort_grid_;      // the spatial sort's bins, reused by the list build
   particles::ParticleArrays scratch_;  // permutation target (swapped in)
-  std::vector<particles::PaddedDouble> moved_;  // per chunk: largest squared displacement
+  std::vector<particles::PaddedDouble> moved_;
+  std::optional<particles::TeamBarrier> barrier_;  // the barrier of advance()'s team  // per chunk: largest squared displacement
   particles::Random random_;
   double body_force_ = 0;  // g(c) = g0 rho_f / rho_s
   double density_ = 0;     // rho_s
