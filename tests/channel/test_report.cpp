@@ -62,7 +62,7 @@ TEST(ErrorVsTime, MatchesTheAnalyticErrorOfAnAr1Series) {
     EXPECT_NEAR(row.relative_error, exact, 4 * row.relative_error_uncertainty) << row.samples << " samples";
     // Reliable: w >= 5 tau_int (2.5 independent samples) and >= 4 windows.
     const double w = static_cast<double>(row.samples);
-    EXPECT_EQ(row.reliable, w >= 5 * e.tau_int && row.blocks >= 4) << row.samples;
+    EXPECT_EQ(row.reliable, whole.reliable && w >= 5 * e.tau_int && row.blocks >= 4) << row.samples;
     if (row.reliable) ++reliable;
     // The model value sqrt(2 tau var / w) holds once w >> tau.
     if (w >= 20 * tau) {

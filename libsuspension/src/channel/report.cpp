@@ -154,7 +154,8 @@ ErrorVsTimeEntry read_entry(const std::filesystem::path& path, const ErrorVsTime
     row.model_relative_error = model_error(w);
     row.relative_error = sigma > 0 ? block_mean_scatter(steady, blocks, row.samples) / mean_abs : 0.0;
     row.relative_error_uncertainty = row.relative_error / std::sqrt(2.0 * static_cast<double>(blocks - 1));
-    row.reliable = row.effective_samples >= o.min_effective_samples && blocks >= o.min_blocks;
+    // Only with a trusted tau_int (the whole window reliable) can a window be judged long.
+    row.reliable = e.rows.front().reliable && row.effective_samples >= o.min_effective_samples && blocks >= o.min_blocks;
     e.rows.push_back(row);
   }
   for (auto& row : e.rows) {
@@ -339,8 +340,9 @@ std::string format_table(const ErrorVsTimeReport& r) {
        "  reliable: w/(2 tau_int) >= " +
        fmt("%g", o.min_effective_samples) + " independent samples (w >= " + fmt("%g", 2 * o.min_effective_samples) +
        " tau_int, where err ~ t^-1/2 holds within ~11%) and >= " + std::to_string(o.min_blocks) +
-       " windows (whole window: n >= " + fmt("%g", o.min_length_in_tau) +
-       " tau_int). The power law is fitted to the reliable windows only.\n";
+       " windows, and only when tau_int itself is (whole window: n >= " + fmt("%g", o.min_length_in_tau) +
+       " tau_int; else every window is 'no' and the errors are lower bounds). The power law is fitted to the "
+       "reliable windows only.\n";
   for (const auto& e : r.entries) {
     s += "\n" + e.file.string() + " (commit " + e.commit + "): " + e.method + ", N = " +
          std::to_string(e.scene_particles) + " (" + std::to_string(e.fluid_particles) + " fluid particles beside " +
@@ -375,8 +377,11 @@ std::string format_table(const ErrorVsTimeReport& r) {
            fmt("%.3f", e.fit.exponent_stderr) + " (expected ^-0.5; chi2/dof " + fmt("%.2g", e.fit.reduced_chi_squared) +
            "; the windows share data: the +- is indicative)\n";
     } else {
-      s += "  no fit: " + std::to_string(e.fit.points) +
-           " reliable window(s); the steady window is too short against tau_int for the t^-1/2 regime\n";
+      s += "  no fit: " + std::to_string(e.fit.points) + " reliable window(s); " +
+           (e.rows.front().reliable ? "too few windows are >= 5 tau_int long with >= 4 of them\n"
+                                    : "the steady window is shorter than " + fmt("%g", o.min_length_in_tau) +
+                                          " tau_int, so tau_int (and every error here) is uncertain, typically "
+                                          "underestimated\n");
     }
     s += "  " + fmt("%.3g", 100 * o.target_error) + "% needs " + fmt("%.4g", e.seconds_for_target) + " " + unit +
          " of steady averaging (whole-window error and the t^-1/2 law" +

@@ -19,8 +19,9 @@
 //   w / (2 tau_int) >= 2.5: for an exponential autocorrelation the error is then within
 //   11% of the t^-1/2 asymptote, err^2 ~ (1 - (tau/w)(1 - exp(-w/tau)))/w) and, for
 //   k >= 1, measured by at least min_blocks (4) blocks (the scatter's own error is then
-//   <= 41%, and the fit weights it); the whole window when n >= 50 tau_int (Sokal's
-//   condition for tau_int itself). The power law err = A t^-p is fitted to the reliable
+//   <= 41%, and the fit weights it), and only when tau_int itself is trusted: the whole
+//   window is reliable when n >= 50 tau_int (Sokal's condition for tau_int); else no
+//   window is (a short window underestimates tau_int, and every error is a lower bound). The power law err = A t^-p is fitted to the reliable
 //   windows only (expected p = 1/2; windows from 5 tau_int on bias it low by <~ 0.06).
 // - Time: CPU seconds when the series records them (/series/cpu_time; the wall clock is
 //   contaminated when runs share the CPU), else wall seconds; a file without CPU times
