@@ -5,6 +5,7 @@
 #include <suspension/common/error.hpp>
 #include <suspension/common/hdf5.hpp>
 #include <suspension/common/plot.hpp>
+#include <suspension/version.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -325,6 +326,8 @@ std::string format_table(const ErrorVsTimeReport& r) {
   const auto& o = r.options;
   const std::string unit = r.time_basis == "CPU seconds" ? "CPU s" : "wall s";
   std::string s = "Relative standard error of mu_s (eq. 5) against " + r.time_basis + " of steady-state averaging\n";
+  s += "Report by 'suspension report error-vs-time' of commit " + std::string(git_commit) +
+       "; each run's commit is in its heading\n";
   s += "Time basis: " + r.time_basis +
        (r.time_basis == "CPU seconds"
             ? " (/series/cpu_time of each run, or estimated where a file says so; the wall clock of runs that share "
