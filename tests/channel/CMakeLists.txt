@@ -19,6 +19,7 @@ if(TARGET suspension_pd AND TARGET suspension)
     LABELS "channel;slow;no-sanitize"
     TIMEOUT 600)
   target_include_directories(channel_pd_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(channel_pd_tests PRIVATE hdf5::hdf5)
   target_compile_definitions(channel_pd_tests PRIVATE SUSPENSION_EXECUTABLE="$<TARGET_FILE:suspension>")
   add_dependencies(channel_pd_tests suspension)
 endif()

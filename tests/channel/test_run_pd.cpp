@@ -8,11 +8,14 @@
 
 #include <gtest/gtest.h>
 #include <fcntl.h>
+#include <hdf5.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstring>
 #include <fstream>
@@ -146,6 +149,68 @@ TEST_F(RunPd, FinishedRunWritesTheResultAndSummary) {
       EXPECT_TRUE(std::filesystem::exists(*reference_dir / png)) << png << ": " << reference_dir->listing();
     }
   }
+}
+
+// A whole dataset of an H5MD file as doubles (or ints), with its dimensions.
+template <class T>
+std::vector<T> read_dataset(hid_t file, const char* path, hid_t type, std::vector<hsize_t>* dims = nullptr) {
+  const hid_t set = H5Dopen2(file, path, H5P_DEFAULT);
+  if (set < 0) return {};
+  const hid_t space = H5Dget_space(set);
+  std::vector<hsize_t> d(static_cast<std::size_t>(H5Sget_simple_extent_ndims(space)));
+  H5Sget_simple_extent_dims(space, d.data(), nullptr);
+  std::size_t n = 1;
+  for (auto x : d) n *= x;
+  std::vector<T> values(n);
+  if (n > 0) H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
+  H5Sclose(space);
+  H5Dclose(set);
+  if (dims) *dims = d;
+  return values;
+}
+
+TEST_F(RunPd, H5mdFramesKeepEveryParticleAtItsIndex) {
+  // PD re-sorts its particles by cell at every list rebuild (every few steps). The H5MD
+  // frames must still hold particle k at index k in every frame: a frame every 10 steps,
+  // in which no particle moves more than L/100 (~0.5 a; a particle moves ~0.05 a in 10
+  // steps), and the walls, which never move, keep their positions exactly.
+  const auto scene = write_scene(dir, "snap.yaml", tiny_scene + "snapshots: {interval: 10}\n");
+  ASSERT_EQ(run({"run", scene.string(), "-o", (dir / "snap.h5").string(), "-q"}, dir, "snap"), 0)
+      << read(dir / "snap.err");
+  const hid_t f = H5Fopen((dir / "snap.h5md").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0) << dir.listing();
+  std::vector<hsize_t> dims;
+  const auto xy = read_dataset<double>(f, "/particles/all/position/value", H5T_NATIVE_DOUBLE, &dims);
+  const auto species = read_dataset<int>(f, "/particles/all/species/value", H5T_NATIVE_INT);
+  const auto ids = read_dataset<int>(f, "/particles/all/id", H5T_NATIVE_INT);
+  const auto edges = read_dataset<double>(f, "/particles/all/box/edges", H5T_NATIVE_DOUBLE);
+  H5Fclose(f);
+  ASSERT_EQ(dims.size(), 3u);
+  const std::size_t frames = dims[0], n = dims[1];
+  ASSERT_EQ(frames, 151u);
+  ASSERT_EQ(ids.size(), n);
+  for (std::size_t k = 1; k < n; ++k) ASSERT_LT(ids[k - 1], ids[k]) << "ids ascending and unique at " << k;
+  ASSERT_EQ(edges.size(), 2u);
+  const double L = edges[0];
+  double worst = 0;
+  std::size_t walls = 0;
+  for (std::size_t t = 1; t < frames; ++t) {
+    for (std::size_t k = 0; k < n; ++k) {
+      ASSERT_EQ(species[t * n + k], species[k]) << "frame " << t << " index " << k;
+      double dx = xy[2 * (t * n + k)] - xy[2 * ((t - 1) * n + k)];
+      dx -= L * std::round(dx / L);  // periodic along x
+      const double dy = xy[2 * (t * n + k) + 1] - xy[2 * ((t - 1) * n + k) + 1];
+      worst = std::max(worst, std::hypot(dx, dy));
+      if (species[k] == 1) {
+        ++walls;
+        ASSERT_EQ(xy[2 * (t * n + k)], xy[2 * k]) << "wall particle " << k << " moved in frame " << t;
+        ASSERT_EQ(xy[2 * (t * n + k) + 1], xy[2 * k + 1]);
+      }
+    }
+  }
+  EXPECT_GT(walls, 0u);
+  EXPECT_LT(worst, L / 100) << "a particle jumped between frames: the frames are not in id order";
+  EXPECT_GT(worst, 0.0);
 }
 
 TEST_F(RunPd, SigtermCheckpointsAndTheResumeIsBitIdentical) {

@@ -8,9 +8,11 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdlib>
 #include <cstring>
+#include <numeric>
 #include <string>
 
 namespace suspension::channel {
@@ -108,6 +110,7 @@ void box(hid_t particles_group, double length) {
 }
 
 void create_layout(hid_t file, const Snapshot& first) {
+  // (frames arrive in id order: see in_id_order)
   {
     auto h5md = group(file, "h5md");
     int_attribute(h5md, "version", {1, 1}, false);
@@ -124,8 +127,13 @@ void create_layout(hid_t file, const Snapshot& first) {
     auto all = group(particles, "all");
     box(all, first.length);
     element(all, "position", {first.x.size(), 2});
-    // Time-dependent: a method may reorder its particles between frames (cell sorting).
+    // Frames are stored in ascending id order (in_id_order), so index k is the same
+    // particle in every frame; species is kept time-dependent (the layout of old files).
     element(all, "species", {first.x.size()}, H5T_NATIVE_INT);
+    if (!first.id.empty()) {
+      std::vector<int> ids(first.id.begin(), first.id.end());
+      fixed_dataset(all, "id", H5T_NATIVE_INT, ids);
+    }
   }
   if (!first.disc_x.empty()) {
     auto discs = group(particles, "discs");
@@ -135,6 +143,31 @@ void create_layout(hid_t file, const Snapshot& first) {
     fixed_dataset(discs, "radius", H5T_NATIVE_DOUBLE, first.disc_radius);
   }
 }
+
+}  // namespace
+
+// The snapshot with its particles sorted by id (unchanged when it has no ids).
+Snapshot in_id_order(const Snapshot& s) {
+  if (s.id.empty() || std::is_sorted(s.id.begin(), s.id.end())) return s;
+  std::vector<std::size_t> order(s.id.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return s.id[a] < s.id[b]; });
+  Snapshot out = s;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    out.x[k] = s.x[order[k]];
+    out.y[k] = s.y[order[k]];
+    out.kind[k] = s.kind[order[k]];
+    out.id[k] = s.id[order[k]];
+  }
+  for (std::size_t k = 1; k < out.id.size(); ++k) {
+    if (out.id[k] == out.id[k - 1]) {
+      throw Error("snapshot: particle id " + std::to_string(out.id[k]) + " appears twice");
+    }
+  }
+  return out;
+}
+
+namespace {
 
 hsize_t frames_of(hid_t element_group) {
   Id set(H5Dopen2(element_group, "step", H5P_DEFAULT), H5Dclose, "opening step");
@@ -186,10 +219,11 @@ H5mdWriter::H5mdWriter(std::filesystem::path file, std::int64_t committed_frames
     : file_(std::move(file)), committed_(committed_frames) {}
 
 void H5mdWriter::add(std::int64_t step, double time, const Snapshot& snapshot) {
-  if (snapshot.x.size() != snapshot.y.size() || snapshot.kind.size() != snapshot.x.size()) {
-    throw Error("snapshot at step " + std::to_string(step) + ": x, y and kind differ in length");
+  if (snapshot.x.size() != snapshot.y.size() || snapshot.kind.size() != snapshot.x.size() ||
+      (!snapshot.id.empty() && snapshot.id.size() != snapshot.x.size())) {
+    throw Error("snapshot at step " + std::to_string(step) + ": x, y, kind and id differ in length");
   }
-  buffer_.push_back({step, time, snapshot});
+  buffer_.push_back({step, time, in_id_order(snapshot)});
 }
 
 std::size_t H5mdWriter::buffered_bytes() const {

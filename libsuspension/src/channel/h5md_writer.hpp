@@ -24,6 +24,10 @@
 
 namespace suspension::channel {
 
+// The snapshot with its particles in ascending id order (unchanged without ids); throws
+// when an id repeats. Every frame is written this way, so index k is one particle.
+Snapshot in_id_order(const Snapshot& s);
+
 class H5mdWriter {
  public:
   // `committed_frames`: frames the file already holds that belong to this run (0 for a

@@ -55,6 +55,11 @@ struct ChannelConstants {
 struct Snapshot {
   std::vector<double> x, y;            // all particles (fluid, wall, disc members)
   std::vector<int> kind;               // 0 fluid, 1 wall, 2 disc member
+  // Permanent particle tags (the same particle has the same id in every frame), or empty.
+  // A method may reorder its arrays between frames (PD and SPH sort by cell); the H5MD
+  // writer stores every frame in ascending id order so that index k is one particle's
+  // trajectory, as OVITO and MDAnalysis read it.
+  std::vector<std::int32_t> id;
   std::vector<double> disc_x, disc_y, disc_angle, disc_radius;  // disc bodies
   double length = 1;
 };
