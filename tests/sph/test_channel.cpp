@@ -258,3 +258,31 @@ TEST(SphChannel, CheckpointContinuesBitForBit) {
   }
   EXPECT_EQ(first.sample().v_av, second.sample().v_av);
 }
+
+TEST(SphChannel, TwoThreadRunsAreBitForBitAndIndependentOfTheCallPattern) {
+  // c = 0.2, N = 50^2, 2 threads: one advance(300) (one parallel region, the team's own
+  // barriers) and three advance(100) give identical positions, velocities and densities
+  // (bitwise): fixed chunks and chunk-order sums, and the list rebuilds and re-sorts
+  // inside the region leave no trace of the team or of where the regions start.
+  Parameters p;
+  p.fluid_particles = 50 * 50;
+  p.concentration = 0.2;
+  p.threads = 2;
+  SphSimulation first(p), second(p);
+  first.prepare();
+  second.prepare();
+  const auto rebuilds = first.list_stats().rebuilds;
+  first.advance(300);
+  for (int k = 0; k < 3; ++k) second.advance(100);
+  EXPECT_GT(first.list_stats().rebuilds, rebuilds);  // the runs crossed list rebuilds
+  const auto& a = first.particles();
+  const auto& b = second.particles();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a.x[i], b.x[i]) << i;
+    ASSERT_EQ(a.y[i], b.y[i]) << i;
+    ASSERT_EQ(a.vx[i], b.vx[i]) << i;
+    ASSERT_EQ(first.density()[i], second.density()[i]) << i;
+  }
+  EXPECT_EQ(first.sample().v_av, second.sample().v_av);
+}

@@ -11,7 +11,9 @@
 #include <suspension/sph/sph_simulation.hpp>
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <vector>
@@ -20,6 +22,26 @@ namespace {
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
+}
+// FNV-1a over the bits of the SPH state (positions, velocities, forces, densities in the
+// particles' current order): equal across builds iff the runs are bit-for-bit identical.
+std::uint64_t state_checksum(const suspension::sph::SphSimulation& sim) {
+  std::uint64_t h = 1469598103934665603ULL;
+  auto mix = [&h](const std::vector<double>& v) {
+    for (double d : v) {
+      h ^= std::bit_cast<std::uint64_t>(d);
+      h *= 1099511628211ULL;
+    }
+  };
+  const auto& p = sim.particles();
+  mix(p.x);
+  mix(p.y);
+  mix(p.vx);
+  mix(p.vy);
+  mix(p.fx);
+  mix(p.fy);
+  mix(sim.density());
+  return h;
 }
 template <class Sim>
 double timed(Sim& sim, long steps) {
@@ -44,6 +66,8 @@ int main(int argc, char** argv) {
   sp.threads = threads;
   sp.seed = 7;
   if (const char* skin = std::getenv("SPH_SKIN")) sp.skin = std::atof(skin);  // tuning only
+  // Determinism checks with discs (the checksum below); not a throughput setting.
+  if (const char* c = std::getenv("SPH_CONCENTRATION")) sp.concentration = std::atof(c);
   suspension::sph::SphSimulation sph(sp);
   sph.prepare();
   sph.advance(warmup);
@@ -68,5 +92,7 @@ int main(int argc, char** argv) {
   std::printf("N=%ld threads=%d steps=%ld repeats=%d: SPH %.4e particle-steps/s (pair evaluations %.4e /s, %zu listed "
               "pairs), PD %.4e particle-steps/s, SPH/PD = %.3f\n",
               n, threads, steps, repeats, a, median(sph_pairs), sph.list_stats().pairs, b, a / b);
+  std::printf("SPH state checksum %016llx (step %lld)\n", static_cast<unsigned long long>(state_checksum(sph)),
+              static_cast<long long>(sph.step_count()));
   return 0;
 }

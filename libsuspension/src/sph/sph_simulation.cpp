@@ -94,6 +94,8 @@ void SphSimulation::build_initial_state() {
 
   // One list for all classes: the kernel support and the cut-off of (6) are both a_cut.
   list_ = particles::VerletList(std::max(d.cutoff, std::sqrt(disc_law_.cutoff2())), params_.skin * a, 4);
+  list_.setup(box_);  // these two throw if the box is narrower than 3 interaction ranges
+  sort_grid_.setup(box_, list_.cutoff() + list_.skin());
   rebuild_list(true);
   ux_ = particles_.vx;
   uy_ = particles_.vy;
@@ -120,20 +122,52 @@ void SphSimulation::build_initial_state() {
   }
 }
 
+void SphSimulation::ensure_buffers() {
+  const int chunks = thread_count(params_);
+  const std::size_t n = particles_.size();
+  if (forces_.chunks() != chunks || forces_.size() != n) forces_.reset(n, chunks);
+  if (density_acc_.chunks() != chunks || density_acc_.size() != n) density_acc_.reset(n, 1, chunks);
+  if (wall_acc_.chunks() != chunks || wall_acc_.size() != n) wall_acc_.reset(n, 2, chunks);
+  density_.resize(n);
+  pressure_.resize(n);
+  pressure_term_.resize(n);
+  ux_.resize(n);
+  uy_.resize(n);
+  if (moved_.size() != static_cast<std::size_t>(chunks)) moved_.assign(static_cast<std::size_t>(chunks), {});
+}
+
 void SphSimulation::rebuild_list(bool sort) {
+  const int threads = thread_count(params_);
+#pragma omp parallel num_threads(threads) if (threads > 1)
+  rebuild_team(sort);
+}
+
+// Called by every thread of the team; ends with a barrier. The re-sort is the stable
+// counting sort of sort_grid_ (the order spatial_order() gives), the list is built from
+// its cells.
+void SphSimulation::rebuild_team(bool sort) {
   auto& p = particles_;
+  const int chunks = thread_count(params_);
   if (sort) {
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      if (p.kind[i] == Kind::fluid) p.x[i] = box_.wrap(p.x[i]);
-    }
+    particles::for_own_chunks(chunks, [&](int c) {
+      const auto [first, last] = particles::chunk_range(p.size(), c, chunks);
+      for (std::size_t i = first; i < last; ++i) {
+        if (p.kind[i] == Kind::fluid) p.x[i] = box_.wrap(p.x[i]);
+      }
+    });
     if (discs_) {
-      discs_->wrap(box_);
-      discs_->place_members(p);
+      particles::team_single([&] {
+        discs_->wrap(box_);
+        discs_->place_members(p);
+      });
+    } else {
+      particles::team_barrier();
     }
-    p.permute(particles::spatial_order(box_, list_.cutoff() + list_.skin(), p.x, p.y));
-    if (discs_) discs_->index_members(p);
+    sort_grid_.bin_team(p.x, p.y, chunks);
+    p.permute_team(sort_grid_.sorted(), scratch_, chunks);
+    if (discs_) particles::team_single([&] { discs_->index_members(p); });
   }
-  const auto* kind = p.kind.data();
+  const auto* kind = p.kind.data();  // after the permutation (it swaps the arrays)
   const auto* body = p.body.data();
   auto classify = [kind, body](std::size_t i, std::size_t j) -> int {
     const Kind ki = kind[i], kj = kind[j];
@@ -144,154 +178,254 @@ void SphSimulation::rebuild_list(bool sort) {
     if (ki == Kind::wall && kj == Kind::wall) return -1;
     return ki == Kind::fluid && kj == Kind::fluid ? fluid_fluid : fluid_wall;
   };
-  list_.build(box_, p.x, p.y, classify, thread_count(params_));
-  ++stats_.rebuilds;
-  stats_.pairs = 0;
-  for (int c = 0; c < list_.classes(); ++c) stats_.pairs += list_.pairs(c).pair_count();
+  list_.build_team(box_, p.x, p.y, classify, chunks, sort ? &sort_grid_ : nullptr);
+  particles::team_single([&] {
+    ++stats_.rebuilds;
+    stats_.pairs = 0;
+    for (int c = 0; c < list_.classes(); ++c) stats_.pairs += list_.pairs(c).pair_count();
+  });
 }
 
 void SphSimulation::compute_fields() {
+  ensure_buffers();
+  const int threads = thread_count(params_);
+#pragma omp parallel num_threads(threads) if (threads > 1)
+  fields_team();
+}
+
+// Phases 1-3. Chunk c of the density and wall passes zeroes and fills buffer c (the same
+// thread), the per-particle loops take the particles in the fixed chunks of chunk_range;
+// all sums in chunk order (the same arithmetic as one buffer per chunk reduced 0, 1, ...).
+void SphSimulation::fields_team() {
   auto& p = particles_;
   const std::size_t n = p.size();
   const int chunks = thread_count(params_);
   const ChannelImage image{box_};
   const double m = derived_.mass;
+  const double* x = p.x.data();
+  const double* y = p.y.data();
+  const Kind* kind = p.kind.data();
+  particles::for_own_chunks(chunks, [&](int t) {
+    std::fill_n(density_acc_.data(t, 0), n, 0.0);
+    std::fill_n(wall_acc_.data(t, 0), n, 0.0);
+    std::fill_n(wall_acc_.data(t, 1), n, 0.0);
+  });
   // 1. Density by summation (self term included): fluid-fluid both ends; fluid-wall and
   //    fluid-member: the fluid end (walls get theirs in 3; members have none).
-  density_acc_.reset(n, 1, chunks);
-  add_density<DensitySides::both>(list_.pairs(fluid_fluid), image, p.x.data(), p.y.data(), p.kind.data(),
-              law_.kernel, m, density_acc_, 0);
-  add_density<DensitySides::fluid_only>(list_.pairs(fluid_wall), image, p.x.data(), p.y.data(), p.kind.data(),
-              law_.kernel, m, density_acc_, 0);
-  add_density<DensitySides::fluid_only>(list_.pairs(with_member), image, p.x.data(), p.y.data(), p.kind.data(),
-              law_.kernel, m, density_acc_, 0);
-  density_acc_.reduce(0, density_, chunks);
+  add_density_team<DensitySides::both>(list_.pairs(fluid_fluid), image, x, y, kind, law_.kernel, m, density_acc_, 0);
+  add_density_team<DensitySides::fluid_only>(list_.pairs(fluid_wall), image, x, y, kind, law_.kernel, m,
+                                             density_acc_, 0);
+  add_density_team<DensitySides::fluid_only>(list_.pairs(with_member), image, x, y, kind, law_.kernel, m,
+                                             density_acc_, 0);
+  particles::team_barrier();
   // 2. Equation of state (fluid).
-  pressure_.resize(n);
-  pressure_term_.resize(n);
   const double self = m * law_.kernel.self_value();
-  for (std::size_t i = 0; i < n; ++i) {
-    if (p.kind[i] != Kind::fluid) {
-      pressure_[i] = pressure_term_[i] = 0.0;  // walls: set in 3; members: none
-      continue;
+  particles::for_own_chunks(chunks, [&](int c) {
+    const auto [first, last] = particles::chunk_range(n, c, chunks);
+    for (std::size_t i = first; i < last; ++i) {
+      double rho = density_acc_.data(0, 0)[i];
+      for (int t = 1; t < chunks; ++t) rho += density_acc_.data(t, 0)[i];
+      if (kind[i] != Kind::fluid) {
+        density_[i] = rho;
+        pressure_[i] = pressure_term_[i] = 0.0;  // walls: set in 3; members: none
+        continue;
+      }
+      rho += self;
+      density_[i] = rho;
+      pressure_[i] = eos_.pressure(rho);
+      pressure_term_[i] = pressure_[i] / (rho * rho);
     }
-    density_[i] += self;
-    pressure_[i] = eos_.pressure(density_[i]);
-    pressure_term_[i] = pressure_[i] / (density_[i] * density_[i]);
-  }
+  });
+  particles::team_barrier();
   // 3. Wall particles: pressure extrapolated from the fluid (Shepard average), density
   //    from the inverse EOS.
-  wall_acc_.reset(n, 2, chunks);
-  add_wall_sums(list_.pairs(fluid_wall), image, p.x.data(), p.y.data(), p.kind.data(), pressure_.data(),
-                law_.kernel, wall_acc_);
-  wall_acc_.reduce(0, wall_weight_, chunks);
-  wall_acc_.reduce(1, wall_pressure_, chunks);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (p.kind[i] != Kind::wall) continue;
-    const double pw = wall_weight_[i] > 0 ? wall_pressure_[i] / wall_weight_[i] : 0.0;
-    pressure_[i] = pw;
-    density_[i] = eos_.density(pw);
-    pressure_term_[i] = pw / (density_[i] * density_[i]);
+  add_wall_sums_team(list_.pairs(fluid_wall), image, x, y, kind, pressure_.data(), law_.kernel, wall_acc_);
+  particles::team_barrier();
+  particles::for_own_chunks(chunks, [&](int c) {
+    const auto [first, last] = particles::chunk_range(n, c, chunks);
+    for (std::size_t i = first; i < last; ++i) {
+      if (kind[i] != Kind::wall) continue;
+      double weight = wall_acc_.data(0, 0)[i], weighted = wall_acc_.data(0, 1)[i];
+      for (int t = 1; t < chunks; ++t) {
+        weight += wall_acc_.data(t, 0)[i];
+        weighted += wall_acc_.data(t, 1)[i];
+      }
+      const double pw = weight > 0 ? weighted / weight : 0.0;
+      pressure_[i] = pw;
+      density_[i] = eos_.density(pw);
+      pressure_term_[i] = pw / (density_[i] * density_[i]);
+    }
+  });
+  particles::team_barrier();
+}
+
+// Phase 4 into buffer t of forces_ (chunk t of every pass on the same thread, the passes
+// in the order fluid, wall, disc, contact). The caller places the barrier.
+void SphSimulation::pair_forces_team() {
+  auto& p = particles_;
+  const std::size_t n = p.size();
+  const int chunks = thread_count(params_);
+  const ChannelImage image{box_};
+  particles::for_own_chunks(chunks, [&](int t) {
+    std::fill_n(forces_.fx(t), n, 0.0);
+    std::fill_n(forces_.fy(t), n, 0.0);
+  });
+  const FluidView view{p.x.data(), p.y.data(), ux_.data(), uy_.data(), density_.data(), pressure_term_.data()};
+  add_fluid_forces_team(list_.pairs(fluid_fluid), image, view, law_, forces_);
+  add_wall_forces_team(list_.pairs(fluid_wall), image, view, p.kind.data(), walls_, law_, forces_);
+  if (discs_) {
+    const auto& members = list_.pairs(with_member);
+    const auto& contacts = list_.pairs(member_member);
+    particles::for_own_chunks(chunks, [&](int t) {
+      if (members.pair_count() > 0) {
+        particles::add_chunk_forces(members, t, chunks, box_, p.x.data(), p.y.data(), disc_law_, forces_.fx(t),
+                                    forces_.fy(t));
+      }
+      if (contacts.pair_count() > 0) {
+        particles::add_chunk_forces(contacts, t, chunks, box_, p.x.data(), p.y.data(), contact_law_, forces_.fx(t),
+                                    forces_.fy(t));
+      }
+    });
   }
 }
 
 void SphSimulation::compute_forces() {
   auto& p = particles_;
-  compute_fields();
-  // 4. Forces.
-  const ChannelImage image{box_};
-  forces_.reset(p.size(), thread_count(params_));
-  const FluidView view{p.x.data(), p.y.data(), ux_.data(), uy_.data(), density_.data(), pressure_term_.data()};
-  add_fluid_forces(list_.pairs(fluid_fluid), image, view, law_, forces_);
-  add_wall_forces(list_.pairs(fluid_wall), image, view, p.kind.data(), walls_, law_, forces_);
-  if (discs_) {
-    particles::add_pair_forces(list_, with_member, box_, p.x, p.y, disc_law_, forces_);
-    particles::add_pair_forces(list_, member_member, box_, p.x, p.y, contact_law_, forces_);
-  }
-  forces_.reduce(p.fx, p.fy);
-  // Frozen walls take no force (their reaction goes into the walls, as in PD).
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.kind[i] == Kind::wall) p.fx[i] = p.fy[i] = 0.0;
+  ensure_buffers();
+  const int threads = thread_count(params_);
+#pragma omp parallel num_threads(threads) if (threads > 1)
+  {
+    fields_team();
+    pair_forces_team();
+    particles::team_barrier();
+    particles::for_own_chunks(threads, [&](int c) {
+      const auto [first, last] = particles::chunk_range(p.size(), c, threads);
+      for (std::size_t i = first; i < last; ++i) {
+        forces_.reduce_one(i, p.fx[i], p.fy[i]);
+        // Frozen walls take no force (their reaction goes into the walls, as in PD).
+        if (p.kind[i] == Kind::wall) p.fx[i] = p.fy[i] = 0.0;
+      }
+    });
   }
   if (discs_) discs_->gather_forces(p);
 }
 
-void SphSimulation::estimate_velocities(double half_dt, double g) {
-  const auto& p = particles_;
+// One kick-drift-kick step, called by every thread of the team. The per-particle loops
+// cut the particles into the same fixed chunks (chunk_range), the pair passes their rows
+// (PairList::chunk); discs (at most a few hundred bodies) are integrated by one thread.
+void SphSimulation::step_team(double g) {
+  auto& p = particles_;
+  const double dt = derived_.time_step, half = 0.5 * dt;
+  const double inv_m = 1.0 / derived_.mass;
+  const int chunks = thread_count(params_);
   const std::size_t n = p.size();
-  ux_.resize(n);
-  uy_.resize(n);
-  const double inv_m = 1.0 / derived_.mass;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (p.kind[i] == Kind::fluid) {
-      // v(t + dt) ~ v(t + dt/2) + (F/m + g) dt/2, or the half-step velocity itself (README).
-      const double w = params_.extrapolate_velocity ? half_dt : 0.0;
-      ux_[i] = p.vx[i] + (p.fx[i] * inv_m + g) * w;
-      uy_[i] = p.vy[i] + p.fy[i] * inv_m * w;
-    } else {
-      ux_[i] = p.vx[i];  // walls: 0; members: the rigid-body velocity (unused by eq. 6)
-      uy_[i] = p.vy[i];
+
+  // First half kick and drift (discs first: their members enter the displacement check).
+  if (discs_) {
+    particles::team_single([&] {
+      discs_->kick(half, g, 0.0);
+      discs_->place_members(p);
+      discs_->drift(dt);
+      discs_->place_members(p);
+    });
+  }
+  particles::for_own_chunks(chunks, [&](int c) {
+    const auto [first, last] = particles::chunk_range(n, c, chunks);
+    double* x = p.x.data();
+    double* y = p.y.data();
+    double* vx = p.vx.data();
+    double* vy = p.vy.data();
+    const double* fx = p.fx.data();
+    const double* fy = p.fy.data();
+    const Kind* kind = p.kind.data();
+    const double* x0 = list_.build_x().data();
+    const double* y0 = list_.build_y().data();
+    double moved2 = 0.0;
+    for (std::size_t i = first; i < last; ++i) {
+      if (kind[i] == Kind::fluid) {
+        vx[i] += (fx[i] * inv_m + g) * half;
+        vy[i] += fy[i] * inv_m * half;
+        x[i] += vx[i] * dt;
+        y[i] += vy[i] * dt;
+      }
+      const double dx = x[i] - x0[i], dy = y[i] - y0[i];
+      moved2 = std::max(moved2, dx * dx + dy * dy);
     }
-  }
-}
+    moved_[static_cast<std::size_t>(c)].value = moved2;
+  });
+  particles::team_barrier();
+  double moved2 = 0.0;  // max is exact and order-independent: every thread gets the same
+  for (const auto& m : moved_) moved2 = std::max(moved2, m.value);
+  if (moved2 > 0.25 * list_.skin() * list_.skin()) rebuild_team(true);
 
-void SphSimulation::kick(double dt, double g) {
-  auto& p = particles_;
-  const double inv_m = 1.0 / derived_.mass;
-  const long n = static_cast<long>(p.size());
-  double* vx = p.vx.data();
-  double* vy = p.vy.data();
-  const double* fx = p.fx.data();
-  const double* fy = p.fy.data();
-  const Kind* kind = p.kind.data();
-#pragma omp parallel for schedule(static) num_threads(thread_count(params_))
-  for (long i = 0; i < n; ++i) {
-    if (kind[i] != Kind::fluid) continue;
-    vx[i] += (fx[i] * inv_m + g) * dt;
-    vy[i] += fy[i] * inv_m * dt;
-  }
-  if (discs_) {
-    discs_->kick(dt, g, 0.0);
-    discs_->place_members(p);
-  }
-}
+  // v(t + dt) ~ v(t + dt/2) + (F/m + g) dt/2 for S_ij, or the half-step velocity itself
+  // (README); walls: 0; members: the rigid-body velocity (unused by eq. 6).
+  const double w = params_.extrapolate_velocity ? half : 0.0;
+  particles::for_own_chunks(chunks, [&](int c) {
+    const auto [first, last] = particles::chunk_range(n, c, chunks);
+    for (std::size_t i = first; i < last; ++i) {
+      if (p.kind[i] == Kind::fluid) {
+        ux_[i] = p.vx[i] + (p.fx[i] * inv_m + g) * w;
+        uy_[i] = p.vy[i] + p.fy[i] * inv_m * w;
+      } else {
+        ux_[i] = p.vx[i];
+        uy_[i] = p.vy[i];
+      }
+    }
+  });
+  fields_team();  // its barriers also publish ux_, uy_ to the force pass
+  pair_forces_team();
+  particles::team_barrier();
 
-void SphSimulation::drift(double dt) {
-  auto& p = particles_;
-  const long n = static_cast<long>(p.size());
-  double* x = p.x.data();
-  double* y = p.y.data();
-  const double* vx = p.vx.data();
-  const double* vy = p.vy.data();
-  const Kind* kind = p.kind.data();
-#pragma omp parallel for schedule(static) num_threads(thread_count(params_))
-  for (long i = 0; i < n; ++i) {
-    if (kind[i] != Kind::fluid) continue;
-    x[i] += vx[i] * dt;
-    y[i] += vy[i] * dt;
-  }
+  // The reduction fused with the second half kick.
+  particles::for_own_chunks(chunks, [&](int c) {
+    const auto [first, last] = particles::chunk_range(n, c, chunks);
+    double* vx = p.vx.data();
+    double* vy = p.vy.data();
+    double* fx = p.fx.data();
+    double* fy = p.fy.data();
+    const Kind* kind = p.kind.data();
+    for (std::size_t i = first; i < last; ++i) {
+      forces_.reduce_one(i, fx[i], fy[i]);
+      if (kind[i] == Kind::fluid) {
+        vx[i] += (fx[i] * inv_m + g) * half;
+        vy[i] += fy[i] * inv_m * half;
+      } else if (kind[i] == Kind::wall) {
+        fx[i] = fy[i] = 0.0;  // frozen walls take no force
+      }
+    }
+  });
   if (discs_) {
-    discs_->drift(dt);
-    discs_->place_members(p);
+    particles::team_barrier();
+    particles::team_single([&] {
+      discs_->gather_forces(p);
+      discs_->kick(half, g, 0.0);
+      discs_->place_members(p);
+    });
   }
 }
 
 void SphSimulation::step(double g) {
-  const double dt = derived_.time_step;
-  kick(0.5 * dt, g);
-  drift(dt);
-  if (list_.needs_rebuild(particles_.x, particles_.y, thread_count(params_))) rebuild_list(true);
-  estimate_velocities(0.5 * dt, g);
-  compute_forces();
-  kick(0.5 * dt, g);
+  ensure_buffers();
+  const int threads = thread_count(params_);
+#pragma omp parallel num_threads(threads) if (threads > 1)
+  step_team(g);
 }
 
 void SphSimulation::advance(std::int64_t steps) {
   ensure_ready();
-  for (std::int64_t s = 0; s < steps; ++s) {
-    step(body_force_);
-    ++step_;
+  if (steps <= 0) return;
+  ensure_buffers();
+  const int threads = thread_count(params_);
+#pragma omp parallel num_threads(threads) if (threads > 1)
+  {
+    // The step's barriers: a short spin, then sleep (particles::TeamBarrier).
+#pragma omp single
+    barrier_.emplace(omp_get_num_threads());
+    const particles::TeamBarrierScope scope(*barrier_);
+    for (std::int64_t s = 0; s < steps; ++s) step_team(body_force_);
   }
+  step_ += steps;
 }
 
 void SphSimulation::refresh() {

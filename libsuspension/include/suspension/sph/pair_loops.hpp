@@ -12,9 +12,12 @@
 // with P = p/rho^2: antisymmetric in i, j to the last bit (the scalar is symmetric in
 // i, j and r_i - r_j changes sign exactly), so momentum is conserved to rounding.
 //
-// Phases, in this order every step (SphForces runs them): density, equation of state,
+// Phases, in this order every step (SphSimulation runs them): density, equation of state,
 // wall extrapolation, forces. Each pass splits the rows of a list into fixed chunks, one
 // buffer per chunk, reduced in chunk order (deterministic for a given thread count).
+// Every pass comes twice: name_team(), called by every thread of an enclosing parallel
+// region (chunk t by thread t mod team size, no barrier: the caller places them), and
+// name(), which opens a region of its own around it.
 #pragma once
 
 #include <suspension/particles/channel_box.hpp>
@@ -76,79 +79,92 @@ enum class DensitySides { both, fluid_only };
 // fluid_only, only an end of kind fluid receives (fluid-wall, fluid-member lists).
 // Branch-free over the skin candidates (w = 0 beyond h).
 template <DensitySides sides, class Image>
+void add_density_team(const particles::PairList& list, const Image& image, const double* x, const double* y,
+                      const particles::Kind* kind, const SmoothingKernel& kernel, double mass, ScalarAccumulator& acc,
+                      int field) {
+  if (list.pair_count() == 0) return;
+  const int chunks = acc.chunks();
+  for (int t = omp_get_thread_num(); t < chunks; t += omp_get_num_threads()) {
+    double* __restrict rho = acc.data(t, field);
+    const double* __restrict px = x;
+    const double* __restrict py = y;
+    const auto [first, last] = list.chunk(t, chunks);
+    for (std::size_t i = first; i < last; ++i) {
+      const double xi = px[i], yi = py[i];
+      double sum_i = 0.0;
+      for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+        const auto j = static_cast<std::size_t>(list.neighbours[k]);
+        const double dx = image.dx(xi - px[j]), dy = image.dy(yi - py[j]);
+        const double w = mass * kernel.value_clamped(std::sqrt(dx * dx + dy * dy));
+        sum_i += w;
+        if constexpr (sides == DensitySides::both) {
+          rho[j] += w;
+        } else if (kind[j] == particles::Kind::fluid) {
+          rho[j] += w;
+        }
+      }
+      if (sides == DensitySides::both || kind[i] == particles::Kind::fluid) rho[i] += sum_i;
+    }
+  }
+}
+
+template <DensitySides sides, class Image>
 void add_density(const particles::PairList& list, const Image& image, const double* x, const double* y,
                  const particles::Kind* kind, const SmoothingKernel& kernel, double mass, ScalarAccumulator& acc,
                  int field) {
   if (list.pair_count() == 0) return;
   const int chunks = acc.chunks();
 #pragma omp parallel num_threads(chunks) if (chunks > 1)
-  {
-    for (int t = omp_get_thread_num(); t < chunks; t += omp_get_num_threads()) {
-      double* __restrict rho = acc.data(t, field);
-      const double* __restrict px = x;
-      const double* __restrict py = y;
-      const auto [first, last] = list.chunk(t, chunks);
-      for (std::size_t i = first; i < last; ++i) {
-        const double xi = px[i], yi = py[i];
-        double sum_i = 0.0;
-        for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
-          const auto j = static_cast<std::size_t>(list.neighbours[k]);
-          const double dx = image.dx(xi - px[j]), dy = image.dy(yi - py[j]);
-          const double w = mass * kernel.value_clamped(std::sqrt(dx * dx + dy * dy));
-          sum_i += w;
-          if constexpr (sides == DensitySides::both) {
-            rho[j] += w;
-          } else if (kind[j] == particles::Kind::fluid) {
-            rho[j] += w;
-          }
-        }
-        if (sides == DensitySides::both || kind[i] == particles::Kind::fluid) rho[i] += sum_i;
+  add_density_team<sides, Image>(list, image, x, y, kind, kernel, mass, acc, field);
+}
+
+// Fluid-fluid forces: both ends receive (Newton's third law).
+template <class Image>
+void add_fluid_forces_team(const particles::PairList& list, const Image& image, const FluidView& v,
+                           const SphPairLaw& law, particles::ForceAccumulator& acc) {
+  if (list.pair_count() == 0) return;
+  const int chunks = acc.chunks();
+  for (int t = omp_get_thread_num(); t < chunks; t += omp_get_num_threads()) {
+    // Restrict-qualified views: the force buffers never alias the inputs, so the loads of
+    // the next pair need not wait for the stores of this one.
+    double* __restrict fx = acc.fx(t);
+    double* __restrict fy = acc.fy(t);
+    const double* __restrict px = v.x;
+    const double* __restrict py = v.y;
+    const double* __restrict pvx = v.vx;
+    const double* __restrict pvy = v.vy;
+    const double* __restrict prho = v.density;
+    const double* __restrict pp = v.pressure_term;
+    const auto [first, last] = list.chunk(t, chunks);
+    for (std::size_t i = first; i < last; ++i) {
+      const double xi = px[i], yi = py[i], vxi = pvx[i], vyi = pvy[i];
+      const double rho_i = prho[i], p_i = pp[i];
+      double fxi = 0.0, fyi = 0.0;
+      // Branch-free over the skin candidates: the law vanishes beyond its support.
+      for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+        const auto j = static_cast<std::size_t>(list.neighbours[k]);
+        const double dx = image.dx(xi - px[j]), dy = image.dy(yi - py[j]);
+        const double r2 = dx * dx + dy * dy;
+        const double v_dot_r = (vxi - pvx[j]) * dx + (vyi - pvy[j]) * dy;
+        const double s = law.force_over_r(r2, rho_i, prho[j], p_i, pp[j], v_dot_r);
+        fxi += s * dx;
+        fyi += s * dy;
+        fx[j] -= s * dx;
+        fy[j] -= s * dy;
       }
+      fx[i] += fxi;
+      fy[i] += fyi;
     }
   }
 }
 
-// Fluid-fluid forces: both ends receive (Newton's third law).
 template <class Image>
 void add_fluid_forces(const particles::PairList& list, const Image& image, const FluidView& v,
                       const SphPairLaw& law, particles::ForceAccumulator& acc) {
   if (list.pair_count() == 0) return;
   const int chunks = acc.chunks();
 #pragma omp parallel num_threads(chunks) if (chunks > 1)
-  {
-    for (int t = omp_get_thread_num(); t < chunks; t += omp_get_num_threads()) {
-      // Restrict-qualified views: the force buffers never alias the inputs, so the loads of
-      // the next pair need not wait for the stores of this one.
-      double* __restrict fx = acc.fx(t);
-      double* __restrict fy = acc.fy(t);
-      const double* __restrict px = v.x;
-      const double* __restrict py = v.y;
-      const double* __restrict pvx = v.vx;
-      const double* __restrict pvy = v.vy;
-      const double* __restrict prho = v.density;
-      const double* __restrict pp = v.pressure_term;
-      const auto [first, last] = list.chunk(t, chunks);
-      for (std::size_t i = first; i < last; ++i) {
-        const double xi = px[i], yi = py[i], vxi = pvx[i], vyi = pvy[i];
-        const double rho_i = prho[i], p_i = pp[i];
-        double fxi = 0.0, fyi = 0.0;
-        // Branch-free over the skin candidates: the law vanishes beyond its support.
-        for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
-          const auto j = static_cast<std::size_t>(list.neighbours[k]);
-          const double dx = image.dx(xi - px[j]), dy = image.dy(yi - py[j]);
-          const double r2 = dx * dx + dy * dy;
-          const double v_dot_r = (vxi - pvx[j]) * dx + (vyi - pvy[j]) * dy;
-          const double s = law.force_over_r(r2, rho_i, prho[j], p_i, pp[j], v_dot_r);
-          fxi += s * dx;
-          fyi += s * dy;
-          fx[j] -= s * dx;
-          fy[j] -= s * dy;
-        }
-        fx[i] += fxi;
-        fy[i] += fyi;
-      }
-    }
-  }
+  add_fluid_forces_team<Image>(list, image, v, law, acc);
 }
 
 // The flat walls of the channel (planes y = 0 and y = L; wall particles lie outside)
@@ -177,69 +193,83 @@ struct WallPlanes {
 // is parallel to the walls and the channel pressure is uniform): for every wall particle
 // w, sum_f W_wf and sum_f p_f W_wf over its fluid neighbours, into fields 0 and 1.
 template <class Image>
+void add_wall_sums_team(const particles::PairList& list, const Image& image, const double* x, const double* y,
+                        const particles::Kind* kind, const double* pressure, const SmoothingKernel& kernel,
+                        ScalarAccumulator& acc) {
+  if (list.pair_count() == 0) return;
+  const int chunks = acc.chunks();
+  const double h2 = kernel.support2();
+  for (int t = omp_get_thread_num(); t < chunks; t += omp_get_num_threads()) {
+    double* weight = acc.data(t, 0);
+    double* weighted_p = acc.data(t, 1);
+    const auto [first, last] = list.chunk(t, chunks);
+    for (std::size_t i = first; i < last; ++i) {
+      for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+        const auto j = static_cast<std::size_t>(list.neighbours[k]);
+        const double dx = image.dx(x[i] - x[j]), dy = image.dy(y[i] - y[j]);
+        const double r2 = dx * dx + dy * dy;
+        if (r2 >= h2) continue;
+        const double w = kernel.value(std::sqrt(r2));
+        const bool i_is_wall = kind[i] == particles::Kind::wall;
+        const std::size_t wall = i_is_wall ? i : j, fluid = i_is_wall ? j : i;
+        weight[wall] += w;
+        weighted_p[wall] += w * pressure[fluid];
+      }
+    }
+  }
+}
+
+template <class Image>
 void add_wall_sums(const particles::PairList& list, const Image& image, const double* x, const double* y,
                    const particles::Kind* kind, const double* pressure, const SmoothingKernel& kernel,
                    ScalarAccumulator& acc) {
   if (list.pair_count() == 0) return;
   const int chunks = acc.chunks();
-  const double h2 = kernel.support2();
 #pragma omp parallel num_threads(chunks) if (chunks > 1)
-  {
-    for (int t = omp_get_thread_num(); t < chunks; t += omp_get_num_threads()) {
-      double* weight = acc.data(t, 0);
-      double* weighted_p = acc.data(t, 1);
-      const auto [first, last] = list.chunk(t, chunks);
-      for (std::size_t i = first; i < last; ++i) {
-        for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
-          const auto j = static_cast<std::size_t>(list.neighbours[k]);
-          const double dx = image.dx(x[i] - x[j]), dy = image.dy(y[i] - y[j]);
-          const double r2 = dx * dx + dy * dy;
-          if (r2 >= h2) continue;
-          const double w = kernel.value(std::sqrt(r2));
-          const bool i_is_wall = kind[i] == particles::Kind::wall;
-          const std::size_t wall = i_is_wall ? i : j, fluid = i_is_wall ? j : i;
-          weight[wall] += w;
-          weighted_p[wall] += w * pressure[fluid];
-        }
-      }
-    }
-  }
+  add_wall_sums_team<Image>(list, image, x, y, kind, pressure, kernel, acc);
 }
 
 // Fluid-wall forces: only the fluid end receives (walls are frozen). The wall particle
 // carries the extrapolated density and P = p/rho^2 in `v`, and the viscous term uses the
 // relative velocity beta v_f (WallPlanes).
 template <class Image>
+void add_wall_forces_team(const particles::PairList& list, const Image& image, const FluidView& v,
+                          const particles::Kind* kind, const WallPlanes& walls, const SphPairLaw& law,
+                          particles::ForceAccumulator& acc) {
+  if (list.pair_count() == 0) return;
+  const int chunks = acc.chunks();
+  const double h2 = law.kernel.support2();
+  for (int t = omp_get_thread_num(); t < chunks; t += omp_get_num_threads()) {
+    double* fx = acc.fx(t);
+    double* fy = acc.fy(t);
+    const auto [first, last] = list.chunk(t, chunks);
+    for (std::size_t i = first; i < last; ++i) {
+      for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+        const auto j = static_cast<std::size_t>(list.neighbours[k]);
+        const bool i_is_wall = kind[i] == particles::Kind::wall;
+        const std::size_t f = i_is_wall ? j : i, w = i_is_wall ? i : j;
+        const double dx = image.dx(v.x[f] - v.x[w]), dy = image.dy(v.y[f] - v.y[w]);
+        const double r2 = dx * dx + dy * dy;
+        if (r2 >= h2) continue;
+        const double beta = walls.beta(v.y[f], v.y[w]);
+        const double v_dot_r = beta * (v.vx[f] * dx + v.vy[f] * dy);
+        const double s = law.force_over_r(r2, v.density[f], v.density[w], v.pressure_term[f],
+                                          v.pressure_term[w], v_dot_r);
+        fx[f] += s * dx;
+        fy[f] += s * dy;
+      }
+    }
+  }
+}
+
+template <class Image>
 void add_wall_forces(const particles::PairList& list, const Image& image, const FluidView& v,
                      const particles::Kind* kind, const WallPlanes& walls, const SphPairLaw& law,
                      particles::ForceAccumulator& acc) {
   if (list.pair_count() == 0) return;
   const int chunks = acc.chunks();
-  const double h2 = law.kernel.support2();
 #pragma omp parallel num_threads(chunks) if (chunks > 1)
-  {
-    for (int t = omp_get_thread_num(); t < chunks; t += omp_get_num_threads()) {
-      double* fx = acc.fx(t);
-      double* fy = acc.fy(t);
-      const auto [first, last] = list.chunk(t, chunks);
-      for (std::size_t i = first; i < last; ++i) {
-        for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
-          const auto j = static_cast<std::size_t>(list.neighbours[k]);
-          const bool i_is_wall = kind[i] == particles::Kind::wall;
-          const std::size_t f = i_is_wall ? j : i, w = i_is_wall ? i : j;
-          const double dx = image.dx(v.x[f] - v.x[w]), dy = image.dy(v.y[f] - v.y[w]);
-          const double r2 = dx * dx + dy * dy;
-          if (r2 >= h2) continue;
-          const double beta = walls.beta(v.y[f], v.y[w]);
-          const double v_dot_r = beta * (v.vx[f] * dx + v.vy[f] * dy);
-          const double s = law.force_over_r(r2, v.density[f], v.density[w], v.pressure_term[f],
-                                            v.pressure_term[w], v_dot_r);
-          fx[f] += s * dx;
-          fy[f] += s * dy;
-        }
-      }
-    }
-  }
+  add_wall_forces_team<Image>(list, image, v, kind, walls, law, acc);
 }
 
 }  // namespace suspension::sph

@@ -116,12 +116,16 @@ class SphSimulation final : public channel::Simulation {
  private:
   void build_initial_state();
   void equilibrate();
+  // The *_team functions are called by every thread of one parallel region (a step, or a
+  // whole advance(), runs in one region: src/sph/README.md "Speed"); the others open one.
+  void ensure_buffers();                    // size the per-particle and per-chunk buffers
   void rebuild_list(bool sort);
+  void rebuild_team(bool sort);             // (sort: wrap, re-sort by cell), list; ends with a barrier
   void compute_fields();                    // phases 1-3: density, EOS, wall extrapolation
+  void fields_team();                       // the same; ends with a barrier
   void compute_forces();                    // phases 1-4, with velocities ux_, uy_
-  void estimate_velocities(double half_dt, double g);
-  void kick(double dt, double g);
-  void drift(double dt);
+  void pair_forces_team();                  // phase 4 into the per-chunk buffers (no barrier)
+  void step_team(double g);                 // one kick-drift-kick step
   void step(double g);
   void ensure_ready() const;  // lazily equilibrate (see the class comment)
   std::string step_text() const;
@@ -140,7 +144,10 @@ class SphSimulation final : public channel::Simulation {
   particles::ForceAccumulator forces_;
   ScalarAccumulator density_acc_, wall_acc_;
   std::vector<double> density_, pressure_, pressure_term_, ux_, uy_;
-  std::vector<double> wall_weight_, wall_pressure_;  // scratch of the wall extrapolation
+  particles::CellGrid sort_grid_;          // the cell order of the re-sort at a rebuild
+  particles::ParticleArrays scratch_;      // the re-sort's target arrays (swapped in)
+  std::vector<particles::PaddedDouble> moved_;  // per chunk: largest squared displacement
+  std::optional<particles::TeamBarrier> barrier_;  // the barriers of advance()
   particles::Random random_;
   int fluid_columns_ = 0;  // columns of the fluid lattice laid (n, or up to 10% more)
   double body_force_ = 0;  // g(c)
