@@ -286,3 +286,20 @@ TEST(SphChannel, TwoThreadRunsAreBitForBitAndIndependentOfTheCallPattern) {
   }
   EXPECT_EQ(first.sample().v_av, second.sample().v_av);
 }
+
+TEST(SphChannel, BlowUpDuringTheTwoThreadEquilibrationStopsWithAClearMessage) {
+  // dt = 0.45 t* (unstable) with 2 threads: the health check inside the equilibration's
+  // parallel region (thread 0, every 200 steps) carries its error out of the region.
+  Parameters p;
+  p.fluid_particles = 24 * 24;
+  p.time_step = 0.45;
+  p.threads = 2;
+  SphSimulation sim(p);
+  std::string message;
+  try {
+    sim.prepare();
+  } catch (const Error& error) {
+    message = error.what();
+  }
+  EXPECT_NE(message.find("SPH blow-up at equilibration step"), std::string::npos) << message;
+}

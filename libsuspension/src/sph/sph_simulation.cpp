@@ -11,6 +11,7 @@
 #include <bit>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <numbers>
 
@@ -122,6 +123,27 @@ void SphSimulation::build_initial_state() {
   }
 }
 
+// f() on every thread of one parallel region of the run's thread count, whose barriers
+// are the team's own (particles::TeamBarrier: a short spin, then sleep) when the team has
+// the size asked for (else OpenMP barriers).
+template <class F>
+void SphSimulation::in_team(F&& f) {
+  const int threads = thread_count(params_);
+  if (barrier_size_ != threads) {
+    barrier_.emplace(threads);
+    barrier_size_ = threads;
+  }
+#pragma omp parallel num_threads(threads) if (threads > 1)
+  {
+    if (omp_get_num_threads() == threads) {
+      const particles::TeamBarrierScope scope(*barrier_);
+      f();
+    } else {
+      f();
+    }
+  }
+}
+
 void SphSimulation::ensure_buffers() {
   const int chunks = thread_count(params_);
   const std::size_t n = particles_.size();
@@ -137,9 +159,7 @@ void SphSimulation::ensure_buffers() {
 }
 
 void SphSimulation::rebuild_list(bool sort) {
-  const int threads = thread_count(params_);
-#pragma omp parallel num_threads(threads) if (threads > 1)
-  rebuild_team(sort);
+  in_team([&] { rebuild_team(sort); });
 }
 
 // Called by every thread of the team; ends with a barrier. The re-sort is the stable
@@ -188,9 +208,7 @@ void SphSimulation::rebuild_team(bool sort) {
 
 void SphSimulation::compute_fields() {
   ensure_buffers();
-  const int threads = thread_count(params_);
-#pragma omp parallel num_threads(threads) if (threads > 1)
-  fields_team();
+  in_team([&] { fields_team(); });
 }
 
 // Phases 1-3. Chunk c of the density and wall passes zeroes and fills buffer c (the same
@@ -293,8 +311,7 @@ void SphSimulation::compute_forces() {
   auto& p = particles_;
   ensure_buffers();
   const int threads = thread_count(params_);
-#pragma omp parallel num_threads(threads) if (threads > 1)
-  {
+  in_team([&] {
     fields_team();
     pair_forces_team();
     particles::team_barrier();
@@ -306,7 +323,7 @@ void SphSimulation::compute_forces() {
         if (p.kind[i] == Kind::wall) p.fx[i] = p.fy[i] = 0.0;
       }
     });
-  }
+  });
   if (discs_) discs_->gather_forces(p);
 }
 
@@ -407,24 +424,16 @@ void SphSimulation::step_team(double g) {
 
 void SphSimulation::step(double g) {
   ensure_buffers();
-  const int threads = thread_count(params_);
-#pragma omp parallel num_threads(threads) if (threads > 1)
-  step_team(g);
+  in_team([&] { step_team(g); });
 }
 
 void SphSimulation::advance(std::int64_t steps) {
   ensure_ready();
   if (steps <= 0) return;
   ensure_buffers();
-  const int threads = thread_count(params_);
-#pragma omp parallel num_threads(threads) if (threads > 1)
-  {
-    // The step's barriers: a short spin, then sleep (particles::TeamBarrier).
-#pragma omp single
-    barrier_.emplace(omp_get_num_threads());
-    const particles::TeamBarrierScope scope(*barrier_);
+  in_team([&] {
     for (std::int64_t s = 0; s < steps; ++s) step_team(body_force_);
-  }
+  });
   step_ += steps;
 }
 
@@ -486,18 +495,40 @@ void SphSimulation::equilibrate() {
   const double rate = (1.0 - params_.compression) * rho0 / (std::max(params_.ramp, 1e-12) * d.acoustic_time);
   const double target = params_.target_pressure * eos_.bulk_modulus();
   // Hold, then raise rho_ref until the mean pressure falls to the target, then settle.
+  // One parallel region per phase; thread 0 does the per-step bookkeeping (the serial
+  // pressure mean, the ramp, the health check: an exception is carried out of the region).
+  ensure_buffers();
   auto run = [&](std::int64_t steps, bool ramping) {
-    for (std::int64_t s = 0; s < steps; ++s) {
-      step(0.0);
-      ++report_.steps;
-      if (ramping) {
-        if (mean_fluid_pressure() <= target) return true;
-        rho_ref += rate * dt;
-        eos_.set_reference_density(rho_ref);
+    bool reached = false, stop = false;
+    std::exception_ptr error;
+    in_team([&] {
+      for (std::int64_t s = 0; s < steps; ++s) {
+        step_team(0.0);
+        particles::team_barrier();
+        particles::team_single([&] {
+          ++report_.steps;
+          if (ramping) {
+            if (mean_fluid_pressure() <= target) {
+              reached = stop = true;
+              return;
+            }
+            rho_ref += rate * dt;
+            eos_.set_reference_density(rho_ref);
+          }
+          if (report_.steps % 200 == 0) {
+            try {
+              check_health();
+            } catch (...) {
+              error = std::current_exception();
+              stop = true;
+            }
+          }
+        });
+        if (stop) break;  // the same on every thread (read after the barrier)
       }
-      if (report_.steps % 200 == 0) check_health();
-    }
-    return false;
+    });
+    if (error) std::rethrow_exception(error);
+    return reached;
   };
   run(steps_of(params_.hold), false);
   // The ramp is allowed to overshoot rho0 by 50% of the compression before giving up.

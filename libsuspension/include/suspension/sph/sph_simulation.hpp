@@ -127,6 +127,8 @@ class SphSimulation final : public channel::Simulation {
   void pair_forces_team();                  // phase 4 into the per-chunk buffers (no barrier)
   void step_team(double g);                 // one kick-drift-kick step
   void step(double g);
+  template <class F>
+  void in_team(F&& f);                      // f() on every thread of one region (TeamBarrier)
   void ensure_ready() const;  // lazily equilibrate (see the class comment)
   std::string step_text() const;
 
@@ -147,7 +149,8 @@ class SphSimulation final : public channel::Simulation {
   particles::CellGrid sort_grid_;          // the cell order of the re-sort at a rebuild
   particles::ParticleArrays scratch_;      // the re-sort's target arrays (swapped in)
   std::vector<particles::PaddedDouble> moved_;  // per chunk: largest squared displacement
-  std::optional<particles::TeamBarrier> barrier_;  // the barriers of advance()
+  std::optional<particles::TeamBarrier> barrier_;  // the barriers of every region (in_team)
+  int barrier_size_ = 0;
   particles::Random random_;
   int fluid_columns_ = 0;  // columns of the fluid lattice laid (n, or up to 10% more)
   double body_force_ = 0;  // g(c)
