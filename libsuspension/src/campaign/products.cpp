@@ -402,7 +402,12 @@ void plot_figure3(const CampaignScene& scene, const CampaignTable& table, const 
   for (const auto& m : scene.methods) methods += (methods.empty() ? "" : " + ") + m;
   fig.title = "Relative viscosity: " + scene.name + " (" + methods + ", N = " + std::to_string(scene.fluid_particles) +
               ", " + std::to_string(scene.realizations) + (scene.realizations == 1 ? " realization" : " realizations") +
-              ", bars: mean +- std)";
+              ", bars: mean +- std" +
+              (table.runs_finished + table.runs_failed < table.runs_planned
+                   ? "; incomplete: " + std::to_string(table.runs_finished) + " of " + std::to_string(table.runs_planned) +
+                         " runs"
+                   : std::string()) +
+              ")";
   fig.x_label = "proppant concentration c";
   fig.y_label = "mu_s / mu_s(0)";
   fig.x_range = "[-0.01:0.63]";
