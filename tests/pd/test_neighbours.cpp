@@ -6,6 +6,7 @@
 #include <suspension/particles/cell_grid.hpp>
 #include <suspension/particles/channel_lattice.hpp>
 #include <suspension/particles/pair_forces.hpp>
+#include <suspension/particles/particle_arrays.hpp>
 #include <suspension/particles/random.hpp>
 #include <suspension/particles/verlet_list.hpp>
 #include <suspension/pd/spline_pair.hpp>
@@ -74,6 +75,26 @@ Config lattice_config() {
   return c;
 }
 }  // namespace
+
+TEST(ParticleArrays, StableIdsAreUniqueAfterRemovalsAndSurviveASort) {
+  // Fluid tags 0..5 with 1 and 4 removed (as PD removes trapped fluid after tagging), walls
+  // 6, 7, two discs of 3 members (slots 0..2): ids unique, members after the largest tag.
+  ParticleArrays p;
+  for (std::int32_t t : {0, 2, 3, 5}) p.add(t, 0, Kind::fluid, -1, t);
+  for (std::int32_t t : {6, 7}) p.add(t, 1, Kind::wall, -1, t);
+  for (std::int32_t d = 0; d < 2; ++d) {
+    for (std::int32_t slot = 0; slot < 3; ++slot) p.add(d, 2, Kind::member, d, slot);
+  }
+  const auto ids = p.stable_ids(3);
+  EXPECT_EQ(ids, (std::vector<std::int32_t>{0, 2, 3, 5, 6, 7, 8, 9, 10, 11, 12, 13}));
+  // The id follows the particle through a reordering.
+  std::vector<std::int32_t> order(p.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::int32_t>(order.size() - 1 - i);
+  p.permute(order);
+  auto reversed = ids;
+  std::reverse(reversed.begin(), reversed.end());
+  EXPECT_EQ(p.stable_ids(3), reversed);
+}
 
 TEST(CellGrid, PairsEqualBruteForce) {
   const double cutoff = 1.3;

@@ -76,4 +76,16 @@ std::size_t ParticleArrays::count(Kind k) const {
   return static_cast<std::size_t>(std::count(kind.begin(), kind.end(), k));
 }
 
+std::vector<std::int32_t> ParticleArrays::stable_ids(std::int32_t members_per_body) const {
+  std::int32_t first_member = 0;
+  for (std::size_t i = 0; i < size(); ++i) {
+    if (kind[i] != Kind::member) first_member = std::max(first_member, tag[i] + 1);
+  }
+  std::vector<std::int32_t> ids(size());
+  for (std::size_t i = 0; i < size(); ++i) {
+    ids[i] = kind[i] == Kind::member ? first_member + body[i] * members_per_body + tag[i] : tag[i];
+  }
+  return ids;
+}
+
 }  // namespace suspension::particles

@@ -748,16 +748,12 @@ channel::Snapshot SphSimulation::snapshot() const {
   const auto& p = particles_;
   channel::Snapshot s;
   s.length = derived_.length;
-  // Ids: fluid and wall particles have tags 0 ... base - 1; a disc member's tag is its
-  // slot in its disc, so its id is base + disc x members per disc + slot.
-  const std::int32_t per = discs_ ? discs_->shape().members() : 0;
-  const auto base = static_cast<std::int32_t>(p.size() - (discs_ ? discs_->count() * static_cast<std::size_t>(per) : 0));
   for (std::size_t i = 0; i < p.size(); ++i) {
     s.x.push_back(box_.wrap(p.x[i]));
     s.y.push_back(p.y[i]);
     s.kind.push_back(static_cast<int>(p.kind[i]));
-    s.id.push_back(p.kind[i] == Kind::member ? base + p.body[i] * per + p.tag[i] : p.tag[i]);
   }
+  s.id = p.stable_ids(discs_ ? discs_->shape().members() : 0);
   if (discs_) {
     for (std::size_t n = 0; n < discs_->count(); ++n) {
       s.disc_x.push_back(box_.wrap(discs_->x[n]));

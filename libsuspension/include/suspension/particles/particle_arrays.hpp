@@ -35,6 +35,11 @@ struct ParticleArrays {
   void permute_team(const std::vector<std::int32_t>& order, ParticleArrays& scratch, int chunks);
   // Number of particles of one kind.
   std::size_t count(Kind k) const;
+  // A unique, sort-independent id per particle (in array order): a fluid or wall particle's
+  // tag, a member's T + body x members_per_body + slot with T = 1 + the largest fluid or
+  // wall tag (not their count: PD removes trapped fluid after tagging, leaving gaps).
+  // Snapshots carry it so trajectory files keep one particle per index.
+  std::vector<std::int32_t> stable_ids(std::int32_t members_per_body) const;
 };
 
 // Reorder `values` so that new element p is old element order[p] (order may also be a
