@@ -16,14 +16,21 @@
 namespace suspension::campaign {
 namespace {
 
-// mu_r of a fitted law at c, or NaN where the law cannot be evaluated in double precision
-// (Mooney's exp(A c / (1 - c/c*)) overflows a little below c*, which plots and the curve
-// datasets must survive: they end there).
-double finite_relative_viscosity(const closure::Closure& law, double c) {
-  try {
-    return law.relative_viscosity(c);
-  } catch (const closure::DomainError&) {
-    return std::nan("");
+// A fitted law on the grid c = end * i / intervals, i = 0 ... intervals, ending early where
+// the law cannot be evaluated in double precision (Mooney's exp(A c / (1 - c/c*)) overflows
+// a little below c*; plots and the curve datasets must survive that).
+void sample_curve(const closure::Closure& law, double end, int intervals, std::vector<double>& cs,
+                  std::vector<double>& mus) {
+  for (int i = 0; i <= intervals; ++i) {
+    const double c = end * i / intervals;
+    double mu = 0;
+    try {
+      mu = law.relative_viscosity(c);
+    } catch (const closure::DomainError&) {
+      return;
+    }
+    cs.push_back(c);
+    mus.push_back(mu);
   }
 }
 
@@ -260,14 +267,7 @@ void write_fits(h5::File& f, const FitSet& set) {
     }
     // The fitted curve on a fine grid, for plots.
     std::vector<double> cs, mus;
-    const double end = std::min(0.65, fit.closure->critical_concentration() * 0.999);
-    for (int i = 0; i <= 130; ++i) {
-      const double c = end * i / 130.0;
-      const double mu = finite_relative_viscosity(*fit.closure, c);
-      if (!std::isfinite(mu)) break;  // a law that overflows before c* (Mooney): the curve ends
-      cs.push_back(c);
-      mus.push_back(mu);
-    }
+    sample_curve(*fit.closure, std::min(0.65, fit.closure->critical_concentration() * 0.999), 130, cs, mus);
     f.write(m + "/curve_c", cs, "1");
     f.write(m + "/curve_mu_r", mus, "1");
   }
@@ -451,14 +451,7 @@ void plot_figure3(const CampaignScene& scene, const CampaignTable& table, const 
         plot::Series s;
         s.title = std::string(curve.name) + ", c* = " + g(fit.closure->critical_concentration(), 3);
         s.extra = curve.style;
-        const double end = std::min(0.62, 0.985 * fit.closure->critical_concentration());
-        for (int i = 0; i <= 124; ++i) {
-          const double c = end * i / 124.0;
-          const double mu = finite_relative_viscosity(*fit.closure, c);
-          if (!std::isfinite(mu)) break;  // Mooney can overflow double precision before c*
-          s.x.push_back(c);
-          s.y.push_back(mu);
-        }
+        sample_curve(*fit.closure, std::min(0.62, 0.985 * fit.closure->critical_concentration()), 124, s.x, s.y);
         fig.series.push_back(s);
       }
     }
