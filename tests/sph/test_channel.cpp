@@ -5,6 +5,7 @@
 #include <suspension/common/error.hpp>
 #include <suspension/common/hdf5.hpp>
 #include <suspension/common/plot.hpp>
+#include <suspension/pd/spline_pair.hpp>
 #include <suspension/sph/picture.hpp>
 #include <suspension/sph/sph_simulation.hpp>
 #include <suspension/sph/viscosity_factor.hpp>
@@ -203,6 +204,45 @@ TEST(SphChannel, HighConcentrationOnTheLatticeRuns) {
   EXPECT_GT(sim.minimum_fluid_distance() / sim.derived().distance, 0.2);
   std::printf("c = 0.6: %zu discs, equilibration rho_ref %.4f rho0, closest fluid pair %.3f a\n", sim.discs()->count(),
               sim.equilibration().reference_density, sim.minimum_fluid_distance() / sim.derived().distance);
+}
+
+TEST(SphChannel, DiscFluidCutoffOneKeepsOnlyTheRepulsiveBranchOfSix) {
+  // disc_fluid_cutoff = 1 replaces (6) between ring particles and fluid/wall particles by its
+  // branch r < a (the experiment of README "disc-fluid coupling"). Two simulations of the same
+  // seed, not equilibrated (same positions): their potential energies must differ by exactly
+  // sum over ring-fluid/wall pairs of U_(6)(r) - U_rep(r), computed here by brute force over all
+  // such pairs (relative tolerance 1e-9: the sums differ in order only). The difference is
+  // negative and not small: the first fluid layer sits in the attractive well of (6).
+  Parameters p;
+  p.fluid_particles = 50 * 50;
+  p.concentration = 0.3;
+  p.threads = 1;
+  p.equilibrate = false;
+  SphSimulation full(p);
+  p.disc_fluid_cutoff = 1.0;
+  SphSimulation repulsive(p);
+  ASSERT_NE(full.discs(), nullptr);
+  const auto& q = full.particles();
+  ASSERT_EQ(q.x, repulsive.particles().x);
+  const auto d = full.derived();
+  const auto spline = pd::SplinePair(pd::SplinePair::make(d.distance, d.force, p.cutoff_ratio));
+  const auto branch = pd::RepulsivePair(pd::RepulsivePair::make(d.distance, d.force));
+  double expected = 0.0, well = 0.0;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    if (q.kind[i] != Kind::member) continue;
+    for (std::size_t j = 0; j < q.size(); ++j) {
+      if (q.kind[j] == Kind::member) continue;
+      const double dx = full.box().minimum_image(q.x[j] - q.x[i]), dy = q.y[j] - q.y[i];
+      const double r2 = dx * dx + dy * dy;
+      expected += spline.energy(r2) - branch.energy(r2);
+      if (r2 > d.distance * d.distance) well += spline.energy(r2);
+    }
+  }
+  const double measured = full.potential_energy() - repulsive.potential_energy();
+  EXPECT_LT(expected, 0.0);
+  EXPECT_NEAR(measured, expected, 1e-9 * std::abs(expected) + 1e-12);
+  std::printf("ring-fluid energy of the attractive part of (6): %.6g (f a units: %.4g per ring particle)\n", well,
+              well / (d.force * d.distance) / static_cast<double>(full.discs()->member_count()));
 }
 
 TEST(SphChannel, BlowUpStopsWithAClearMessage) {

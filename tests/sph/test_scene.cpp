@@ -63,6 +63,10 @@ TEST(SphScene, BadKeysNameTheKeyAndTheRange) {
   expect_input_error("walls:\n  velocity: sideways\n", "walls.velocity");
   expect_input_error("equilibration:\n  compression: 0.2\n", "equilibration.compression");
   expect_input_error("core:\n  cutoff: -1\n", "core.cutoff");
+  // (6) between rings and fluid: 1 (repulsive branch) or a spline cut-off in (1.12, cutoff].
+  const auto spline = expect_input_error("disc_fluid:\n  cutoff: 1.05\n", "disc_fluid.cutoff");
+  EXPECT_NE(spline.find("(1.12, cutoff]"), std::string::npos) << spline;
+  expect_input_error("disc_fluid:\n  cutoff: 3.0\n", "disc_fluid.cutoff");  // beyond the kernel's 2.5 a
   // An SPH scene builds no thermostat: the PD key is unknown here.
   expect_input_error("thermostat:\n  strip_width: 5\n", "thermostat");
   // Too few particles for three interaction ranges across the channel.

@@ -21,6 +21,16 @@ Parameters parameters_from_scene(yaml::Reader& scene, const channel::CommonOptio
   p.placement = rigid::placement_from_name(scene.choice("placement", "auto", {"random", "lattice", "auto"}));
   p.time_step = scene.number("time_step", p.time_step, {0.0, 0.5, true, false});
   p.cutoff_ratio = scene.number("cutoff", p.cutoff_ratio, {1.5, 5.0, false, false});
+  {
+    auto coupling = scene.child("disc_fluid");
+    p.disc_fluid_cutoff = coupling.number("cutoff", p.cutoff_ratio, yaml::closed(1.0, p.cutoff_ratio));
+    if (p.disc_fluid_cutoff > 1.0 && p.disc_fluid_cutoff <= 1.12) {
+      throw InputError(scene.file(), coupling.key_of("cutoff"), std::to_string(p.disc_fluid_cutoff),
+                       "1 (repulsive branch only) or (1.12, cutoff]",
+                       "the spline of (6) starts at b = (13/7)^(1/6) a = 1.109 a");
+    }
+    coupling.finish();
+  }
   p.lattice_ratio = scene.number("lattice_spacing", p.lattice_ratio, {0.8, 1.2, false, false});
   p.random_velocity = scene.number("random_velocity", p.random_velocity, yaml::non_negative());
   p.body_force = scene.number("body_force", p.body_force, yaml::non_negative());

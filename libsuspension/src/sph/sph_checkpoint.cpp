@@ -179,6 +179,8 @@ void SphSimulation::write_parameters(h5::File& file, const std::string& object) 
   put("viscosity_beta", p.beta, "a_cut v_s (added kinematic viscosity; 0 = literal eq. 9)");
   put("viscosity_epsilon", p.epsilon, "1 (times a^2)");
   put("cutoff_ratio", p.cutoff_ratio, "1 (a_cut / a)");
+  put("disc_fluid_cutoff_ratio", p.disc_fluid_cutoff > 0.0 ? p.disc_fluid_cutoff : p.cutoff_ratio,
+      "1 (a_cut / a of eq. 6 between ring and fluid/wall particles; 1 = repulsive branch only)");
   put("time_step_ratio", p.time_step, "t*");
   put("lattice_ratio", p.lattice_ratio, "1 (a0 / a)");
   put("random_velocity_ratio", p.random_velocity, "v_s");

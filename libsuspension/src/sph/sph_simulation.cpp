@@ -28,7 +28,9 @@ enum PairClass : int { fluid_fluid = 0, fluid_wall = 1, with_member = 2, member_
 SphSimulation::SphSimulation(const Parameters& params)
     : params_(params),
       derived_(derive(params)),
-      disc_law_(pd::SplinePair::make(derived_.distance, derived_.force, params.cutoff_ratio)),
+      disc_law_(pd::SplinePair::make(derived_.distance, derived_.force,
+                                     params.disc_fluid_cutoff > 1.0 ? params.disc_fluid_cutoff : params.cutoff_ratio)),
+      disc_law_repulsive_(params.disc_fluid_cutoff == 1.0),
       contact_law_(pd::RepulsivePair::make(derived_.distance, derived_.force)),
       random_(params.seed) {
   const Derived& d = derived_;
@@ -295,7 +297,10 @@ void SphSimulation::pair_forces_team() {
     const auto& members = list_.pairs(with_member);
     const auto& contacts = list_.pairs(member_member);
     particles::for_own_chunks(chunks, [&](int t) {
-      if (members.pair_count() > 0) {
+      if (members.pair_count() > 0 && disc_law_repulsive_) {
+        particles::add_chunk_forces(members, t, chunks, box_, p.x.data(), p.y.data(), contact_law_, forces_.fx(t),
+                                    forces_.fy(t));
+      } else if (members.pair_count() > 0) {
         particles::add_chunk_forces(members, t, chunks, box_, p.x.data(), p.y.data(), disc_law_, forces_.fx(t),
                                     forces_.fy(t));
       }
@@ -662,7 +667,8 @@ double SphSimulation::potential_energy() const {
   e += particles::pair_energy(list_, fluid_fluid, box_, p.x, p.y, law_.core, threads);
   e += particles::pair_energy(list_, fluid_wall, box_, p.x, p.y, law_.core, threads);
   if (discs_) {
-    e += particles::pair_energy(list_, with_member, box_, p.x, p.y, disc_law_, threads);
+    e += disc_law_repulsive_ ? particles::pair_energy(list_, with_member, box_, p.x, p.y, contact_law_, threads)
+                             : particles::pair_energy(list_, with_member, box_, p.x, p.y, disc_law_, threads);
     e += particles::pair_energy(list_, member_member, box_, p.x, p.y, contact_law_, threads);
   }
   return e;

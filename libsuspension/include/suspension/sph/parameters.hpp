@@ -43,6 +43,10 @@ struct Parameters {
   double beta = 0.23;             // beta / (a_cut v_s) of §3 (README: why it is added here; 0: literal (9))
   double epsilon = 0.001;         // regulariser eps of S_ij (times a^2)
   double cutoff_ratio = 2.5;      // a_cut / a: Lucy kernel support, and the cut-off of (6)
+  // a_cut / a of (6) between ring particles and fluid/wall particles; 0 = cutoff_ratio (the
+  // paper: "described by (6)"), 1 = only the repulsive branch (r < a; README "disc-fluid
+  // coupling": the experiment that shows what the attraction of (6) does without thermal motion).
+  double disc_fluid_cutoff = 0.0;
   double time_step = 0.02;        // dt / t*
   double lattice_ratio = 1.0;     // a0 / a
   double random_velocity = 0.01;  // v0 / v_s: random velocities at the start of the equilibration

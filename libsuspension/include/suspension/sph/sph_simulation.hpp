@@ -141,6 +141,7 @@ class SphSimulation final : public channel::Simulation {
   TaitEquationOfState eos_;
   WallPlanes walls_;
   pd::SplinePair disc_law_;        // eq. (6), fluid/wall - member
+  bool disc_law_repulsive_ = false;  // disc_fluid_cutoff = 1: contact_law_ for fluid/wall - member too
   pd::RepulsivePair contact_law_;  // eq. (6) truncated at r = a, member - member
   particles::VerletList list_;
   particles::ForceAccumulator forces_;
