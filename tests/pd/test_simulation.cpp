@@ -332,6 +332,24 @@ TEST(PdSimulation, BlowUpsAreDetectedNamingTheStep) {
     }
   }
   {
+    // A drive far too strong (the "Re x 10 by 10 g" extreme case): the kinetic energy is that
+    // of the mean flow, and the message says so instead of blaming the time step. A uniform
+    // mean flow of v_s (0.5 m v_s^2 = 3 fa per particle, v_s^2 = 6 fa/m, plus the thermal part)
+    // exceeds the runaway limit of 20 T = 2.5 fa.
+    pd::ParticleDynamics sim(p);
+    auto& q = sim.mutable_particles();
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      if (q.kind[i] == Kind::fluid) q.vx[i] += sim.derived().sound_speed;
+    }
+    try {
+      sim.check_health();
+      FAIL() << "runaway kinetic energy not detected";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("transonic"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("body_force"), std::string::npos) << e.what();
+    }
+  }
+  {
     // A time step 15 times the paper's: the run blows up and is stopped.
     p.time_step = 0.15;
     pd::ParticleDynamics sim(p);

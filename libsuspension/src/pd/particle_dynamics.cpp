@@ -556,7 +556,7 @@ void ParticleDynamics::check_health() const {
   const auto& p = particles_;
   const double vmax = 5.0 * derived_.sound_speed;
   const double margin = derived_.distance;
-  double kinetic = 0.0, mobile = 0.0;
+  double kinetic = 0.0, mean_vx = 0.0, mobile = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != Kind::fluid) continue;
     const double v2 = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i];
@@ -574,14 +574,26 @@ void ParticleDynamics::check_health() const {
                   " left the channel through a wall (y = " + std::to_string(p.y[i]) + ")");
     }
     kinetic += 0.5 * derived_.mass * v2;
+    mean_vx += p.vx[i];
     mobile += 1.0;
   }
-  // Runaway energy: 20 times the thermostat's target per particle.
-  const double limit = 20.0 * params_.temperature * derived_.force * derived_.distance;
+  // Runaway energy: 20 times the thermostat's target per particle. The kinetic energy
+  // includes the mean flow; when the mean flow alone carries most of it the drive is too
+  // strong for PD (a transonic channel, not a heated fluid), and the message says so.
+  const double fa = derived_.force * derived_.distance;
+  const double limit = 20.0 * params_.temperature * fa;
   if (mobile > 0 && kinetic / mobile > limit) {
+    const double v_mean = mean_vx / mobile;
+    const double flow = 0.5 * derived_.mass * v_mean * v_mean;  // a lower bound of the mean flow's share
+    std::string cause = "; the time step is too large or the state is broken";
+    if (flow > 0.5 * limit) {
+      cause = "; the mean flow alone carries " + std::to_string(flow / fa) + " fa (mean velocity " +
+              std::to_string(v_mean / derived_.sound_speed) +
+              " v_s): the body force drives a transonic flow, lower body_force";
+    }
     throw Error("PD blow-up at " + step_text(step_) + ": kinetic energy per fluid particle " +
-                std::to_string(kinetic / mobile / (derived_.force * derived_.distance)) +
-                " fa exceeds the runaway limit " + std::to_string(20.0 * params_.temperature) + " fa");
+                std::to_string(kinetic / mobile / fa) + " fa exceeds the runaway limit " +
+                std::to_string(20.0 * params_.temperature) + " fa" + cause);
   }
   if (discs_) {
     const auto& d = *discs_;
