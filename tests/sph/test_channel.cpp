@@ -146,6 +146,48 @@ TEST(SphChannel, PoiseuilleViscosityMatchesTheModel) {
               worst / peak);
 }
 
+TEST(SphChannel, PoiseuilleViscosityApproachesTheContinuumValueAsTheCutoffGrows) {
+  // The 8% deficit of the Poiseuille viscosity at the paper's a_cut = 2.5 a against the
+  // continuum nu rho0 is the discrete sum of (9) over the layered lattice (README "The model
+  // viscosity"), a discretisation error of the SPH operator, not an error of the code: it
+  // must shrink as the kernel covers more neighbours, following the derived layered factor
+  // (0.963 at 3 a, 0.987 at 4 a). Same run as above (N = 32^2, equilibration, 4 viscous times,
+  // fit of the relaxation), cut-off 3 a and 4 a. Tolerances: within 2% of the layered
+  // prediction (the 2.5 a run above meets it to 0.7%; measured -1.0% at 3 a, -1.4% at 4 a: the
+  // wall region, ~a_cut wide, is a larger share of L = 32 a), and at
+  // 4 a within 5% of the continuum value itself (the issue's criterion, met once the
+  // discretisation error of the operator is below it).
+  for (const double cutoff : {3.0, 4.0}) {
+    Parameters p;
+    p.fluid_particles = 32 * 32;
+    p.body_force = 6e-5 / 5.0;
+    p.cutoff_ratio = cutoff;
+    p.threads = 1;
+    SphSimulation sim(p);
+    sim.prepare();
+    const auto& d = sim.derived();
+    const double tau = d.length * d.length / (std::numbers::pi * std::numbers::pi * d.kinematic_viscosity);
+    const auto chunk = static_cast<std::int64_t>(0.05 * tau / d.time_step);
+    std::vector<double> t, v;
+    for (int b = 1; b <= 80; ++b) {
+      sim.advance(chunk);
+      sim.check_health();
+      t.push_back(sim.time());
+      v.push_back(sim.sample().v_av);
+    }
+    const auto fit = fit_relaxation(t, v);
+    const double mu = sim.suspension_density() * sim.body_force() * d.length * d.length / (12.0 * fit.v_inf);
+    const auto& law = sim.law();
+    const double layered = layered_shear_factor(law.kernel, d.spacing, 0.0, law.viscosity.regulariser());
+    const double ratio = mu / sim.model_viscosity();
+    std::printf("Poiseuille at a_cut = %.1f a: mu/mu_model = %.4f (layered prediction %.4f)\n", cutoff, ratio, layered);
+    EXPECT_NEAR(ratio / layered, 1.0, 0.02) << "a_cut = " << cutoff << " a";
+    if (cutoff == 4.0) {
+      EXPECT_NEAR(ratio, 1.0, 0.05);
+    }
+  }
+}
+
 TEST(SphChannel, EquilibrationLeavesNoVoids) {
   // c = 0.3, N = 80^2 (R = 4 a), random placement, the procedure of §2.2. Checks: the mean
   // pressure ends at 0.01 K (within 0.002 K: the settle phase after the ramp drifts a
