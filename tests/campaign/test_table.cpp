@@ -1,7 +1,9 @@
 // The table from run records: per-c statistics against hand computation, mu_r with the
 // error of mu0 propagated, the fits on a table drawn from Maron-Pierce, and the product
 // files (NAME.h5 readable by the closure fitter, the closure file loadable, the CSV layout).
+#include <suspension/campaign/scene.hpp>
 #include <suspension/campaign/table.hpp>
+#include <suspension/common/error.hpp>
 #include <suspension/closure.hpp>
 #include <suspension/common/atomic_file.hpp>
 #include <suspension/common/hdf5.hpp>
@@ -158,6 +160,49 @@ TEST(CampaignTable, FitMaxConcentrationLeavesTheTableWhole) {
     for (double c : set.data.c) EXPECT_LE(c, 0.5);
   }
   EXPECT_EQ(table.methods[0].rows.size(), 13u);
+}
+
+TEST(CampaignTable, ClosureFromChoosesTheFitSetOfTheClosureFile) {
+  // fit.closure_from: the closure file comes from the named set; its mu0 is that method's.
+  // The PD data follow Maron-Pierce 0.77, the SPH data 1.3x higher (a method that disagrees):
+  // the "all" fit lies between, the "pd" fit on the PD data.
+  campaign_test::TempDir dir("closure-from");
+  auto scene = scene_for({"pd", "sph"}, campaign::default_concentrations(), 5);
+  scene.output_directory = dir.path();
+  auto records = maron_pierce_records(scene.methods);
+  for (auto& r : records) {
+    if (r.method == "sph" && r.concentration > 0) r.viscosity *= 1.3;
+  }
+  const auto c_star_of = [](const campaign::FitSet& set) {
+    for (const auto& fit : set.fits) {
+      if (fit.model() == "maron-pierce") return fit.statistics.parameter_values[0];
+    }
+    return std::nan("");
+  };
+  scene.fit.closure_from = "pd";
+  const auto table = campaign::build_table(scene, records, records.size());
+  ASSERT_NE(table.best_set(), nullptr);
+  EXPECT_EQ(table.best_set()->name, "pd");
+  EXPECT_NEAR(c_star_of(*table.best_set()), 0.77, 0.02);
+  EXPECT_LT(c_star_of(table.fit_sets[0]), 0.75);  // "all" is pulled down by the SPH points
+  const auto p = campaign::products_of(scene);
+  campaign::write_closure_file(scene, table, p.closure);
+  const auto file = closure::load(p.closure);
+  EXPECT_NEAR(file.mu0, 0.8, 0.05);  // PD's mu0
+  EXPECT_NE(file.provenance.table.find("fit set 'pd'"), std::string::npos) << file.provenance.table;
+  scene.fit.closure_from = "sph";
+  const auto sph = campaign::build_table(scene, records, records.size());
+  ASSERT_NE(sph.best_set(), nullptr);
+  EXPECT_EQ(sph.best_set()->name, "sph");
+  // The scene key: one of all and the campaign's methods.
+  EXPECT_EQ(campaign::read_campaign_scene("methods: [pd, sph]\nfluid_particles: 900\nfit: {closure_from: sph}\n", "c.yaml").fit.closure_from,
+            "sph");
+  try {
+    campaign::read_campaign_scene("methods: [pd]\nfluid_particles: 900\nfit: {closure_from: sph}\n", "c.yaml");
+    ADD_FAILURE() << "closure_from: sph accepted in a PD-only campaign";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("fit.closure_from"), std::string::npos) << e.what();
+  }
 }
 
 TEST(CampaignTable, ProductsAreReadableByTheClosureLibrary) {

@@ -217,6 +217,11 @@ CampaignScene read_campaign_scene(const std::string& text, const std::string& fi
     s.fit.scale_errors = fit.boolean("scale_errors", s.fit.scale_errors);
     s.fit.seed = static_cast<std::uint64_t>(fit.integer("seed", 20131010, 0, std::numeric_limits<std::int64_t>::max()));
     s.fit.max_concentration = fit.number("max_concentration", 1.0, yaml::Range{0.0, 1.0, true, false});
+    if (fit.has("closure_from")) {
+      std::vector<std::string> sets = {"all"};
+      for (const auto& m : s.methods) sets.push_back(m);
+      s.fit.closure_from = fit.choice("closure_from", "all", sets);
+    }
     fit.finish();
   }
   root.finish();

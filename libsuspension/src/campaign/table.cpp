@@ -145,6 +145,10 @@ closure::FitData MethodTable::fit_data(double max_concentration) const {
 
 const FitSet* CampaignTable::best_set() const {
   for (const auto& s : fit_sets) {
+    if (s.name == closure_from) return s.fits.empty() ? nullptr : &s;
+  }
+  if (closure_from != "all") return nullptr;
+  for (const auto& s : fit_sets) {  // one method: its own set is "all" of it
     if (!s.fits.empty()) return &s;
   }
   return nullptr;
@@ -154,6 +158,7 @@ CampaignTable build_table(const CampaignScene& scene, const std::vector<RunRecor
                           std::size_t runs_planned) {
   CampaignTable table;
   table.runs_planned = runs_planned;
+  table.closure_from = scene.fit.closure_from;
   for (const auto& r : records) {
     if (r.status == "finished") {
       ++table.runs_finished;

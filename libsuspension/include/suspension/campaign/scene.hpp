@@ -33,6 +33,10 @@ struct FitSettings {
   bool scale_errors = false;          // covariance x chi2/dof
   std::uint64_t seed = 20131010;      // of the bootstrap
   double max_concentration = 1.0;     // fit only c <= this (the table keeps every c)
+  // The fit set NAME-closure.yaml comes from: "all" (both methods together, the paper's Fig. 3;
+  // the only set of a one-method campaign) or one method ("pd", "sph"). Every set's fits are
+  // in NAME.h5 and NAME-fits.txt either way.
+  std::string closure_from = "all";
 };
 
 struct CampaignScene {

@@ -57,7 +57,10 @@ struct CampaignTable {
   std::vector<FitSet> fit_sets;           // "all" first (when more than one method), then each
   std::size_t runs_planned = 0, runs_finished = 0, runs_failed = 0;
   double cpu_seconds = 0;                 // of every finished run
-  const FitSet* best_set() const;         // the set the closure file comes from ("all", else the one)
+  std::string closure_from = "all";       // FitSettings::closure_from
+  // The set the closure file comes from: the one named closure_from ("all" falls back to the
+  // only set of a one-method campaign); nullptr when it has no fits.
+  const FitSet* best_set() const;
 };
 
 // Statistics of the finished records (status "finished" with a finite viscosity), fits
