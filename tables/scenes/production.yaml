@@ -26,3 +26,7 @@ per_method:
 output_directory: ..
 fit:
   bootstrap_samples: 1000
+  # The shipped closure is PD's: at this N the SPH suspension is raised by the attraction of
+  # (6) between rings and fluid (libsuspension/src/sph/README.md, "Disc-fluid coupling"), so
+  # the methods disagree and a joint fit would describe neither; all fits are in the products.
+  closure_from: pd
