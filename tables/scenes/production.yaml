@@ -30,3 +30,6 @@ fit:
   # (6) between rings and fluid (libsuspension/src/sph/README.md, "Disc-fluid coupling"), so
   # the methods disagree and a joint fit would describe neither; all fits are in the products.
   closure_from: pd
+  # c = 0.55 and 0.6 are 9 x 9 lattices whose gaps hold a single fluid layer at this N: PD jams
+  # there (tables/README.md, extreme cases); the fits stop at 0.5, the table keeps every c.
+  max_concentration: 0.5

@@ -93,6 +93,21 @@ TEST(CampaignTable, OneRealizationUsesTheRunsOwnError) {
   EXPECT_NEAR(rows[1].mu_r_stderr, 1.8 * std::hypot(0.03 / 1.8, 0.02), 1e-14);
 }
 
+TEST(CampaignTable, TheErrorOfTheMeanIsNeverBelowTheWithinRunErrors) {
+  // Two placements that agree by chance (1.800 and 1.801) with within-run errors of 0.05:
+  // their scatter (std 7e-4) would claim a 0.04% error of the mean; the within-run errors
+  // combined, sqrt(2 x 0.05^2)/2 = 0.0354, are what the mean carries at least.
+  const auto scene = scene_for({"pd"}, {0.0, 0.2}, 2);
+  const std::vector<campaign::RunRecord> records = {record("pd", 0.0, 1, 1.0, 0.001), record("pd", 0.0, 2, 1.0, 0.001),
+                                                    record("pd", 0.2, 1, 1.800, 0.05), record("pd", 0.2, 2, 1.801, 0.05)};
+  const auto table = campaign::build_table(scene, records, 4);
+  const auto& row = table.methods[0].rows[1];
+  EXPECT_NEAR(row.mu_s.standard_deviation, 0.001 / std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(row.mu_s.standard_error, std::sqrt(2 * 0.05 * 0.05) / 2, 1e-12);
+  // c = 0: both runs 1.0, within-run 0.001 each: the floor 7.1e-4 applies there too.
+  EXPECT_NEAR(table.methods[0].rows[0].mu_s.standard_error, std::sqrt(2 * 0.001 * 0.001) / 2, 1e-12);
+}
+
 TEST(CampaignTable, FailedAndUnusableRunsAreCountedNotAveraged) {
   const auto scene = scene_for({"pd"}, {0.0, 0.2}, 2);
   auto bad = record("pd", 0.2, 2, std::nan(""), std::nan(""));

@@ -7,6 +7,7 @@
 #include <suspension/common/plot.hpp>
 #include <suspension/version.hpp>
 
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -396,6 +397,13 @@ void write_closure_file(const CampaignScene& scene, const CampaignTable& table, 
   closure::save(file, path);
 }
 
+namespace {
+std::string upper(std::string text) {
+  for (auto& ch : text) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+  return text;
+}
+}  // namespace
+
 void plot_figure3(const CampaignScene& scene, const CampaignTable& table, const std::filesystem::path& png) {
   plot::Figure fig;
   std::string methods;
@@ -437,7 +445,17 @@ void plot_figure3(const CampaignScene& scene, const CampaignTable& table, const 
     einstein.y.push_back(1 + 2 * i / 100.0);
   }
   fig.series.push_back(einstein);
+  {
+    // The paper's result (its Fig. 3: Maron-Pierce with c* = 0.77), to compare against.
+    const auto paper = closure::make("maron-pierce", 0.77, 2.0);
+    plot::Series s;
+    s.title = "the paper: Maron-Pierce, c* = 0.77";
+    s.extra = "lw 1 dt 3 lc rgb '#707070'";
+    sample_curve(*paper, 0.62, 124, s.x, s.y);
+    fig.series.push_back(s);
+  }
   if (const FitSet* set = table.best_set()) {
+    const std::string fitted = set->name == "all" ? std::string() : " to " + upper(set->name);
     const struct {
       const char* model;
       const char* name;
@@ -449,14 +467,21 @@ void plot_figure3(const CampaignScene& scene, const CampaignTable& table, const 
       for (const auto& fit : set->fits) {
         if (fit.model() != curve.model || !fit.converged || fit.at_bound) continue;
         plot::Series s;
-        s.title = std::string(curve.name) + ", c* = " + g(fit.closure->critical_concentration(), 3);
+        s.title = std::string(curve.name) + fitted + ", c* = " + g(fit.closure->critical_concentration(), 3);
         s.extra = curve.style;
         sample_curve(*fit.closure, std::min(0.62, 0.985 * fit.closure->critical_concentration()), 124, s.x, s.y);
         fig.series.push_back(s);
       }
     }
   }
-  fig.y_range = "[" + g(std::min(0.8, bottom - 0.1), 3) + ":" + g(std::max(3.0, 1.15 * top), 3) + "]";
+  if (top > 30.0) {
+    // Jammed points (mu_r ~ 100, e.g. a lattice with single-layer gaps at modest N) would
+    // flatten every other point on a linear axis: log axis, from 0.8.
+    fig.log_y = true;
+    fig.y_range = "[0.8:" + g(1.5 * top, 3) + "]";
+  } else {
+    fig.y_range = "[" + g(std::min(0.8, bottom - 0.1), 3) + ":" + g(std::max(3.0, 1.15 * top), 3) + "]";
+  }
   plot::to_png(fig, png);
 }
 

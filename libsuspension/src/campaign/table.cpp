@@ -49,8 +49,16 @@ ConcentrationRow make_row(double c, const std::vector<std::size_t>& runs, const 
   } else {
     row.mu_s_profile = row.mu_s_profile_stderr = nan;
   }
-  // One realization: no spread measured; the error of the mean is the run's own.
-  if (row.mu_s.count == 1) row.mu_s.standard_error = row.mu_s.within_run_error;
+  // One realization: no spread measured; the error of the mean is the run's own. Several: the
+  // scatter of the realizations, but never less than the within-run errors combined. With the
+  // 2-5 realizations of a campaign the sample standard deviation is a poor estimate (for n = 2
+  // its 95% interval spans 0.45x to 32x the true one), and two runs that agree by chance
+  // would otherwise carry a weight in the fits that their own errors do not support.
+  if (row.mu_s.count == 1) {
+    row.mu_s.standard_error = row.mu_s.within_run_error;
+  } else if (std::isfinite(row.mu_s.within_run_error)) {
+    row.mu_s.standard_error = std::max(row.mu_s.standard_error, row.mu_s.within_run_error);
+  }
   return row;
 }
 
