@@ -33,3 +33,7 @@ fit:
   # c = 0.55 and 0.6 are 9 x 9 lattices whose gaps hold a single fluid layer at this N: PD jams
   # there (tables/README.md, extreme cases); the fits stop at 0.5, the table keeps every c.
   max_concentration: 0.5
+  # chi2/dof of every model is >> 1 at this N and these run lengths (within-run errors from
+  # windows of 3-11 tau_int understate the scatter, and no closure describes the data within
+  # them): the parameter errors and bootstrap intervals are scaled by sqrt(chi2/dof).
+  scale_errors: true
