@@ -97,6 +97,20 @@ TEST(ErrorVsCost, SubCampaignsOfASyntheticMaronPierceCampaign) {
   ASSERT_TRUE(row(1, 1.0).valid);
   EXPECT_NEAR(row(1, 1.0).c_star_stderr / full.c_star_stderr, std::sqrt(5.0), 0.2 * std::sqrt(5.0));
   EXPECT_TRUE(table.fit_valid) << table.note;
+  {
+    // fit.max_concentration: c = 0.5 leaves the fit and its runs leave the CPU count;
+    // fit.closure_from naming another method leaves no data at all.
+    auto narrow = scene;
+    narrow.fit.max_concentration = 0.45;
+    const auto cut = campaign::error_vs_cost(narrow, records, dir.path());
+    ASSERT_EQ(cut.rows.size(), table.rows.size());
+    EXPECT_EQ(cut.rows.back().points, 4);
+    EXPECT_NEAR(cut.rows.back().cpu_hours, 25 * 2 * (2.56 + 38.39) / 3600.0, 1e-3);
+    narrow.fit.closure_from = "sph";
+    const auto none = campaign::error_vs_cost(narrow, records, dir.path());
+    EXPECT_EQ(none.rows.back().points, 0);
+    EXPECT_NE(campaign::error_vs_cost_csv(cut).find("c <= 0.45"), std::string::npos);
+  }
   if (plot::available()) {
     campaign::plot_error_vs_cost(table, "synthetic", dir.path() / "cost.png");
     EXPECT_GT(std::filesystem::file_size(dir.path() / "cost.png"), 1000u);

@@ -73,6 +73,8 @@ Mean mean_of(const std::vector<Window>& all, std::size_t k) {
 ErrorVsCost error_vs_cost(const CampaignScene& scene, const std::vector<RunRecord>& records,
                           const std::filesystem::path& runs_directory) {
   ErrorVsCost out;
+  out.fit_set = scene.fit.closure_from;
+  out.max_concentration = scene.fit.max_concentration;
   // The steady series of every usable run, read once.
   std::vector<std::pair<const RunRecord*, SteadySeries>> series;
   for (const auto& r : records) {
@@ -91,6 +93,10 @@ ErrorVsCost error_vs_cost(const CampaignScene& scene, const std::vector<RunRecor
   options.dimension = closure::Dimension::two;
   options.bootstrap_samples = 0;  // the covariance error: cheap, and what is compared here
   options.scale_errors = scene.fit.scale_errors;
+  // The fit the closure file comes from: the methods of fit.closure_from, c <= fit.max_concentration;
+  // the CPU-hours are those of the runs that feed it.
+  std::vector<std::string> methods = scene.methods;
+  if (scene.fit.closure_from != "all") methods = {scene.fit.closure_from};
 
   for (int k = 1; k <= scene.realizations; ++k) {
     for (double f : fractions) {
@@ -99,7 +105,7 @@ ErrorVsCost error_vs_cost(const CampaignScene& scene, const std::vector<RunRecor
       row.window_fraction = f;
       closure::FitData data;
       double cpu = 0;
-      for (const auto& method : scene.methods) {
+      for (const auto& method : methods) {
         // Every realization's window (in realization order); the first k make the sub-campaign.
         std::map<double, std::vector<std::pair<int, Window>>> by_c;
         for (const auto& [r, s] : series) {
@@ -107,10 +113,11 @@ ErrorVsCost error_vs_cost(const CampaignScene& scene, const std::vector<RunRecor
           const auto w = window_of(s, r->threads, f);
           if (!w.ok) continue;
           by_c[r->concentration].emplace_back(r->realization, w);
-          if (r->realization <= k) cpu += w.cpu_seconds;
+          if (r->realization <= k && r->concentration <= scene.fit.max_concentration) cpu += w.cpu_seconds;
         }
         std::map<double, std::vector<Window>> ordered;
         for (auto& [c, list] : by_c) {
+          if (c > scene.fit.max_concentration) continue;
           std::sort(list.begin(), list.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
           for (const auto& [realization, w] : list) ordered[c].push_back(w);
         }
@@ -170,10 +177,12 @@ std::string error_vs_cost_csv(const ErrorVsCost& table) {
       << ") against CPU-hours, from sub-campaigns of the finished runs\n";
   out << "# realizations k: the first k placements per concentration; window_fraction f: of each steady window\n";
   out << "# errors of a sub-campaign: the run-to-run standard deviation (all realizations, same window) / sqrt(k)\n";
+  out << "# fit set: " << table.fit_set << " (fit.closure_from), c <= " << table.max_concentration
+      << " (fit.max_concentration); cpu_hours: of the runs that feed it\n";
   if (table.fit_valid) {
     char line[256];
-    std::snprintf(line, sizeof line, "# power law: c_star_stderr = %.6g * cpu_hours^-%.4g (exponent +- %.2g)\n",
-                  table.fit.prefactor, table.fit.exponent, table.fit.exponent_stderr);
+    std::snprintf(line, sizeof line, "# power law: c_star_stderr = %.6g * cpu_hours^(%+.4g) (exponent +- %.2g)\n",
+                  table.fit.prefactor, -table.fit.exponent, table.fit.exponent_stderr);
     out << line;
   }
   out << "realizations,window_fraction,cpu_hours,points,valid,c_star,c_star_stderr,chi2_per_dof\n";

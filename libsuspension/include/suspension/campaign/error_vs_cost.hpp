@@ -39,6 +39,8 @@ struct ErrorVsCost {
   analysis::PowerLawFit fit;   // c_star_stderr = A cpu_hours^-p over the valid rows
   bool fit_valid = false;
   std::string note;            // why there are no rows / no fit
+  std::string fit_set = "all"; // the methods fitted (fit.closure_from)
+  double max_concentration = 1.0;  // c range of the fit (fit.max_concentration)
 };
 
 // From the finished records and their run files in `runs_directory`.
