@@ -1,6 +1,7 @@
 // frac1d: a PKN fracture carrying proppant, on SUNDIALS CVODE (issue 4).
 //   frac1d run [SCENE.yaml] [-o OUT.h5]     one scene, or the embedded default per closure
 //   frac1d convergence [-o DIR]              the work-precision report on Nordgren's problem
+#include <suspension/closure.hpp>
 #include <suspension/common/atomic_file.hpp>
 #include <suspension/common/error.hpp>
 #include <suspension/frac1d/convergence.hpp>
@@ -62,11 +63,21 @@ std::vector<fs::path> closure_files(const std::string& tables_option) {
   return files;
 }
 
-// The default scene with its closure (and name) replaced.
-Scene default_variant(const std::string& name, const YAML::Node& closure) {
+// The default scene with its closure (and name) replaced. A closure that diverges below the
+// default packing limit (proppant.max_concentration 0.6), e.g. a fitted Krieger-Dougherty with
+// c* = 0.56, packs at 0.95 c* in its variant instead (the schedule's 0.4 stays below): the
+// slurry of that law is immobile before 0.6, and a scene that asked for 0.6 with it is an
+// input error (scene.cpp), which the embedded default must not turn into a failed run.
+Scene default_variant(const std::string& name, const YAML::Node& closure, double c_star = 1.0) {
   YAML::Node root = YAML::Load(default_scene_yaml);
   root["name"] = name;
   root["fluid"]["closure"] = closure;
+  const double packing = root["proppant"]["max_concentration"].as<double>();
+  if (!(packing < c_star)) {
+    root["proppant"]["max_concentration"] = 0.95 * c_star;
+    std::fprintf(stderr, "frac1d: closure %s diverges at c* = %.4g, below the default packing limit %.2g: "
+                 "its run packs at 0.95 c* = %.4g\n", name.c_str(), c_star, packing, 0.95 * c_star);
+  }
   YAML::Emitter out;
   out << root;
   return read_scene_text(std::string("# frac1d default scene, closure variant\n") + out.c_str(),
@@ -87,12 +98,20 @@ std::vector<Scene> default_scenes(const std::string& tables_option,
   scenes.push_back(default_variant("maron-pierce", model("maron-pierce", 0.77)));
   scenes.push_back(default_variant("krieger-dougherty", model("krieger-dougherty", 0.67)));
   std::vector<fs::path> files = closure_files(tables_option);
-  for (const std::string& f : extra_closures) files.emplace_back(f);
+  for (const std::string& f : extra_closures) {
+    // A closure given by --closure that the tables directory already holds runs once.
+    const bool known = std::any_of(files.begin(), files.end(), [&](const fs::path& g) {
+      std::error_code error;
+      return fs::equivalent(g, f, error);
+    });
+    if (!known) files.emplace_back(f);
+  }
   for (const fs::path& file : files) {
     YAML::Node n;
     n["file"] = fs::absolute(file).string();
     std::string name = file.stem().string();
-    scenes.push_back(default_variant(name, n));
+    const double c_star = closure::load(file).closure->domain_end();
+    scenes.push_back(default_variant(name, n, c_star));
   }
   return scenes;
 }

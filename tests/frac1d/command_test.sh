@@ -23,6 +23,19 @@ for closure in einstein maron-pierce krieger-dougherty test-fit-closure; do
 done
 grep -q "CVODE BDF:" default.log || fail "no solver statistics printed"
 
+# a closure that diverges below the default packing limit 0.6 (a fitted Krieger-Dougherty
+# with c* = 0.56), given by --closure: its run packs at 0.95 c* instead of failing, and a
+# closure given twice (the tables directory and --closure) runs once
+cat > tables/low-cstar-closure.yaml <<'YAML'
+model: krieger-dougherty
+parameters: {c_star: 0.56}
+dimension: 2D
+mu0: {value: 1.0, units: Pa s}
+YAML
+"$frac1d" run -o low.h5 --tables "$work/tables" --closure "$work/tables/low-cstar-closure.yaml" > low.log 2> low.err
+grep -q "packs at 0.95 c\* = 0.532" low.err || fail "low c*: no note that the run packs at 0.95 c*"
+[ "$(grep -c '^low-cstar-closure .*completed' low.txt)" -eq 1 ] || fail "low c*: the run did not complete exactly once"
+
 "$frac1d" run "$scenes/nordgren.yaml" -o nordgren.h5 > nordgren.log
 [ -s nordgren.h5 ] && [ -s nordgren-history.png ] || fail "scene run did not write its results"
 grep -q "completed" nordgren.log || fail "the Nordgren scene did not complete"
