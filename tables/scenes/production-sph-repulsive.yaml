@@ -3,7 +3,7 @@
 # (disc_fluid.cutoff: 1, the repulsive branch only; libsuspension/src/sph/README.md
 # "Disc-fluid coupling"): the variant in which the attraction of (6) does not bind fluid
 # layers to the rings. Same seeds as production.yaml, hence the same placements.
-# Not the paper's model; run after production.yaml (65 runs, ~2.5 CPU-hours at 1 thread).
+# Not the paper's model; run after production.yaml (65 runs, ~2.9 CPU-hours at 1 thread).
 #   suspension campaign tables/scenes/production-sph-repulsive.yaml   -> tables/production-sph-repulsive.*
 name: production-sph-repulsive
 methods: [sph]
