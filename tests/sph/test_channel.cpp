@@ -56,6 +56,53 @@ Relaxation fit_relaxation(const std::vector<double>& t, const std::vector<double
   return best;
 }
 
+
+// The Poiseuille run of the two tests below: pure fluid, N = 32^2, the paper's equilibration,
+// body force 1/5 of (8)'s (peak speed 0.086 v_s; (8) gives Mach 0.43 at this resolution), then
+// 80 samples over 4 viscous times; the fit v_inf of v_av(t) = v_inf + A exp(-t/tau) gives
+// mu = rho_s g L^2 / (12 v_inf) (eq. 5). The profile is binned over the last 20 samples.
+struct PoiseuilleRun {
+  Derived derived;
+  Relaxation fit;
+  double viscous_time = 0;  // L^2 / (pi^2 nu)
+  double mu = 0, ratio = 0, layered = 0;  // measured mu, mu / mu_model, layered factor F
+  double closest = 1e300;                 // smallest fluid-fluid distance seen
+  double density = 0, body_force = 0;     // rho_s, g
+  channel::ProfileBins bins;
+};
+PoiseuilleRun run_poiseuille(double cutoff_ratio) {
+  Parameters p;
+  p.fluid_particles = 32 * 32;
+  p.body_force = 6e-5 / 5.0;
+  p.cutoff_ratio = cutoff_ratio;
+  p.threads = 1;
+  SphSimulation sim(p);
+  sim.prepare();
+  PoiseuilleRun run;
+  const auto& d = run.derived = sim.derived();
+  run.viscous_time = d.length * d.length / (std::numbers::pi * std::numbers::pi * d.kinematic_viscosity);
+  const auto chunk = static_cast<std::int64_t>(0.05 * run.viscous_time / d.time_step);
+  std::vector<double> t, v;
+  run.bins.length = d.length;
+  run.bins.bins = 32;
+  for (int b = 1; b <= 80; ++b) {
+    sim.advance(chunk);
+    sim.check_health();
+    t.push_back(sim.time());
+    v.push_back(sim.sample().v_av);
+    if (b > 60) sim.add_to_profile(run.bins);
+    run.closest = std::min(run.closest, sim.minimum_fluid_distance());
+  }
+  run.fit = fit_relaxation(t, v);
+  run.density = sim.suspension_density();
+  run.body_force = sim.body_force();
+  run.mu = run.density * run.body_force * d.length * d.length / (12.0 * run.fit.v_inf);
+  const auto& law = sim.law();
+  run.layered = layered_shear_factor(law.kernel, d.spacing, 0.0, law.viscosity.regulariser());
+  run.ratio = run.mu / sim.model_viscosity();
+  return run;
+}
+
 }  // namespace
 
 TEST(SphChannel, PoiseuilleViscosityMatchesTheModel) {
@@ -70,33 +117,12 @@ TEST(SphChannel, PoiseuilleViscosityMatchesTheModel) {
   // the continuum mu_model = nu rho0 is printed (README). The profile is a parabola
   // (residual < 1% of the peak), its curvature gives the same mu within 3%, and its zeros
   // lie within 0.5 a of the wall planes y = 0, L.
-  Parameters p;
-  p.fluid_particles = 32 * 32;
-  p.body_force = 6e-5 / 5.0;
-  p.threads = 1;
-  SphSimulation sim(p);
-  sim.prepare();
-  const auto& d = sim.derived();
-  const double tau = d.length * d.length / (std::numbers::pi * std::numbers::pi * d.kinematic_viscosity);
-  const auto chunk = static_cast<std::int64_t>(0.05 * tau / d.time_step);
-  std::vector<double> t, v;
-  channel::ProfileBins bins;
-  bins.length = d.length;
-  bins.bins = 32;
-  double closest = 1e300;
-  for (int b = 1; b <= 80; ++b) {
-    sim.advance(chunk);
-    sim.check_health();
-    t.push_back(sim.time());
-    v.push_back(sim.sample().v_av);
-    if (b > 60) sim.add_to_profile(bins);
-    closest = std::min(closest, sim.minimum_fluid_distance());
-  }
-  const auto fit = fit_relaxation(t, v);
-  const double mu = sim.suspension_density() * sim.body_force() * d.length * d.length / (12.0 * fit.v_inf);
-  const auto& law = sim.law();
-  const double layered = layered_shear_factor(law.kernel, d.spacing, 0.0, law.viscosity.regulariser());
-  const double ratio = mu / sim.model_viscosity();
+  const auto run = run_poiseuille(Parameters{}.cutoff_ratio);  // the paper's 2.5 a
+  const auto& d = run.derived;
+  const auto& fit = run.fit;
+  const auto& bins = run.bins;
+  const double mu = run.mu, ratio = run.ratio, layered = run.layered, tau = run.viscous_time;
+  const double closest = run.closest;
   std::printf("Poiseuille: mu/mu_model = %.4f (layered prediction %.4f), relaxation tau = %.3f tau_visc, rms %.2e\n",
               ratio, layered, fit.tau / tau, fit.rms / fit.v_inf);
   EXPECT_NEAR(ratio / layered, 1.0, 0.03);
@@ -135,7 +161,7 @@ TEST(SphChannel, PoiseuilleViscosityMatchesTheModel) {
     peak = std::max(peak, vb[i]);
   }
   EXPECT_LT(worst, 0.01 * peak);
-  const double mu_profile = -sim.suspension_density() * sim.body_force() / (2.0 * c[2]);
+  const double mu_profile = -run.density * run.body_force / (2.0 * c[2]);
   EXPECT_NEAR(mu_profile / mu, 1.0, 0.03);
   const double disc = std::sqrt(c[1] * c[1] - 4 * c[2] * c[0]);
   const double y0 = (-c[1] + disc) / (2 * c[2]), y1 = (-c[1] - disc) / (2 * c[2]);
@@ -158,28 +184,8 @@ TEST(SphChannel, PoiseuilleViscosityApproachesTheContinuumValueAsTheCutoffGrows)
   // 4 a within 5% of the continuum value itself (the criterion, met once the
   // discretisation error of the operator is below it).
   for (const double cutoff : {3.0, 4.0}) {
-    Parameters p;
-    p.fluid_particles = 32 * 32;
-    p.body_force = 6e-5 / 5.0;
-    p.cutoff_ratio = cutoff;
-    p.threads = 1;
-    SphSimulation sim(p);
-    sim.prepare();
-    const auto& d = sim.derived();
-    const double tau = d.length * d.length / (std::numbers::pi * std::numbers::pi * d.kinematic_viscosity);
-    const auto chunk = static_cast<std::int64_t>(0.05 * tau / d.time_step);
-    std::vector<double> t, v;
-    for (int b = 1; b <= 80; ++b) {
-      sim.advance(chunk);
-      sim.check_health();
-      t.push_back(sim.time());
-      v.push_back(sim.sample().v_av);
-    }
-    const auto fit = fit_relaxation(t, v);
-    const double mu = sim.suspension_density() * sim.body_force() * d.length * d.length / (12.0 * fit.v_inf);
-    const auto& law = sim.law();
-    const double layered = layered_shear_factor(law.kernel, d.spacing, 0.0, law.viscosity.regulariser());
-    const double ratio = mu / sim.model_viscosity();
+    const auto run = run_poiseuille(cutoff);
+    const double ratio = run.ratio, layered = run.layered;
     std::printf("Poiseuille at a_cut = %.1f a: mu/mu_model = %.4f (layered prediction %.4f)\n", cutoff, ratio, layered);
     EXPECT_NEAR(ratio / layered, 1.0, 0.02) << "a_cut = " << cutoff << " a";
     if (cutoff == 4.0) {
