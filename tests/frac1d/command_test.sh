@@ -6,14 +6,14 @@ frac1d="$1"; scenes="$2"; work="$3"
 rm -rf "$work"; mkdir -p "$work"; cd "$work"
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
+# closure_file MODEL C_STAR PATH: a fitted closure file in the closure format
+closure_file() {
+  printf 'model: %s\nparameters: {c_star: %s}\ndimension: 2D\nmu0: {value: 1.0, units: Pa s}\n' "$1" "$2" > "$3"
+}
+
 # a fitted closure file where the default run looks for them (--tables)
 mkdir -p tables
-cat > tables/test-fit-closure.yaml <<'YAML'
-model: maron-pierce
-parameters: {c_star: 0.8}
-dimension: 2D
-mu0: {value: 1.0, units: Pa s}
-YAML
+closure_file maron-pierce 0.8 tables/test-fit-closure.yaml
 "$frac1d" run -o default.h5 --tables "$work/tables" > default.log
 for f in default.h5 default.txt default-history.png default-profiles.png; do
   [ -s "$f" ] || fail "default run did not write $f"
@@ -26,12 +26,7 @@ grep -q "CVODE BDF:" default.log || fail "no solver statistics printed"
 # a closure that diverges below the default packing limit 0.6 (a fitted Krieger-Dougherty
 # with c* = 0.56), given by --closure: its run packs at 0.95 c* instead of failing, and a
 # closure given twice (the tables directory and --closure) runs once
-cat > tables/low-cstar-closure.yaml <<'YAML'
-model: krieger-dougherty
-parameters: {c_star: 0.56}
-dimension: 2D
-mu0: {value: 1.0, units: Pa s}
-YAML
+closure_file krieger-dougherty 0.56 tables/low-cstar-closure.yaml
 "$frac1d" run -o low.h5 --tables "$work/tables" --closure "$work/tables/low-cstar-closure.yaml" > low.log 2> low.err
 grep -q "packs at 0.95 c\* = 0.532" low.err || fail "low c*: no note that the run packs at 0.95 c*"
 [ "$(grep -c '^low-cstar-closure .*completed' low.txt)" -eq 1 ] || fail "low c*: the run did not complete exactly once"
