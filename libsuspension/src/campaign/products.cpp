@@ -7,7 +7,6 @@
 #include <suspension/common/plot.hpp>
 #include <suspension/version.hpp>
 
-#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -398,9 +397,9 @@ void write_closure_file(const CampaignScene& scene, const CampaignTable& table, 
 }
 
 namespace {
-std::string upper(std::string text) {
-  for (auto& ch : text) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
-  return text;
+// A method's name in figure legends: "PD", "SPH" (other names as they are).
+std::string method_label(const std::string& method) {
+  return method == "pd" ? "PD" : method == "sph" ? "SPH" : method;
 }
 }  // namespace
 
@@ -424,7 +423,7 @@ void plot_figure3(const CampaignScene& scene, const CampaignTable& table, const 
   double top = 1, bottom = 1;
   for (const auto& mt : table.methods) {
     plot::Series s;
-    s.title = mt.method == "pd" ? "PD" : mt.method == "sph" ? "SPH" : mt.method;
+    s.title = method_label(mt.method);
     s.style = "yerrorbars";
     s.extra = styles[k++ % 2];
     for (const auto& r : mt.rows) {
@@ -455,7 +454,7 @@ void plot_figure3(const CampaignScene& scene, const CampaignTable& table, const 
     fig.series.push_back(s);
   }
   if (const FitSet* set = table.best_set()) {
-    const std::string fitted = set->name == "all" ? std::string() : " to " + upper(set->name);
+    const std::string fitted = set->name == "all" ? std::string() : " to " + method_label(set->name);
     const struct {
       const char* model;
       const char* name;
