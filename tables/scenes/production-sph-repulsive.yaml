@@ -2,13 +2,15 @@
 # 7.5e4 steps, wall clearance 0.5 a) with the disc-fluid force (6) truncated at r = a
 # (disc_fluid.cutoff: 1, the repulsive branch only; libsuspension/src/sph/README.md
 # "Disc-fluid coupling"): the variant in which the attraction of (6) does not bind fluid
-# layers to the rings. Same seeds as production.yaml, hence the same placements.
-# Not the paper's model; run after production.yaml (65 runs, ~2.9 CPU-hours at 1 thread).
+# layers to the rings. Same seeds as production.yaml, hence the same placements: its
+# realizations 1-3 are the production's first three. Not the paper's model; run after
+# production.yaml (39 runs, ~1.7 CPU-hours at 1 thread; realizations: 5 extends it to the
+# production's five and keeps the finished runs).
 #   suspension campaign tables/scenes/production-sph-repulsive.yaml   -> tables/production-sph-repulsive.*
 name: production-sph-repulsive
 methods: [sph]
 fluid_particles: 10000
-realizations: 5
+realizations: 3
 steps: 75000
 threads_per_run: 1
 checkpoint_interval: 300
