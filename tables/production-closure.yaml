@@ -27,6 +27,6 @@ fit:
   covariance: [0.0002247616052282155]
 provenance:
   table: production.h5:/table (fit set 'pd')
-  commit: 0a00cf209742-dirty
-  date: 2026-12-13T19:01:05Z
-  notes: "suspension campaign production: pd+sph, N = 10000, 5 realizations x 13 concentrations, pd 150000, sph 75000 steps per run; best of 5 models by aicc (campaign incomplete)"
+  commit: 5a53b1ab693a
+  date: 2026-12-13T20:39:40Z
+  notes: "suspension campaign production: pd+sph, N = 10000, 5 realizations x 13 concentrations, pd 150000, sph 75000 steps per run; best of 5 models by aicc"
