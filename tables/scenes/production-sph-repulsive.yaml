@@ -19,3 +19,7 @@ per_method:
 output_directory: ..
 fit:
   bootstrap_samples: 1000
+  # The production's fit settings, so that the two SPH fits compare: c <= 0.5, errors scaled
+  # by sqrt(chi2/dof) (production.yaml).
+  max_concentration: 0.5
+  scale_errors: true
