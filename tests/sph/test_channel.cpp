@@ -56,7 +56,6 @@ Relaxation fit_relaxation(const std::vector<double>& t, const std::vector<double
   return best;
 }
 
-
 // The Poiseuille run of the two tests below: pure fluid, N = 32^2, the paper's equilibration,
 // body force 1/5 of (8)'s (peak speed 0.086 v_s; (8) gives Mach 0.43 at this resolution), then
 // 80 samples over 4 viscous times; the fit v_inf of v_av(t) = v_inf + A exp(-t/tau) gives
