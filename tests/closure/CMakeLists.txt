@@ -2,7 +2,7 @@
 # tabulated closures, the closure file, the C API, fits; the statistical Monte-Carlo tests
 # separately (no-sanitize: ~10x slower under ASan); the commands; a C program.
 suspension_add_test(closure_tests
-  SOURCES test_laws.cpp test_regularization.cpp test_tabulated.cpp test_closure_file.cpp
+  SOURCES test_laws.cpp test_laws_of_other_codes.cpp test_regularization.cpp test_tabulated.cpp test_closure_file.cpp
           test_c_api.cpp test_fit.cpp
   LIBRARIES suspension::closure suspension::common
   LABELS closure
@@ -26,3 +26,5 @@ add_test(NAME closure_commands
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/commands_test.sh $<TARGET_FILE:suspension>
           ${CMAKE_CURRENT_BINARY_DIR}/commands)
 set_tests_properties(closure_commands PROPERTIES LABELS closure TIMEOUT 120)
+# ClosureFile.WhereItHoldsDefaults loads every shipped tables/*-closure.yaml.
+target_compile_definitions(closure_tests PRIVATE SUSPENSION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -4,7 +4,9 @@
 #include <suspension/closure.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -78,13 +80,14 @@ TEST(ClosureFile, RoundTripsFitStatistics) {
   s.chi2 = 12.5;
   s.chi2_per_dof = 1.25;
   s.aic = 16.5;
-  s.aicc = 18.0;
-  s.bic = 17.1;
+  s.aicc = s.aic + 2.0 * 2 * 3 / (12 - 2 - 1);  // consistent: load() checks these
+  s.bic = s.chi2 + 2 * std::log(12.0);
   s.points = 12;
   s.dof = 10;
   s.parameter_names = {"c_star", "A"};
   s.parameter_values = {0.671, 2.2};
   s.parameter_stderr = {0.004, 0.05};
+  s.parameter_systematic = {0.012, std::numeric_limits<double>::quiet_NaN()};
   s.ci_low = {0.663, 2.1};
   s.ci_high = {0.679, 2.3};
   s.covariance = {1.6e-5, -1e-5, -1e-5, 2.5e-3};
@@ -94,8 +97,17 @@ TEST(ClosureFile, RoundTripsFitStatistics) {
   s.criterion = "bic";
   s.rank = 2;
   file.fit = s;
+  file.valid_range = ValidRange{0.05, 0.6};
+  file.concentration_axis = ConcentrationAxis::effective;
+  EXPECT_TRUE(fit_inconsistencies(s).empty());
   const ClosureFile back = load_string(to_yaml(file), "<test>");
   ASSERT_TRUE(back.fit.has_value());
+  ASSERT_TRUE(back.valid_range.has_value());
+  EXPECT_EQ(back.valid_range->lo, 0.05);
+  EXPECT_EQ(back.valid_range->hi, 0.6);
+  EXPECT_EQ(back.concentration_axis, ConcentrationAxis::effective);
+  EXPECT_EQ(back.fit->parameter_systematic[0], 0.012);
+  EXPECT_TRUE(std::isnan(back.fit->parameter_systematic[1]));  // unknown: not written
   const FitStatistics& b = *back.fit;
   EXPECT_EQ(b.chi2, s.chi2);
   EXPECT_EQ(b.aicc, s.aicc);
@@ -172,6 +184,45 @@ TEST(ClosureFile, BadFilesGiveClearErrors) {
       {"model: maron-pierce\nparameters: {c_star: 0.77}\n" + mu0 +
            "fit: {points: 10, dof: 9, chi2: 9, aic: 11, bic: 11, parameters: {A: {value: 2}}}\n",
        "fit.parameters.A", "<a map>", "c_star"},
+      // What a fit block claims (issue 18): errors are finite and >= 0, statistics agree.
+      {"model: maron-pierce\nparameters: {c_star: 0.77}\n" + mu0 +
+           "fit: {points: 10, dof: 9, chi2: 9, aic: 11, bic: 11.30, parameters: {c_star: {value: 0.77, stderr: -5}}}\n",
+       "fit.parameters.c_star.stderr", "-5", "[0, inf)"},
+      {"model: maron-pierce\nparameters: {c_star: 0.77}\n" + mu0 +
+           "fit: {points: 10, dof: 9, chi2: 9, aic: 11, bic: 11.30, parameters: {c_star: {value: 0.77, stderr: .inf}}}\n",
+       "fit.parameters.c_star.stderr", ".inf", "[0, inf)"},
+      {"model: maron-pierce\nparameters: {c_star: 0.77}\n" + mu0 +
+           "fit: {points: 10, dof: 9, chi2: 9, aic: 11, bic: 11.30, parameters: {c_star: {value: 0.77, systematic: -0.1}}}\n",
+       "fit.parameters.c_star.systematic", "-0.1", "[0, inf)"},
+      {"model: maron-pierce\nparameters: {c_star: 0.77}\n" + mu0 +
+           "fit: {points: 10, dof: 9, chi2: 9, aic: 11, bic: 11.30, parameters: {c_star: {value: 0.77, ci_low: 0.8, ci_high: 0.7}}}\n",
+       "fit.parameters.c_star.ci_high", "0.7", "ci_low"},
+      {"model: maron-pierce\nparameters: {c_star: 0.77}\n" + mu0 +
+           "fit: {points: 10, dof: 8, chi2: 9, aic: 11, bic: 11.30, parameters: {c_star: {value: 0.77}}}\n",
+       "fit.dof", "8", "9 (points - fitted parameters"},
+      {"model: maron-pierce\nparameters: {c_star: 0.77}\n" + mu0 +
+           "fit: {points: 10, dof: 9, chi2: 9, chi2_per_dof: 2, aic: 11, bic: 11.30, parameters: {c_star: {value: 0.77}}}\n",
+       "fit.chi2_per_dof", "2", "1 within 1 %"},
+      {"model: maron-pierce\nparameters: {c_star: 0.77}\n" + mu0 +
+           "fit: {points: 10, dof: 9, chi2: 9, aic: 15, bic: 11.30, parameters: {c_star: {value: 0.77}}}\n",
+       "fit.aic", "15", "11 within 1 %"},
+      {"model: maron-pierce\nparameters: {c_star: 0.77}\n" + mu0 +
+           "fit: {points: 10, dof: 9, chi2: 9, aic: 11, bic: 11.30, parameters: {c_star: {value: 0.77, stderr: 0.01}}, covariance: [4.0e-4]}\n",
+       "fit.parameters.c_star.stderr", "0.01", "0.02 within 1 %"},
+      {"model: maron-pierce\nparameters: {c_star: 0.77}\n" + mu0 +
+           "fit: {points: 10, dof: 9, chi2: 9, aic: 11, bic: 11.30, parameters: {c_star: {value: 0.77}}, covariance: [-1]}\n",
+       "fit.covariance", "-1", "variance >= 0"},
+      // Where the closure holds.
+      {"model: maron-pierce\nparameters: {c_star: 0.77}\nvalid_range: [0.1, 0.8]\n" + mu0, "valid_range",
+       "[0.1, 0.8]", "hi <= 0.77"},
+      {"model: maron-pierce\nparameters: {c_star: 0.77}\nvalid_range: [0.4, 0.1]\n" + mu0, "valid_range",
+       "[0.4, 0.1]", "lo < hi"},
+      {"model: maron-pierce\nparameters: {c_star: 0.77}\nvalid_range: [0.1]\n" + mu0, "valid_range",
+       "[0.1]", "[lo, hi]"},
+      {"model: maron-pierce\nparameters: {c_star: 0.77}\nconcentration_axis: true\n" + mu0,
+       "concentration_axis", "true", "nominal | effective"},
+      {"model: boyer\nparameters: {mu1: -0.3}\n" + mu0, "parameters.mu1", "-0.3", "(0, inf)"},
+      {"model: zarraga\nparameters: {c_star: 0.62, A: 2.5}\n" + mu0, "parameters.A", "2.5", "c_star"},
       {"model: maron-pierce\nparameters: {c_star: 0.77}\n" + mu0 + "provenance: {table: t, comit: x}\n",
        "provenance.comit", "x", "commit"},
   };
@@ -189,6 +240,52 @@ TEST(ClosureFile, BadFilesGiveClearErrors) {
       EXPECT_NE(message.find("bad.yaml"), std::string::npos);
     }
   }
+}
+
+// The keys issue 12 defines (dimension, concentration_axis, valid_range, systematic) are
+// optional: a file without them loads with documented defaults.
+TEST(ClosureFile, WhereItHoldsDefaults) {
+  const std::string mu0 = "mu0: {value: 1.0e-3, units: Pa s}\n";
+  const ClosureFile old = load_string("model: maron-pierce\nparameters: {c_star: 0.77}\n" + mu0, "<t>");
+  EXPECT_EQ(old.dimension, Dimension::two);
+  EXPECT_EQ(old.concentration_axis, ConcentrationAxis::nominal);
+  EXPECT_FALSE(old.valid_range.has_value());
+  EXPECT_EQ(valid_range(old).lo, 0.0);
+  EXPECT_EQ(valid_range(old).hi, 0.77);
+  // The 3D laws default to 3D; `dimension: 2` / `3` are accepted beside 2D / 3D.
+  const ClosureFile boyer = load_string("model: boyer\nparameters: {mu2: 0.8}\n" + mu0, "<t>");
+  EXPECT_EQ(boyer.dimension, Dimension::three);
+  EXPECT_EQ(boyer.closure->critical_concentration(), 0.585);
+  EXPECT_EQ(boyer.closure->parameters()[2].value, 0.8);
+  EXPECT_EQ(load_string("model: thomas\ndimension: 2\n" + mu0, "<t>").dimension, Dimension::two);
+  const ClosureFile ranged = load_string(
+      "model: maron-pierce\nparameters: {c_star: 0.77}\nvalid_range: [0.05, 0.6]\n"
+      "concentration_axis: effective\ndimension: 3\n" + mu0, "<t>");
+  EXPECT_EQ(ranged.dimension, Dimension::three);
+  EXPECT_EQ(valid_range(ranged).lo, 0.05);
+  EXPECT_EQ(valid_range(ranged).hi, 0.6);
+  EXPECT_FALSE(valid_range(ranged).contains(0.65));
+  // Every shipped closure file still loads, and its fit statistics agree to round-off.
+  for (const auto& entry : std::filesystem::directory_iterator(SUSPENSION_SOURCE_DIR "/tables")) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() < 13 || name.compare(name.size() - 13, 13, "-closure.yaml") != 0) continue;
+    SCOPED_TRACE(name);
+    const ClosureFile shipped = load(entry.path());
+    if (shipped.fit) EXPECT_TRUE(fit_inconsistencies(*shipped.fit).empty());
+  }
+}
+
+// Small disagreements (a hand-rounded file) load, and fit_inconsistencies names them.
+TEST(ClosureFile, RoundedStatisticsAreReportedNotRejected) {
+  const ClosureFile file = load_string(
+      "model: maron-pierce\nparameters: {c_star: 0.77}\nmu0: {value: 1, units: Pa s}\n"
+      "fit: {points: 12, dof: 11, chi2: 15.12, chi2_per_dof: 1.374, aic: 17.12, aicc: 17.52, bic: 17.60,\n"
+      "      parameters: {c_star: {value: 0.77, stderr: 0.00306}}, covariance: [9.354e-06]}\n",
+      "<t>");
+  const std::vector<std::string> notes = fit_inconsistencies(*file.fit);
+  ASSERT_EQ(notes.size(), 3u);  // chi2_per_dof, bic, stderr (aic, aicc exact)
+  EXPECT_NE(notes[0].find("fit.chi2_per_dof = 1.374"), std::string::npos) << notes[0];
+  EXPECT_NE(notes[2].find("stderr"), std::string::npos) << notes[2];
 }
 
 TEST(ClosureFile, MissingAndInvalidFiles) {

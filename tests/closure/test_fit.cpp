@@ -166,7 +166,7 @@ TEST(ClosureFit, RanksModelsBestFirst) {
   const std::vector<ModelFit> two = fit_models(data, options, {"mooney", "krieger-dougherty"});
   EXPECT_EQ(two.size(), 2u);
   const std::string report = fit_report(fit_models(data, options), data, options);
-  for (const std::string& model : analytic_models()) {
+  for (const std::string& model : default_fit_models()) {
     EXPECT_NE(report.find(model), std::string::npos) << report;
   }
   EXPECT_EQ(criterion_from_string("bic"), Criterion::bic);

@@ -65,7 +65,7 @@ TEST(ClosureLaws, ValuesOfThePapersFits) {
 // Einstein's dilute limit: every law is 1 at c = 0 and its slope there is A, except
 // Maron-Pierce whose slope is 2/c* (REFERENCES.md: 2.60 for c* = 0.77, not 2).
 TEST(ClosureLaws, DiluteLimit) {
-  for (const std::string& model : analytic_models()) {
+  for (const std::string& model : default_fit_models()) {  // the others: test_laws_of_other_codes
     SCOPED_TRACE(model);
     const auto law = make(model, 0.7, 2.5);
     const Value v = law->evaluate(0.0);
@@ -239,7 +239,8 @@ TEST(ClosureLaws, MakeValidatesItsArguments) {
   EXPECT_EQ(make("krieger-dougherty", 0.67, 2)->parameters().size(), 2u);
   EXPECT_EQ(make("einstein", 0, 2)->parameters().size(), 1u);
   EXPECT_EQ(analytic_models(), (std::vector<std::string>{"einstein", "mooney", "maron-pierce",
-                                                          "krieger-dougherty", "eilers"}));
+                                                          "krieger-dougherty", "eilers", "thomas",
+                                                          "zarraga", "boyer"}));
 }
 
 // clone() copies the law with its parameters.

@@ -2,7 +2,9 @@
  *
  * mu_s(c) = mu0 * mu_r(c): relative viscosity mu_r and its derivative dmu_r/dc of a
  * fluid-proppant slurry at solid volume (area) fraction c. Models: "einstein",
- * "mooney", "maron-pierce", "krieger-dougherty", "eilers", and tabulated closures
+ * "mooney", "maron-pierce", "krieger-dougherty", "eilers", "thomas", "zarraga", "boyer"
+ * (the last three 3D laws of other codes: OpenFOAM, Zarraga et al., Dontsov-Peirce), and
+ * tabulated closures
  * (from a closure file or from arrays). See libsuspension/src/closure/README.md.
  *
  *   suspension_closure *mp = NULL;
@@ -46,8 +48,10 @@ typedef struct suspension_closure suspension_closure;
 SUSPENSION_CLOSURE_API int suspension_closure_open(const char *yaml_path,
                                                    suspension_closure **out);
 
-/* A closure by model name. c_star: critical concentration (ignored by "einstein");
- * A: Einstein coefficient, 2 in 2D, 2.5 in 3D (ignored by "maron-pierce"). */
+/* A closure by model name. c_star: critical concentration (ignored by "einstein" and
+ * "thomas"; zarraga's published value is 0.62, boyer's 0.585); A: Einstein coefficient, 2 in
+ * 2D, 2.5 in 3D (used by einstein, mooney, krieger-dougherty, eilers only). boyer's mu1, mu2,
+ * I0 take their published values 0.32, 0.7, 0.005 (a closure file may set them). */
 SUSPENSION_CLOSURE_API int suspension_closure_make(const char *model, double c_star, double A,
                                                    suspension_closure **out);
 
@@ -91,6 +95,19 @@ SUSPENSION_CLOSURE_API int suspension_closure_c_cap(const suspension_closure *cl
  * either pointer may be NULL. */
 SUSPENSION_CLOSURE_API int suspension_closure_mu0(const suspension_closure *closure, double *mu0,
                                                   const char **units);
+
+/* Where the closure holds, lo <= c <= hi: a closure file's valid_range (the span of the data
+ * it was fitted to) or, without one, the law's domain [0, c*) (hi = c*, itself excluded; a
+ * table's [0, last c]); hi = +inf for "einstein" and "thomas", which have no c* (the library
+ * claims no bound it does not know). Evaluating outside it still works (it is the law). */
+SUSPENSION_CLOSURE_API int suspension_closure_valid_range(const suspension_closure *closure,
+                                                          double *lo, double *hi);
+
+/* The dimension c belongs to: 2 (area fraction of discs) or 3 (volume fraction of spheres),
+ * from a closure file's `dimension`; for a closure made by name 3 for thomas, zarraga and
+ * boyer (their constants are measured on spheres) and 2 otherwise. */
+SUSPENSION_CLOSURE_API int suspension_closure_dimension(const suspension_closure *closure,
+                                                        int *dimension);
 
 /* The message of the last failure in this thread ("" if none). Valid until the next call
  * into this API from the same thread. */

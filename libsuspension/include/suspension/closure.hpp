@@ -7,6 +7,11 @@
 //   maron-pierce        mu_r = (1 - c/c*)^-2                            eq. (3)
 //   krieger-dougherty   mu_r = (1 - c/c*)^(-A c*)                       eq. (4)
 //   eilers              mu_r = (1 + (A/2) c / (1 - c/c*))^2             (GEOS, c* = 0.6)
+//   thomas              mu_r = 1 + 2.5c + 10.05c^2 + 0.00273 e^(16.6c)  (Thomas 1965; OpenFOAM)
+//   zarraga             mu_r = e^(-2.34c) (1 - c/c*)^-3                 (Zarraga et al. 2000, c* 0.62)
+//   boyer               mu_r = 1 + (5/2)c/(1 - c/c*) + mu_c (c/(c* - c))^2,
+//                       mu_c = mu1 + (mu2 - mu1)/(1 + I0/J), J = (c*/c - 1)^2
+//                                                  (Boyer et al. 2011, c* 0.585; Dontsov-Peirce)
 //   tabulated           monotone interpolation of a measured mu_r(c) table
 // A = 2 in 2D, 5/2 in 3D. c is the solid volume (area) fraction.
 //
@@ -105,16 +110,50 @@ class SUSPENSION_CLOSURE_API Closure {
   Value cap_{1.0, 0.0};  // the law at c_cap, the start of the tangent continuation
 };
 
-// The names make() accepts, in the paper's order:
-// einstein, mooney, maron-pierce, krieger-dougherty, eilers.
+// The names make() accepts: the paper's order (einstein, mooney, maron-pierce,
+// krieger-dougherty), then eilers (GEOS) and the laws of other codes (thomas, zarraga, boyer).
 SUSPENSION_CLOSURE_API const std::vector<std::string>& analytic_models();
+// The models fit_models() fits when none are named: einstein, mooney, maron-pierce,
+// krieger-dougherty, eilers (the laws with a free c* or A fitted to 2D tables so far; the
+// 3D laws of other codes are fitted only when named).
+SUSPENSION_CLOSURE_API const std::vector<std::string>& default_fit_models();
 
-// Build a closure by model name: "einstein", "mooney", "maron-pierce",
-// "krieger-dougherty", "eilers". c_star is ignored by einstein, A by maron-pierce.
-// Throws suspension::InputError (key "model", "c_star" or "A") on bad arguments:
-// c_star must be finite and > 0, A finite and > 0 where the law uses them.
+// Build a closure by model name (analytic_models()). c_star is ignored by einstein and
+// thomas, A by all but einstein, mooney, krieger-dougherty and eilers; boyer's mu1, mu2, I0
+// take their published values. Throws suspension::InputError (key "model", "c_star" or "A")
+// on bad arguments: c_star must be finite and > 0, A finite and > 0 where the law uses them.
 SUSPENSION_CLOSURE_API std::unique_ptr<Closure> make(const std::string& model, double c_star,
                                                      double A);
+// The same with named parameters ({"c_star", 0.6}, {"A", 2.5}, {"mu1", 0.3}, ...). A parameter
+// not given takes its default (parameter_defaults); one without a default (c_star of the
+// paper's laws and eilers) is required. Unknown names are InputErrors listing the allowed.
+SUSPENSION_CLOSURE_API std::unique_ptr<Closure> make(const std::string& model,
+                                                     const std::vector<Parameter>& parameters,
+                                                     Dimension dimension = Dimension::two);
+// The parameters of a model, in closure-file order, with their defaults (NaN: required):
+// c_star (zarraga 0.62, boyer 0.585), A (einstein_coefficient(dimension)), boyer's mu1 0.32,
+// mu2 0.7, I0 0.005. Throws InputError for an unknown model.
+SUSPENSION_CLOSURE_API std::vector<Parameter> parameter_defaults(const std::string& model,
+                                                                 Dimension dimension = Dimension::two);
+// The dimension a model's constants belong to: 3D for thomas, zarraga and boyer (measured on
+// spheres), 2D for the others (the paper's; their A states the dimension). Also the dimension
+// of a closure made by name through the C API.
+SUSPENSION_CLOSURE_API Dimension model_dimension(const std::string& model);
+
+// Where a closure holds: [lo, hi] of c. A closure made by name holds on its law's domain
+// [0, c*) (hi = c*, excluded; +inf for einstein and thomas, which have no c*: the library
+// claims no bound it does not know); a table on [0, last c]. A closure file may state a
+// narrower range (the span of the data it was fitted to): ClosureFile::valid_range.
+struct ValidRange {
+  double lo = 0.0, hi = 0.0;
+  bool contains(double c) const { return c >= lo && c <= hi; }
+};
+SUSPENSION_CLOSURE_API ValidRange valid_range(const Closure& closure);
+
+// Which concentration a closure's c is: the nominal (placed) solid fraction, or the
+// effective one (the hydrodynamic size of the particles; see tables/README.md).
+enum class ConcentrationAxis { nominal, effective };
+SUSPENSION_CLOSURE_API std::string to_string(ConcentrationAxis axis);
 
 // Tabulated closure: monotone cubic (PCHIP, Fritsch-Butland slopes) interpolation of
 // log mu_r over c. At least 2 points; c strictly increasing, starting at exactly 0 with
@@ -136,6 +175,7 @@ struct FitStatistics {
   std::vector<std::string> parameter_names;      // "c_star", "A"
   std::vector<double> parameter_values;
   std::vector<double> parameter_stderr;          // from the covariance (see fit.hpp)
+  std::vector<double> parameter_systematic;      // systematic error per parameter (NaN: unknown)
   std::vector<double> ci_low, ci_high;           // bootstrap interval per parameter
   std::vector<double> covariance;                // row-major k x k (k = parameters)
   double confidence = 0.95;                      // of [ci_low, ci_high]
@@ -156,9 +196,20 @@ struct ClosureFile {
   double mu0 = 1.0;                 // base fluid viscosity
   std::string mu0_units = "Pa s";   // units of mu0 as written in the file
   Dimension dimension = Dimension::two;
+  ConcentrationAxis concentration_axis = ConcentrationAxis::nominal;
+  std::optional<ValidRange> valid_range;  // absent: the law's domain (valid_range(Closure))
   std::optional<FitStatistics> fit;
   Provenance provenance;
 };
+// The file's valid range, or the closure's own when the file states none.
+SUSPENSION_CLOSURE_API ValidRange valid_range(const ClosureFile& file);
+
+// Statistics of a fit that disagree with each other beyond what writing them with 12
+// significant digits explains (chi2_per_dof vs chi2/dof, aic vs chi2 + 2k, aicc, bic,
+// stderr vs sqrt of the covariance diagonal), one message per disagreement; empty when
+// consistent. load() already rejects disagreements beyond 1 % (they cannot be rounding);
+// `suspension closure eval` prints these, smaller ones (a hand-rounded file).
+SUSPENSION_CLOSURE_API std::vector<std::string> fit_inconsistencies(const FitStatistics& fit);
 
 // Read and validate a closure file (YAML). Errors name the file, key, value, range.
 SUSPENSION_CLOSURE_API ClosureFile load(const std::filesystem::path& path);

@@ -8,6 +8,7 @@
 #include <limits>
 #include <memory>
 #include <new>
+#include <optional>
 #include <string>
 
 struct suspension_closure {
@@ -15,6 +16,8 @@ struct suspension_closure {
   std::string model;  // kept for suspension_closure_model()
   double mu0 = 1.0;
   std::string mu0_units = "1";
+  int dimension = 2;                       // 2 (area fraction) or 3 (volume fraction)
+  std::optional<suspension::closure::ValidRange> valid_range;  // a file's; absent: the law's
 };
 
 namespace {
@@ -60,6 +63,7 @@ int null_argument(const char* function, const char* name) {
 suspension_closure* wrap(std::unique_ptr<suspension::closure::Closure> closure) {
   auto handle = std::make_unique<suspension_closure>();
   handle->model = closure->model();
+  handle->dimension = static_cast<int>(suspension::closure::model_dimension(handle->model));
   handle->closure = std::move(closure);
   return handle.release();
 }
@@ -76,6 +80,8 @@ int suspension_closure_open(const char* yaml_path, suspension_closure** out) {
     suspension_closure* handle = wrap(std::move(file.closure));
     handle->mu0 = file.mu0;
     handle->mu0_units = file.mu0_units;
+    handle->dimension = static_cast<int>(file.dimension);
+    handle->valid_range = file.valid_range;
     *out = handle;
   });
 }
@@ -157,6 +163,25 @@ int suspension_closure_mu0(const suspension_closure* closure, double* mu0, const
   if (closure == nullptr) return null_argument(__func__, "closure");
   if (mu0 != nullptr) *mu0 = closure->mu0;
   if (units != nullptr) *units = closure->mu0_units.c_str();
+  return SUSPENSION_OK;
+}
+
+int suspension_closure_valid_range(const suspension_closure* closure, double* lo, double* hi) {
+  if (closure == nullptr) return null_argument(__func__, "closure");
+  if (lo == nullptr) return null_argument(__func__, "lo");
+  if (hi == nullptr) return null_argument(__func__, "hi");
+  const suspension::closure::ValidRange range =
+      closure->valid_range ? *closure->valid_range
+                           : suspension::closure::valid_range(*closure->closure);
+  *lo = range.lo;
+  *hi = range.hi;
+  return SUSPENSION_OK;
+}
+
+int suspension_closure_dimension(const suspension_closure* closure, int* dimension) {
+  if (closure == nullptr) return null_argument(__func__, "closure");
+  if (dimension == nullptr) return null_argument(__func__, "dimension");
+  *dimension = closure->dimension;
   return SUSPENSION_OK;
 }
 

@@ -8,6 +8,7 @@
 #include <suspension/closure.hpp>
 #include <suspension/fit.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -28,8 +29,12 @@ constexpr double infinity = std::numeric_limits<double>::infinity();
 // A closure given by one row of the law table and its parameters.
 class AnalyticClosure final : public Closure {
  public:
-  AnalyticClosure(const detail::Law& law, double c_star, double A)
-      : law_(&law), c_star_(law.uses_c_star ? c_star : infinity), A_(law.uses_A ? A : 0.0) {}
+  AnalyticClosure(const detail::Law& law, double c_star, double A,
+                  const detail::ShapeValues& shape)
+      : law_(&law),
+        c_star_(law.uses_c_star ? c_star : infinity),
+        A_(law.uses_A ? A : 0.0),
+        shape_(shape) {}
 
   std::string model() const override { return law_->name; }
   double critical_concentration() const override { return c_star_; }
@@ -38,6 +43,9 @@ class AnalyticClosure final : public Closure {
     std::vector<Parameter> list;
     if (law_->uses_c_star) list.push_back({"c_star", c_star_});
     if (law_->uses_A) list.push_back({"A", A_});
+    for (std::size_t i = 0; i < law_->shape.size(); ++i) {
+      list.push_back({law_->shape[i].name, shape_[i]});
+    }
     return list;
   }
   std::unique_ptr<Closure> clone() const override {
@@ -46,15 +54,16 @@ class AnalyticClosure final : public Closure {
 
  protected:
   Value evaluate_law(double c) const override {
-    const LawDerivatives d = law_->evaluate(c, c_star_, A_);
+    const LawDerivatives d = law_->evaluate(c, c_star_, A_, shape_);
     return {d.value, d.d_c};
   }
   bool in_law_domain(double c) const override { return c < c_star_; }
 
  private:
   const detail::Law* law_;
-  double c_star_;  // +inf for einstein
-  double A_;       // 0 for maron-pierce
+  double c_star_;  // +inf for einstein and thomas
+  double A_;       // 0 where the law has no A
+  detail::ShapeValues shape_;  // boyer's mu1, mu2, I0
 };
 
 void check_parameter(const std::string& key, double value) {
@@ -127,11 +136,77 @@ const std::vector<std::string>& analytic_models() {
   return names;
 }
 
+const std::vector<std::string>& default_fit_models() {
+  static const std::vector<std::string> names{"einstein", "mooney", "maron-pierce",
+                                              "krieger-dougherty", "eilers"};
+  return names;
+}
+
 std::unique_ptr<Closure> make(const std::string& model, double c_star, double A) {
   const detail::Law& law = detail::law_of(model);
   if (law.uses_c_star) check_parameter("c_star", c_star);
   if (law.uses_A) check_parameter("A", A);
-  return std::make_unique<AnalyticClosure>(law, c_star, A);
+  return std::make_unique<AnalyticClosure>(law, c_star, A, law.default_shape());
+}
+
+std::vector<Parameter> parameter_defaults(const std::string& model, Dimension dimension) {
+  const detail::Law& law = detail::law_of(model);
+  std::vector<Parameter> list;
+  if (law.uses_c_star) list.push_back({"c_star", law.default_c_star});
+  if (law.uses_A) list.push_back({"A", einstein_coefficient(dimension)});
+  for (const detail::ShapeParameter& p : law.shape) list.push_back({p.name, p.default_value});
+  return list;
+}
+
+std::unique_ptr<Closure> make(const std::string& model, const std::vector<Parameter>& parameters,
+                              Dimension dimension) {
+  const detail::Law& law = detail::law_of(model);
+  std::vector<Parameter> values = parameter_defaults(model, dimension);
+  for (const Parameter& given : parameters) {
+    auto it = std::find_if(values.begin(), values.end(),
+                           [&](const Parameter& p) { return p.name == given.name; });
+    if (it == values.end()) {
+      std::string allowed;
+      for (const Parameter& p : values) allowed += (allowed.empty() ? "" : ", ") + p.name;
+      throw InputError("<arguments>", given.name, detail::format_number(given.value),
+                       allowed.empty() ? "no parameters (model " + model + " has none)"
+                                       : "a parameter of " + model + ": " + allowed,
+                       "is not a parameter of this model");
+    }
+    it->value = given.value;
+  }
+  double c_star = 0.0, A = 0.0;
+  detail::ShapeValues shape{};
+  for (const Parameter& p : values) {
+    if (std::isnan(p.value) && p.name == "c_star") {
+      throw InputError("<arguments>", "c_star", "<absent>", "(0, inf), finite",
+                       "is required for model " + model + " (it has no default)");
+    }
+    check_parameter(p.name, p.value);
+    if (p.name == "c_star") {
+      c_star = p.value;
+    } else if (p.name == "A") {
+      A = p.value;
+    } else {
+      for (std::size_t i = 0; i < law.shape.size(); ++i) {
+        if (p.name == law.shape[i].name) shape[i] = p.value;
+      }
+    }
+  }
+  return std::make_unique<AnalyticClosure>(law, c_star, A, shape);
+}
+
+Dimension model_dimension(const std::string& model) {
+  if (model == "tabulated") return Dimension::two;
+  return detail::law_of(model).dimension;
+}
+
+ValidRange valid_range(const Closure& closure) {
+  return {0.0, closure.critical_concentration()};
+}
+
+std::string to_string(ConcentrationAxis axis) {
+  return axis == ConcentrationAxis::effective ? "effective" : "nominal";
 }
 
 LawDerivatives law_derivatives(const std::string& model, double c, double c_star, double A) {
@@ -143,7 +218,7 @@ LawDerivatives law_derivatives(const std::string& model, double c, double c_star
                       " is outside [0, c*) = [0, " +
                       detail::format_number(law.uses_c_star ? c_star : infinity) + ")");
   }
-  const LawDerivatives d = law.evaluate(c, c_star, A);
+  const LawDerivatives d = law.evaluate(c, c_star, A, law.default_shape());
   if (!std::isfinite(d.value) || !std::isfinite(d.d_c) || !std::isfinite(d.d_c_star) ||
       !std::isfinite(d.d_A)) {
     throw DomainError("law '" + model + "': at c = " + detail::format_number(c) +

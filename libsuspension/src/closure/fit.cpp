@@ -88,7 +88,7 @@ struct Problem {
     const double cs = c_star(p), a = A(p);
     double sum = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
-      const LawDerivatives d = law->evaluate(c[i], cs, a);
+      const LawDerivatives d = law->evaluate(c[i], cs, a, law->default_shape());
       const double residual = (data[i] - d.value) / sigma[i];
       sum += residual * residual;
       const auto row = static_cast<Eigen::Index>(i);
@@ -350,7 +350,7 @@ ModelFit fit_model(const std::string& model, const FitData& data, const FitOptio
   if (options.bootstrap_samples == 0) return result;
   std::vector<double> model_values(problem.c.size());
   for (std::size_t i = 0; i < problem.c.size(); ++i) {
-    model_values[i] = problem.law->evaluate(problem.c[i], c_star, A).value;
+    model_values[i] = problem.law->evaluate(problem.c[i], c_star, A, problem.law->default_shape()).value;
   }
   NormalGenerator normal(options.seed);
   const double noise = std::sqrt(scale);
@@ -385,7 +385,7 @@ ModelFit fit_model(const std::string& model, const FitData& data, const FitOptio
 
 std::vector<ModelFit> fit_models(const FitData& data, const FitOptions& options,
                                  std::vector<std::string> models) {
-  if (models.empty()) models = analytic_models();
+  if (models.empty()) models = default_fit_models();
   std::vector<ModelFit> fits;
   fits.reserve(models.size());
   for (const std::string& model : models) fits.push_back(fit_model(model, data, options));
@@ -460,8 +460,12 @@ double propagated_stderr(const Closure& closure, const FitStatistics& statistics
                 std::to_string(k) + " parameters");
   }
   double c_star = closure.critical_concentration(), A = 0.0;
+  detail::ShapeValues shape = law.default_shape();
   for (const Parameter& p : closure.parameters()) {
     if (p.name == "A") A = p.value;
+    for (std::size_t i = 0; i < law.shape.size(); ++i) {
+      if (p.name == law.shape[i].name) shape[i] = p.value;
+    }
   }
   const auto& regularization = closure.regularization();
   const bool past_cap = regularization && c > regularization->c_cap;
@@ -472,15 +476,15 @@ double propagated_stderr(const Closure& closure, const FitStatistics& statistics
   std::vector<double> gradient(k, 0.0);
   for (std::size_t j = 0; j < k; ++j) {
     const bool is_c_star = statistics.parameter_names[j] == "c_star";
-    const LawDerivatives d = law.evaluate(at, c_star, A);
+    const LawDerivatives d = law.evaluate(at, c_star, A, shape);
     gradient[j] = is_c_star ? d.d_c_star : d.d_A;
     if (past_cap) {
       // Tangent continuation mu(cap) + mu'(cap) (c - cap): the slope's sensitivity by a
       // central difference in the parameter (relative step 1e-6: error ~1e-12 relative).
       const double h = 1e-6 * (is_c_star ? c_star : A);
       const auto slope = [&](double shift) {
-        return is_c_star ? law.evaluate(at, c_star + shift, A).d_c
-                         : law.evaluate(at, c_star, A + shift).d_c;
+        return is_c_star ? law.evaluate(at, c_star + shift, A, shape).d_c
+                         : law.evaluate(at, c_star, A + shift, shape).d_c;
       };
       gradient[j] += (slope(h) - slope(-h)) / (2.0 * h) * (c - at);
     }
