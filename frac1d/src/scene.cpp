@@ -42,16 +42,31 @@ ClosureChoice read_closure(yaml::Reader& fluid, const std::filesystem::path& bas
     out.description = "file " + path.string();
     return out;
   }
-  const std::string model =
-      node.choice("model", "maron-pierce",
-                  {"einstein", "mooney", "maron-pierce", "krieger-dougherty", "eilers"});
-  const double c_star = node.number("c_star", model == "eilers" ? 0.6 : (model == "krieger-dougherty" ? 0.67 : (model == "mooney" ? 0.99 : 0.77)),
-                                    {0.0, 1.0, true, false});
-  const double a = node.number("A", 2.0, yaml::positive());
+  // Any analytic law of the closure library (closure::analytic_models(): the paper's, eilers,
+  // and the laws other codes use: thomas, zarraga, boyer), with its parameters as keys.
+  // Defaults: c_star the paper's fit (mooney 0.99, maron-pierce 0.77, krieger-dougherty 0.67),
+  // GEOS's 0.6 for eilers, the published 0.62 (zarraga) and 0.585 (boyer); A = 2; boyer's
+  // mu1, mu2, I0 the published 0.32, 0.7, 0.005. `A` is accepted (and ignored) for a law
+  // without one, as before.
+  const std::string model = node.choice("model", "maron-pierce", closure::analytic_models());
+  std::vector<closure::Parameter> given;
+  for (const closure::Parameter& p : closure::parameter_defaults(model)) {
+    double fallback = p.value;
+    if (p.name == "c_star" && std::isnan(fallback)) {
+      fallback = model == "eilers" ? 0.6
+                 : model == "krieger-dougherty" ? 0.67
+                 : model == "mooney" ? 0.99 : 0.77;
+    }
+    const yaml::Range range = p.name == "c_star" ? yaml::Range{0.0, 1.0, true, false} : yaml::positive();
+    given.push_back({p.name, node.number(p.name, fallback, range)});
+  }
+  node.accept("A");
   node.finish();
-  out.law = closure::make(model, c_star, a);
-  out.description = "model " + model + (model == "einstein" ? "" : " c*=" + number_text(c_star)) +
-                    " A=" + number_text(a);
+  out.law = closure::make(model, given, closure::model_dimension(model));
+  out.description = "model " + model;
+  for (const closure::Parameter& p : given) {
+    out.description += " " + (p.name == "c_star" ? std::string("c*") : p.name) + "=" + number_text(p.value);
+  }
   return out;
 }
 

@@ -88,6 +88,49 @@ expect_error "bad.yaml: key 'parameters.c_star': value '1.5e'" closure eval bad.
 "$exe" closure plot kd.csv -o all.png > /dev/null
 "$exe" closure plot kd.csv kd-closure.yaml two.yaml --log-y -o files.png > /dev/null
 
+# plot --models: laws with parameters, bare laws without a table, closure files and tables
+"$exe" closure plot --models kd-closure.yaml,eilers:c_star=0.6:A=2.5,thomas,boyer:mu2=0.8,kd.csv \
+  --log-y --to 0.6 -o overlay.png > /dev/null
+expect_error "key '--models': value 'boyr'" closure plot --models boyr -o x.png
+expect_error "key 'c_star': value '<absent>' is required" closure plot --models maron-pierce -o x.png
+expect_error "key 'A'" closure plot --models zarraga:A=2 -o x.png
+
+# the laws of other codes, by name
+out=$("$exe" closure eval boyer -c 0.3)
+expect_in "$out" "^0.3,3.312777104," "eval boyer (default c* 0.585)"
+out=$("$exe" closure eval thomas -c 0.3)
+expect_in "$out" "^0.3,3.051645062," "eval thomas"
+out=$("$exe" closure eval zarraga --c-star 0.62 -c 0.3)
+expect_in "$out" "^0.3,3.604544631," "eval zarraga"
+
+# where a closure holds: info, and eval's notes outside the valid range / on inconsistent fits
+cat > ranged.yaml <<'YAML'
+model: maron-pierce
+parameters: {c_star: 0.77}
+valid_range: [0.05, 0.6]
+concentration_axis: effective
+mu0: {value: 0.001, units: Pa s}
+fit: {points: 12, dof: 11, chi2: 15.12, chi2_per_dof: 1.374, aic: 17.12, bic: 17.60,
+      parameters: {c_star: {value: 0.77, stderr: 0.003, systematic: 0.012}}}
+provenance: {table: hand-written, commit: none, date: 2026-01-01}
+YAML
+out=$("$exe" closure info ranged.yaml)
+expect_in "$out" "^model: maron-pierce" "info model"
+expect_in "$out" "c_star = 0.77 +- 0.003 (stat) +- 0.012 (syst)" "info errors"
+expect_in "$out" "^dimension: 2D" "info dimension"
+expect_in "$out" "^valid range: \[0.05, 0.6\] (from the file)" "info valid range"
+expect_in "$out" "^concentration axis: effective" "info axis"
+expect_in "$out" "provenance: table hand-written" "info provenance"
+out=$("$exe" closure eval ranged.yaml -c 0.3,0.7 2>&1)
+expect_in "$out" "1 of 2 concentrations lie outside the closure's valid range \[0.05, 0.6\]" "eval outside"
+expect_in "$out" "^0.7,121," "eval outside still evaluates"
+expect_in "$out" "fit statistics are inconsistent: fit.chi2_per_dof = 1.374" "eval inconsistent fit"
+sed 's/stderr: 0.003/stderr: -5/' ranged.yaml > negative.yaml
+expect_error "negative.yaml: key 'fit.parameters.c_star.stderr': value '-5' is out of range; allowed: \[0, inf)" \
+  closure eval negative.yaml -c 0.3
+sed 's/chi2_per_dof: 1.374/chi2_per_dof: 3/' ranged.yaml > contradicts.yaml
+expect_error "key 'fit.chi2_per_dof': value '3' is inconsistent" closure info contradicts.yaml
+
 # demo
 # only the closure stages: the pd-campaign and frac1d stages take minutes and are the main job
 out=$("$exe" demo -o demo --only closure-fit,regularization)
@@ -103,7 +146,7 @@ expect_in "$out" "regularization" "demo --list"
 expect_error "is not a demo stage" demo --only nothing -o demo2
 
 if echo 'set terminal pngcairo' | gnuplot > /dev/null 2>&1; then
-  for png in kd-fit.png all.png files.png demo/closure-fit.png demo/regularization.png; do
+  for png in kd-fit.png all.png files.png overlay.png demo/closure-fit.png demo/regularization.png; do
     is_png "$png" || fail "$png is not a PNG"
   done
 else

@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
-# install_test.sh BUILD_DIR WORK_DIR CMAKE CC CXX SOURCE_DIR [CONFIG]
+# install_test.sh BUILD_DIR WORK_DIR CMAKE CC CXX SOURCE_DIR [CONFIG [PYTHON [FC]]]
 # Installs BUILD_DIR into WORK_DIR/prefix, moves it to WORK_DIR/moved (relocatability), and
 # builds and runs a CMake consumer, a pkg-config C consumer and the installed command
-# against the moved tree only.
+# against the moved tree only; with PYTHON, the installed Python module `suspension` (pytest,
+# test_python.py); with FC, a Fortran program built with exactly
+#   gfortran prog.f90 $(pkg-config --cflags --libs suspension-fortran)
 set -euo pipefail
-build="$1" work="$2" cmake="$3" cc="$4" cxx="$5" here="$6" config="${7:-}"
+build="$1" work="$2" cmake="$3" cc="$4" cxx="$5" here="$6" config="${7:-}" python="${8:-}" fc="${9:-}"
 rm -rf "$work"
 mkdir -p "$work"
 cd "$work"
@@ -46,4 +48,54 @@ step "installed command"
 out=$("$prefix/bin/suspension" closure eval maron-pierce --c-star 0.77 -c 0.3)
 grep -q "^0.3,2.684019919,11.42136136$" <<<"$out" || { echo "installed command: $out" >&2; exit 1; }
 "$prefix/bin/suspension" closure eval "$work/closure.yaml" -c 0.9 > /dev/null
+
+# A closure file with everything a closure says about where it holds (issue 15).
+cat > "$work/ranged-closure.yaml" <<'YAML'
+model: maron-pierce
+parameters: {c_star: 0.77}
+dimension: 2D
+concentration_axis: effective
+valid_range: [0.05, 0.6]
+mu0: {value: 0.001, units: Pa s}
+fit:
+  points: 12
+  dof: 11
+  chi2: 11
+  aic: 13
+  aicc: 13.4
+  bic: 13.484906649788
+  parameters:
+    c_star: {value: 0.77, stderr: 0.003, systematic: 0.01, ci_low: 0.764, ci_high: 0.776}
+  covariance: [9.0e-06]
+provenance: {table: install-test, commit: none, date: 2026-01-01T00:00:00Z}
+YAML
+
+step "installed command: closure info"
+"$prefix/bin/suspension" closure info "$work/ranged-closure.yaml" | tee info.txt
+grep -q "valid range" info.txt && grep -q "2D" info.txt || { echo "closure info incomplete" >&2; exit 1; }
+
+if [[ -n "$python" ]]; then
+  step "Python module from the install tree: $python -m pytest"
+  pkgdir=$(find "$prefix" -type d -path '*/lib/python3/dist-packages/suspension' | head -1)
+  [[ -n "$pkgdir" ]] || { echo "Python package not installed under lib/python3/dist-packages/suspension" >&2; exit 1; }
+  # The test file is copied away from the source tree so only the installed module is found.
+  cp "$here/test_python.py" "$work/test_python.py"
+  (cd "$work" && PYTHONPATH="$(dirname "$pkgdir")" SUSPENSION_PREFIX="$prefix" \
+     SUSPENSION_CLOSURE_FILE="$work/ranged-closure.yaml" \
+     "$python" -m pytest -q -p no:cacheprovider test_python.py)
+fi
+
+if [[ -n "$fc" ]]; then
+  step "Fortran consumer: gfortran prog.f90 \$(pkg-config --cflags --libs suspension-fortran)"
+  pc_fortran=$(find "$prefix" -name suspension-fortran.pc | head -1)
+  [[ -n "$pc_fortran" ]] || { echo "suspension-fortran.pc not installed" >&2; exit 1; }
+  export PKG_CONFIG_PATH="$(dirname "$pc_fortran")"
+  echo "pkg-config: $(pkg-config --cflags --libs suspension-fortran)"
+  mkdir -p fortran && cp "$here/consumer.f90" fortran/prog.f90
+  # Exactly the documented command line (gfortran from the directory of CMake's compiler).
+  (cd fortran && PATH="$(dirname "$fc"):$PATH" && \
+     gfortran prog.f90 $(pkg-config --cflags --libs suspension-fortran) && \
+     env -u LD_LIBRARY_PATH ./a.out "$work/ranged-closure.yaml")
+  # (No LD_LIBRARY_PATH: the .pc's rpath points into the moved prefix.)
+fi
 echo "install test passed"

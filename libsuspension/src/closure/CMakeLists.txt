@@ -52,3 +52,33 @@ if(SUSPENSION_INSTALL)
   install(FILES ${SUSPENSION_INCLUDE_DIR}/suspension/common/error.hpp
     DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/suspension/common)
 endif()
+
+# Language bindings of the closure API (README "Python", "Fortran"). Each is on by default
+# when its toolchain is found, and can be switched off.
+# Python: Debian's interpreter (/usr/bin/python3, which has numpy and pytest) is preferred
+# over whatever `python3` is first on PATH; override with -DPython_EXECUTABLE=...
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter for the bindings and their tests")
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 CONFIG QUIET)
+option(SUSPENSION_PYTHON "Build the Python module suspension (pybind11)" ${pybind11_FOUND})
+if(SUSPENSION_PYTHON)
+  if(NOT pybind11_FOUND)
+    find_package(pybind11 CONFIG REQUIRED)
+  endif()
+  add_subdirectory(python)
+endif()
+
+include(CheckLanguage)
+check_language(Fortran)
+set(suspension_fortran_default OFF)
+if(CMAKE_Fortran_COMPILER)
+  set(suspension_fortran_default ON)
+endif()
+option(SUSPENSION_FORTRAN "Build the Fortran 2008 module suspension_closure (gfortran)"
+       ${suspension_fortran_default})
+if(SUSPENSION_FORTRAN)
+  enable_language(Fortran)
+  add_subdirectory(fortran)
+endif()
