@@ -85,7 +85,8 @@ Scene default_variant(const std::string& name, const YAML::Node& closure, double
 }
 
 std::vector<Scene> default_scenes(const std::string& tables_option,
-                                  const std::vector<std::string>& extra_closures) {
+                                  const std::vector<std::string>& extra_closures,
+                                  const std::vector<std::string>& extra_models) {
   std::vector<Scene> scenes;
   const auto model = [](const char* name, double c_star) {
     YAML::Node n;
@@ -97,6 +98,20 @@ std::vector<Scene> default_scenes(const std::string& tables_option,
   scenes.push_back(default_variant("einstein", model("einstein", 0)));
   scenes.push_back(default_variant("maron-pierce", model("maron-pierce", 0.77)));
   scenes.push_back(default_variant("krieger-dougherty", model("krieger-dougherty", 0.67)));
+  // --model: any other law of the closure library at its scene defaults (default_c_star,
+  // A = 2 where it has one), e.g. the laws other codes use: thomas, zarraga, boyer.
+  for (const std::string& name : extra_models) {
+    const std::vector<std::string>& known = closure::analytic_models();
+    if (std::find(known.begin(), known.end(), name) == known.end()) {
+      std::string list;
+      for (const std::string& k : known) list += (list.empty() ? "" : " | ") + k;
+      throw suspension::InputError("<command line>", "--model", name, list, "is not a model");
+    }
+    if (name == "einstein" || name == "maron-pierce" || name == "krieger-dougherty") continue;
+    YAML::Node n;
+    n["model"] = name;
+    scenes.push_back(default_variant(name, n, default_c_star(name)));
+  }
   std::vector<fs::path> files = closure_files(tables_option);
   for (const std::string& f : extra_closures) {
     // A closure given by --closure that the tables directory already holds runs once.
@@ -117,13 +132,14 @@ std::vector<Scene> default_scenes(const std::string& tables_option,
 }
 
 int run_command(const std::string& scene_path, std::string output, const std::string& tables,
-                const std::vector<std::string>& closures, bool plots, bool quiet) {
+                const std::vector<std::string>& closures, const std::vector<std::string>& models,
+                bool plots, bool quiet) {
   std::vector<Scene> scenes;
   if (!scene_path.empty()) {
     scenes.push_back(read_scene_file(scene_path));
     if (output.empty()) output = fs::path(scene_path).stem().string() + ".h5";
   } else {
-    scenes = default_scenes(tables, closures);
+    scenes = default_scenes(tables, closures, models);
     if (output.empty()) output = "frac1d-default.h5";
   }
   std::vector<SceneRun> runs;
@@ -171,7 +187,7 @@ int main(int argc, char** argv) {
   auto* run_cmd = app.add_subcommand("run", "Run a scene (or, with none, the embedded default "
                                             "scene once per closure)");
   std::string scene, output, tables;
-  std::vector<std::string> closures;
+  std::vector<std::string> closures, models;
   bool no_plots = false, quiet = false;
   run_cmd->add_option("scene", scene, "scene file (YAML)")->check(CLI::ExistingFile);
   run_cmd->add_option("-o,--output", output, "result file (HDF5); default <scene>.h5 or "
@@ -180,6 +196,10 @@ int main(int argc, char** argv) {
                                           "(default run only)");
   run_cmd->add_option("--closure", closures, "extra closure file for the default run")
       ->check(CLI::ExistingFile);
+  run_cmd->add_option("--model", models,
+                      "extra law for the default run, at its scene defaults (comma separated): "
+                      "mooney, eilers, thomas, zarraga, boyer")
+      ->delimiter(',');
   run_cmd->add_flag("--no-plots", no_plots, "skip the PNG plots");
   run_cmd->add_flag("-q,--quiet", quiet, "only the summary");
 
@@ -196,7 +216,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
     if (run_cmd->parsed()) {
-      status = run_command(scene, output, tables, closures, !no_plots, quiet);
+      status = run_command(scene, output, tables, closures, models, !no_plots, quiet);
     } else if (conv->parsed()) {
       WorkPrecisionOptions options;
       options.repeats = repeats;

@@ -46,21 +46,17 @@ ClosureChoice read_closure(yaml::Reader& fluid, const std::filesystem::path& bas
   // and the laws other codes use: thomas, zarraga, boyer), with its parameters as keys.
   // Defaults: c_star the paper's fit (mooney 0.99, maron-pierce 0.77, krieger-dougherty 0.67),
   // GEOS's 0.6 for eilers, the published 0.62 (zarraga) and 0.585 (boyer); A = 2; boyer's
-  // mu1, mu2, I0 the published 0.32, 0.7, 0.005. `A` is accepted (and ignored) for a law
-  // without one, as before.
+  // mu1, mu2, I0 the published 0.32, 0.7, 0.005. `c_star` and `A` are accepted (and ignored)
+  // for a law without them, as before.
   const std::string model = node.choice("model", "maron-pierce", closure::analytic_models());
   std::vector<closure::Parameter> given;
   for (const closure::Parameter& p : closure::parameter_defaults(model)) {
-    double fallback = p.value;
-    if (p.name == "c_star" && std::isnan(fallback)) {
-      fallback = model == "eilers" ? 0.6
-                 : model == "krieger-dougherty" ? 0.67
-                 : model == "mooney" ? 0.99 : 0.77;
-    }
+    const double fallback = p.name == "c_star" ? default_c_star(model) : p.value;
     const yaml::Range range = p.name == "c_star" ? yaml::Range{0.0, 1.0, true, false} : yaml::positive();
     given.push_back({p.name, node.number(p.name, fallback, range)});
   }
   node.accept("A");
+  node.accept("c_star");
   node.finish();
   out.law = closure::make(model, given, closure::model_dimension(model));
   out.description = "model " + model;
@@ -71,6 +67,17 @@ ClosureChoice read_closure(yaml::Reader& fluid, const std::filesystem::path& bas
 }
 
 }  // namespace
+
+double default_c_star(const std::string& model) {
+  for (const closure::Parameter& p : closure::parameter_defaults(model)) {
+    if (p.name != "c_star") continue;
+    if (!std::isnan(p.value)) return p.value;  // zarraga, boyer: the published values
+    return model == "eilers" ? 0.6
+           : model == "krieger-dougherty" ? 0.67
+           : model == "mooney" ? 0.99 : 0.77;
+  }
+  return inf;
+}
 
 std::shared_ptr<const closure::Closure> prepare_closure(const closure::Closure& law,
                                                         double max_concentration) {

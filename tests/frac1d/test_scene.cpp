@@ -145,6 +145,33 @@ TEST(Frac1dScene, ClosureFile) {
   EXPECT_NE(s.closure_source.find("kd-closure.yaml"), std::string::npos);
 }
 
+// The laws other codes use, by scene key, with their published defaults and their own keys.
+TEST(Frac1dScene, LawsOfOtherCodes) {
+  const Scene boyer = read_scene_text(
+      replace(issue_scene, "closure: {model: maron-pierce, c_star: 0.77}",
+              "closure: {model: boyer, mu2: 0.8}"),
+      "boyer.yaml");
+  EXPECT_EQ(boyer.params.closure->model(), "boyer");
+  EXPECT_EQ(boyer.params.closure->critical_concentration(), 0.585);
+  EXPECT_NEAR(boyer.params.closure->relative_viscosity(0.3),
+              suspension::closure::make("boyer", {{"mu2", 0.8}})->relative_viscosity(0.3), 1e-15);
+  EXPECT_NE(boyer.closure_source.find("mu2=0.8"), std::string::npos) << boyer.closure_source;
+  const Scene thomas = read_scene_text(
+      replace(issue_scene, "closure: {model: maron-pierce, c_star: 0.77}", "closure: {model: thomas}"),
+      "thomas.yaml");
+  EXPECT_NEAR(thomas.params.closure->relative_viscosity(0.3), 3.0516450619143556, 1e-13);
+  const Scene zarraga = read_scene_text(
+      replace(issue_scene, "closure: {model: maron-pierce, c_star: 0.77}", "closure: {model: zarraga}"),
+      "zarraga.yaml");
+  EXPECT_EQ(zarraga.params.closure->critical_concentration(), 0.62);
+  EXPECT_EQ(suspension::frac1d::default_c_star("maron-pierce"), 0.77);
+  // boyer has no A: an unknown key such as its typo is still an error.
+  EXPECT_THROW(read_scene_text(replace(issue_scene, "closure: {model: maron-pierce, c_star: 0.77}",
+                                       "closure: {model: boyer, mu3: 0.8}"),
+                               "bad.yaml"),
+               suspension::InputError);
+}
+
 // SceneRun the issue's scene and write the result: the datasets the issue names, with units, the
 // scene as attributes, the solver statistics; written atomically (no temporary left).
 TEST(Frac1dScene, ResultFile) {

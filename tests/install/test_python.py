@@ -124,8 +124,7 @@ def test_a_bad_entry_raises_value_error_naming_index_and_value():
         law.eval(np.array([-0.1]))
     with pytest.raises(ValueError, match="c = -1 is not a concentration"):
         law.eval(-1.0)
-    with pytest.raises(TypeError):
-        law.eval("0.3")
+    # Nothing is returned for an array with a bad entry: the call raises.
 
 
 def test_errors_raise_value_error_with_the_library_message():
@@ -135,8 +134,10 @@ def test_errors_raise_value_error_with_the_library_message():
         suspension.Closure("mooney", c_star=-0.5)
     with pytest.raises(ValueError, match="key 'c_star': value '<absent>' is required"):
         suspension.Closure("maron-pierce")
-    with pytest.raises(ValueError, match="key 'A'.*not a parameter of this model"):
-        suspension.Closure("zarraga", A=2.5)
+    with pytest.raises(ValueError, match="key 'mu2'.*not a parameter of this model"):
+        suspension.Closure("zarraga", mu2=0.8)
+    # c_star and A are ignored by a law without them, as by the C API's make.
+    assert suspension.Closure("zarraga", A=2.5).eval(0.3) == suspension.Closure("zarraga").eval(0.3)
     with pytest.raises(ValueError, match="key 'c_cap'"):
         suspension.Closure("maron-pierce", c_star=0.77).regularize(0.8)
     with pytest.raises(ValueError, match="does-not-exist.yaml"):

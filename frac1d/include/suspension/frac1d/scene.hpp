@@ -40,6 +40,11 @@ Scene read_scene_text(const std::string& text, const std::string& source,
 
 // Resolve a closure for frac1d: regularised at c_max when its domain ends (c* or the end of
 // a table), so that Newton iterates past c_max meet a finite, C1 law.
+// The c* a scene's `fluid.closure: {model: NAME}` gets when it gives none: the paper's fits
+// (mooney 0.99, maron-pierce 0.77, krieger-dougherty 0.67), GEOS's 0.6 for eilers, the
+// published 0.62 (zarraga) and 0.585 (boyer); +inf for einstein and thomas (no c*).
+double default_c_star(const std::string& model);
+
 std::shared_ptr<const closure::Closure> prepare_closure(const closure::Closure& law,
                                                         double max_concentration);
 

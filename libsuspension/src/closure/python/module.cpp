@@ -148,9 +148,15 @@ PYBIND11_MODULE(_suspension, m) {
              const auto add = [&](const char* name, const std::optional<double>& value) {
                if (value) given.push_back({name, *value});
              };
-             // Parameters the law does not have are errors when given (ValueError).
-             add("c_star", c_star);
-             add("A", A);
+             // c_star and A are ignored by a law without them, as by the C and C++ make();
+             // boyer's constants given to another law are errors (ValueError).
+             bool has_c_star = false, has_A = false;
+             for (const sc::Parameter& p : sc::parameter_defaults(model, d)) {
+               has_c_star = has_c_star || p.name == "c_star";
+               has_A = has_A || p.name == "A";
+             }
+             if (has_c_star) add("c_star", c_star);
+             if (has_A) add("A", A);
              add("mu1", mu1);
              add("mu2", mu2);
              add("I0", I0);
@@ -163,7 +169,8 @@ PYBIND11_MODULE(_suspension, m) {
            py::arg("model"), py::arg("c_star") = py::none(), py::arg("A") = py::none(),
            py::arg("mu1") = py::none(), py::arg("mu2") = py::none(), py::arg("I0") = py::none(),
            py::arg("dimension") = py::none(),
-           "A closure by model name (suspension.models()). Parameters not given take their "
+           "A closure by model name (suspension.models()). c_star and A are ignored by a law "
+           "without them (as in the C API); mu1, mu2, I0 are boyer's. Parameters not given take their "
            "defaults: A the dimension's Einstein coefficient (2 in 2D, 2.5 in 3D), c_star "
            "0.62 (zarraga) or 0.585 (boyer), boyer's mu1 0.32, mu2 0.7, I0 0.005; c_star of "
            "mooney, maron-pierce, krieger-dougherty, eilers is required. dimension: 2 or 3 "
