@@ -152,6 +152,51 @@ TEST(ClosureCApi, OpenClosureFile) {
   EXPECT_NE(std::string(suspension_last_error()).find("absent.yaml"), std::string::npos);
 }
 
+// Where a closure holds and its dimension: [0, c*) made by name (hi = +inf without a c*), a
+// file's valid_range; 3D for the laws of other codes, the file's dimension otherwise.
+TEST(ClosureCApi, ValidRangeAndDimension) {
+  const double inf = std::numeric_limits<double>::infinity();
+  struct Expect { const char* model; double c_star, hi; int dimension; };
+  for (const Expect& e : {Expect{"maron-pierce", 0.77, 0.77, 2}, Expect{"einstein", 0.77, inf, 2},
+                          Expect{"thomas", 0.77, inf, 3}, Expect{"zarraga", 0.62, 0.62, 3},
+                          Expect{"boyer", 0.585, 0.585, 3}, Expect{"eilers", 0.6, 0.6, 2}}) {
+    SCOPED_TRACE(e.model);
+    Handle h;
+    ASSERT_EQ(suspension_closure_make(e.model, e.c_star, 2.5, &h.p), SUSPENSION_OK);
+    double lo = -1, hi = -1;
+    int dimension = 0;
+    EXPECT_EQ(suspension_closure_valid_range(h.p, &lo, &hi), SUSPENSION_OK);
+    EXPECT_EQ(lo, 0.0);
+    EXPECT_EQ(hi, e.hi);
+    EXPECT_EQ(suspension_closure_dimension(h.p, &dimension), SUSPENSION_OK);
+    EXPECT_EQ(dimension, e.dimension);
+    // A regularisation does not widen where the law holds.
+    if (std::isfinite(e.hi)) {
+      ASSERT_EQ(suspension_closure_regularize(h.p, 0.9 * e.c_star), SUSPENSION_OK);
+      EXPECT_EQ(suspension_closure_valid_range(h.p, &lo, &hi), SUSPENSION_OK);
+      EXPECT_EQ(hi, e.hi);
+    }
+    EXPECT_EQ(suspension_closure_valid_range(h.p, nullptr, &hi), SUSPENSION_ERROR_ARGUMENT);
+    EXPECT_EQ(suspension_closure_dimension(h.p, nullptr), SUSPENSION_ERROR_ARGUMENT);
+  }
+  double lo = 0, hi = 0;
+  int dimension = 0;
+  EXPECT_EQ(suspension_closure_valid_range(nullptr, &lo, &hi), SUSPENSION_ERROR_ARGUMENT);
+  EXPECT_EQ(suspension_closure_dimension(nullptr, &dimension), SUSPENSION_ERROR_ARGUMENT);
+  TempDir dir;
+  std::ofstream(dir / "ranged.yaml") << "model: maron-pierce\nparameters: {c_star: 0.77}\n"
+                                        "dimension: 3D\nvalid_range: [0.05, 0.6]\n"
+                                        "mu0: {value: 0.001, units: Pa s}\n";
+  Handle file;
+  ASSERT_EQ(suspension_closure_open((dir / "ranged.yaml").c_str(), &file.p), SUSPENSION_OK)
+      << suspension_last_error();
+  EXPECT_EQ(suspension_closure_valid_range(file.p, &lo, &hi), SUSPENSION_OK);
+  EXPECT_EQ(lo, 0.05);
+  EXPECT_EQ(hi, 0.6);
+  EXPECT_EQ(suspension_closure_dimension(file.p, &dimension), SUSPENSION_OK);
+  EXPECT_EQ(dimension, 3);
+}
+
 // The message is per thread: a failure in one thread does not overwrite another's.
 TEST(ClosureCApi, LastErrorIsThreadLocal) {
   suspension_closure* none = nullptr;

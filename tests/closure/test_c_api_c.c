@@ -25,6 +25,13 @@ int main(void) {
   check(suspension_closure_eval(mp, 0.9, &mu, &dmu) == SUSPENSION_ERROR_DOMAIN, "c > c* is an error");
   check(suspension_closure_regularize(mp, 0.7) == SUSPENSION_OK, "regularize");
   check(suspension_closure_eval(mp, 0.9, &mu, &dmu) == SUSPENSION_OK && isfinite(mu), "finite past c*");
+  {
+    double lo = -1.0, hi = -1.0;
+    int dimension = 0;
+    check(suspension_closure_valid_range(mp, &lo, &hi) == SUSPENSION_OK && lo == 0.0 && hi == 0.77,
+          "valid range [0, c*)");
+    check(suspension_closure_dimension(mp, &dimension) == SUSPENSION_OK && dimension == 2, "2D");
+  }
   suspension_closure_close(mp);
   printf("C API: mu_r(0.3) = %.6g, dmu_r/dc = %.6g, %d failures\n", mu_at, dmu_at, failures);
   return failures == 0 ? 0 : 1;
