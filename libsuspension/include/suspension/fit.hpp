@@ -34,6 +34,7 @@ struct LawDerivatives {
   double d_A;      // d mu_r / dA
 };
 // Throws like make() for a bad model or parameters and DomainError for c outside [0, c*).
+// boyer is evaluated at its published mu1, mu2, I0 (those are never fitted).
 SUSPENSION_CLOSURE_API LawDerivatives law_derivatives(const std::string& model, double c,
                                                       double c_star, double A);
 
