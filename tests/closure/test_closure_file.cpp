@@ -271,7 +271,9 @@ TEST(ClosureFile, WhereItHoldsDefaults) {
     if (name.size() < 13 || name.compare(name.size() - 13, 13, "-closure.yaml") != 0) continue;
     SCOPED_TRACE(name);
     const ClosureFile shipped = load(entry.path());
-    if (shipped.fit) EXPECT_TRUE(fit_inconsistencies(*shipped.fit).empty());
+    if (shipped.fit) {
+      EXPECT_TRUE(fit_inconsistencies(*shipped.fit).empty());
+    }
   }
 }
 
