@@ -4,8 +4,10 @@
 #include <nvector/nvector_serial.h>
 #include <sunlinsol/sunlinsol_band.h>
 
+#include <algorithm>
 #include <cmath>
 #include <new>
+#include <vector>
 
 namespace suspension::frac1d {
 namespace {
@@ -14,9 +16,11 @@ struct Content {
   SUNLinearSolver band = nullptr;  // inner SUNLinSol_Band (owned)
   void* cvode_mem = nullptr;
   const LowRankCoupling* coupling = nullptr;
-  N_Vector z[2] = {nullptr, nullptr};  // P^-1 (gamma u_k)
+  std::vector<N_Vector> z;  // P^-1 (gamma u_k), one per rank-one term
   N_Vector work = nullptr;
-  double c_inverse[2][2] = {{1, 0}, {0, 1}};
+  // LU (partial pivoting) of C = I - V^T Z, r x r, row-major, and its pivots
+  std::vector<double> c_lu;
+  std::vector<int> c_pivot;
   bool low_rank = false;  // Woodbury step prepared by the last setup
   sunindextype last_flag = 0;
 };
@@ -41,29 +45,48 @@ int setup(SUNLinearSolver s, SUNMatrix a) {
   int flag = SUNLinSolSetup_Band(c->band, a);  // LU of P in place
   c->last_flag = flag;
   if (flag != 0) return flag;
-  if (!c->coupling || !c->coupling->active) return 0;
+  if (!c->coupling || !c->coupling->active || c->coupling->u.empty()) return 0;
   double gamma = 0.0;
   if (CVodeGetCurrentGamma(c->cvode_mem, &gamma) != CV_SUCCESS) return SUNLS_PACKAGE_FAIL_UNREC;
-  for (int k = 0; k < 2; ++k) {
+  const std::size_t r = c->coupling->u.size();
+  while (c->z.size() < r) {
+    c->z.push_back(N_VClone(c->work));
+    if (!c->z.back()) return SUNLS_MEM_FAIL;
+  }
+  for (std::size_t k = 0; k < r; ++k) {
     double* w = N_VGetArrayPointer(c->work);
     const auto& u = c->coupling->u[k];
     for (std::size_t i = 0; i < u.size(); ++i) w[i] = gamma * u[i];
     flag = SUNLinSolSolve_Band(c->band, a, c->z[k], c->work, 0.0);
     if (flag != 0) return c->last_flag = flag, flag;
   }
-  // C = I - V^T Z (2x2) and its inverse.
-  double m[2][2];
-  for (int i = 0; i < 2; ++i)
-    for (int j = 0; j < 2; ++j) m[i][j] = (i == j ? 1.0 : 0.0) - dot(c->coupling->v[i], c->z[j]);
-  const double det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
-  if (!std::isfinite(det) || std::abs(det) < 1e-14) {
-    c->last_flag = 1;
-    return 1;  // recoverable: CVODE retries with a fresh Jacobian / smaller step
+  // C = I - V^T Z (r x r), factored by Gaussian elimination with partial pivoting.
+  auto& m = c->c_lu;
+  m.assign(r * r, 0.0);
+  c->c_pivot.assign(r, 0);
+  double scale = 0.0;
+  for (std::size_t i = 0; i < r; ++i)
+    for (std::size_t j = 0; j < r; ++j) {
+      m[i * r + j] = (i == j ? 1.0 : 0.0) - dot(c->coupling->v[i], c->z[j]);
+      scale = std::max(scale, std::abs(m[i * r + j]));
+    }
+  for (std::size_t k = 0; k < r; ++k) {
+    std::size_t piv = k;
+    for (std::size_t i = k + 1; i < r; ++i)
+      if (std::abs(m[i * r + k]) > std::abs(m[piv * r + k])) piv = i;
+    c->c_pivot[k] = static_cast<int>(piv);
+    if (piv != k)
+      for (std::size_t j = 0; j < r; ++j) std::swap(m[k * r + j], m[piv * r + j]);
+    const double d = m[k * r + k];
+    if (!std::isfinite(d) || std::abs(d) < 1e-14 * std::max(scale, 1.0)) {
+      c->last_flag = 1;
+      return 1;  // recoverable: CVODE retries with a fresh Jacobian / smaller step
+    }
+    for (std::size_t i = k + 1; i < r; ++i) {
+      const double f = m[i * r + k] /= d;
+      for (std::size_t j = k + 1; j < r; ++j) m[i * r + j] -= f * m[k * r + j];
+    }
   }
-  c->c_inverse[0][0] = m[1][1] / det;
-  c->c_inverse[1][1] = m[0][0] / det;
-  c->c_inverse[0][1] = -m[0][1] / det;
-  c->c_inverse[1][0] = -m[1][0] / det;
   c->low_rank = true;
   return 0;
 }
@@ -88,11 +111,19 @@ int solve(SUNLinearSolver s, SUNMatrix a, N_Vector x, N_Vector b, realtype tol) 
     close_invariant_rows(c->coupling, x, b);
     return 0;
   }
-  const double t0 = dot(c->coupling->v[0], x), t1 = dot(c->coupling->v[1], x);
-  const double d0 = c->c_inverse[0][0] * t0 + c->c_inverse[0][1] * t1;
-  const double d1 = c->c_inverse[1][0] * t0 + c->c_inverse[1][1] * t1;
-  N_VLinearSum(d0, c->z[0], 1.0, x, x);
-  N_VLinearSum(d1, c->z[1], 1.0, x, x);
+  // d = C^-1 V^T x, then x += Z d.
+  const std::size_t r = c->coupling->u.size();
+  std::vector<double> d(r);
+  for (std::size_t i = 0; i < r; ++i) d[i] = dot(c->coupling->v[i], x);
+  const auto& m = c->c_lu;
+  for (std::size_t k = 0; k < r; ++k) std::swap(d[k], d[static_cast<std::size_t>(c->c_pivot[k])]);
+  for (std::size_t i = 1; i < r; ++i)
+    for (std::size_t j = 0; j < i; ++j) d[i] -= m[i * r + j] * d[j];
+  for (std::size_t i = r; i-- > 0;) {
+    for (std::size_t j = i + 1; j < r; ++j) d[i] -= m[i * r + j] * d[j];
+    d[i] /= m[i * r + i];
+  }
+  for (std::size_t k = 0; k < r; ++k) N_VLinearSum(d[k], c->z[k], 1.0, x, x);
   close_invariant_rows(c->coupling, x, b);
   return 0;
 }
@@ -101,8 +132,9 @@ int free_solver(SUNLinearSolver s) {
   if (!s) return 0;
   if (Content* c = content(s)) {
     if (c->band) SUNLinSolFree(c->band);
-    for (N_Vector v : {c->z[0], c->z[1], c->work})
+    for (N_Vector v : c->z)
       if (v) N_VDestroy(v);
+    if (c->work) N_VDestroy(c->work);
     delete c;
     s->content = nullptr;
   }
@@ -132,10 +164,8 @@ SUNLinearSolver make_bordered_band_solver(N_Vector y, SUNMatrix band, void* cvod
   c->cvode_mem = cvode_mem;
   c->coupling = coupling;
   c->band = SUNLinSol_Band(y, band, ctx);
-  c->z[0] = N_VClone(y);
-  c->z[1] = N_VClone(y);
   c->work = N_VClone(y);
-  if (!c->band || !c->z[0] || !c->z[1] || !c->work) {
+  if (!c->band || !c->work) {
     free_solver(s);
     return nullptr;
   }

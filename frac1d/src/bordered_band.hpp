@@ -1,13 +1,14 @@
 // A direct linear solver for CVODE's Newton matrix  I - gamma J  when
-//   J = B + u0 v0^T + u1 v1^T,
-// B banded and the two rank-one terms the global couplings of the scaled grid:
-//   u0 = df/dl (every cell feels the length),      v0 = e_l;
-//   u1 = df/dl' (every face moves at xi l'),        v1 = dl'/dy (the tip cell only).
+//   J = B + sum_k u_k v_k^T,
+// B banded and the rank-one terms the global couplings of the moving grid, two per moving
+// mesh boundary b (the tip l and, with front tracking, every proppant interface s_b):
+//   u = df/ds_b (every cell of the adjacent zones feels the boundary),   v = e_{s_b};
+//   u = df/ds_b' (faces move with the boundary speeds),   v = ds_b'/dy (cells next to b).
 // CVODE forms P = I - gamma B in a SUNDIALS band matrix (from B returned by our Jacobian
 // function); this solver factors P with SUNLinSol_Band and applies the Woodbury identity
-//   (P - U V^T)^-1 = P^-1 + P^-1 U (I - V^T P^-1 U)^-1 V^T P^-1,   U = gamma [u0 u1],
-// i.e. two extra band solves per setup and a 2x2 system. It is therefore exact (as exact
-// as the finite-difference J), at the cost of a banded solver.
+//   (P - U V^T)^-1 = P^-1 + P^-1 U (I - V^T P^-1 U)^-1 V^T P^-1,   U = gamma [u_1 .. u_r],
+// i.e. r extra band solves per setup and an r x r system (r = 2 for one moving boundary).
+// It is therefore exact (as exact as the finite-difference J), at the cost of a banded solver.
 #pragma once
 
 #include <sundials/sundials_linearsolver.h>
@@ -19,7 +20,7 @@
 namespace suspension::frac1d {
 
 struct LowRankCoupling {
-  std::vector<double> u[2], v[2];  // filled with the Jacobian, length n each
+  std::vector<std::vector<double>> u, v;  // r pairs, filled with the Jacobian, length n each
   bool active = false;             // false: B alone (the `banded` Jacobian mode)
   // Integrator rows closed exactly: a row k whose unknown obeys dy_k/dt = sign * sum_{i in S}
   // dy_i/dt + g(t) (the leaked volume against the cell volumes, sign -1; the proppant that

@@ -139,6 +139,8 @@ void write_run(h5::File& file, const std::string& group, const SceneRun& run) {
                      p.on_screenout == ScreenoutAction::stop ? "stop" : "continue");
   file.set_attribute(sc, "solver.jacobian",
                      p.jacobian == JacobianMode::bordered ? "bordered" : "banded");
+  file.set_attribute(sc, "solver.proppant_scheme",
+                     p.proppant_scheme == ProppantScheme::muscl ? "muscl" : "front-tracking");
   for (const Attribute& a : parameter_attributes(p)) {
     file.set_attribute(sc, a.key, a.value);
     file.set_attribute(sc, a.key + ".units", a.units);

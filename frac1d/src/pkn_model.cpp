@@ -17,6 +17,9 @@ constexpr double pi = std::numbers::pi;
 // Tip cell of length S carrying w = W s^(1/3) (s: distance to the tip): mean width
 // (3/4) W S^(1/3); so W = (4/3) w_mean S^(-1/3).
 constexpr double tip_face_factor = 4.0 / 3.0;
+// A tracked interface stops being tracked when the zone ahead of it is shorter than this
+// fraction of l (the zone would otherwise collapse onto the tip).
+constexpr double closing_zone_fraction = 1e-3;
 
 // Centre width / mean width of a cell [s_a, s_b] (distances to the tip) on which
 // w ~ s^(1/3): the tip asymptote's shape. 1.058 in the tip cell, 1.004 in the next, and
@@ -44,8 +47,7 @@ PknModel::PknModel(const Params& params)
       area_factor_(pi * params.height / 4.0),
       front_concentration_(params.front_concentration()) {
   p_.validate();
-  length_index_ = cell_offset_ + stride_ * static_cast<std::size_t>(cells_);
-  size_ = length_index_ + 1 + (leakoff_ ? 1 : 0);
+  limited_ = p_.proppant_scheme == ProppantScheme::muscl;
   // Cell block i couples to blocks i - behind .. i + ahead: widths and viscosities of the
   // neighbours (1), the limiter's second neighbour (2), theta's one-sided stencil (2 ahead).
   const long behind = proppant_ ? 2 : 1;
@@ -53,26 +55,135 @@ PknModel::PknModel(const Params& params)
   const long block = static_cast<long>(stride_);
   lower_ = (behind + 1) * block - 1;
   upper_ = (ahead + 1) * block - 1;
-  // Uniform cells on xi in [0, 1].
-  const auto n = static_cast<std::size_t>(cells_);
-  xi_face_.resize(n + 1);
-  xi_centre_.resize(n);
-  dxi_.resize(n);
-  for (std::size_t f = 0; f <= n; ++f) xi_face_[f] = static_cast<double>(f) / cells_;
-  for (std::size_t i = 0; i < n; ++i) {
-    xi_centre_[i] = 0.5 * (xi_face_[i] + xi_face_[i + 1]);
-    dxi_[i] = xi_face_[i + 1] - xi_face_[i];
-  }
-  shape_factor_.resize(n);
-  for (std::size_t i = 0; i < n; ++i)
-    shape_factor_[i] = tip_shape_factor(1.0 - xi_face_[i + 1], 1.0 - xi_face_[i]);
-  packed_.assign(n, 0);
-  for (auto* v : {&mean_width_, &centre_width_, &conc_, &mu_, &leak_}) v->assign(n, 0.0);
-  for (auto* v : {&face_flux_, &face_width_, &prop_flux_}) v->assign(n + 1, 0.0);
+  zone_first_ = {0};
+  tracked_ = {0, 0};  // the inlet and the tip are not interfaces
+  layout();
   stage_ = p_.schedule.front();
 }
 
+void PknModel::layout() {
+  const int zones = static_cast<int>(zone_first_.size());
+  length_index_ = cell_offset_ + stride_ * static_cast<std::size_t>(cells_) +
+                  static_cast<std::size_t>(zones - 1);
+  size_ = length_index_ + 1 + (leakoff_ ? 1 : 0);
+  const auto n = static_cast<std::size_t>(cells_);
+  face_zone_.assign(n + 1, 0);
+  face_zeta_.assign(n + 1, 0.0);
+  for (int z = 0; z < zones; ++z) {
+    const int first = zone_first_[static_cast<std::size_t>(z)];
+    const int end = z + 1 < zones ? zone_first_[static_cast<std::size_t>(z + 1)] : cells_;
+    for (int f = first; f <= end; ++f) {
+      face_zone_[static_cast<std::size_t>(f)] = f == end && z + 1 < zones ? z + 1 : z;
+      face_zeta_[static_cast<std::size_t>(f)] =
+          f == end && z + 1 < zones ? 0.0 : static_cast<double>(f - first) / (end - first);
+    }
+  }
+  packed_.resize(n, 0);
+  for (auto* v : {&x_centre_, &dx_, &shape_factor_, &mean_width_, &centre_width_, &conc_, &mu_,
+                  &leak_})
+    v->assign(n, 0.0);
+  for (auto* v : {&x_face_, &face_flux_, &face_width_, &prop_flux_, &face_speed_})
+    v->assign(n + 1, 0.0);
+  boundary_.assign(static_cast<std::size_t>(zones) + 1, 0.0);
+}
+
+std::vector<std::size_t> PknModel::speed_dependencies(int b) const {
+  std::vector<std::size_t> cells;
+  const auto add = [&](int i) {
+    cells.push_back(volume_index(i));
+    if (proppant_) cells.push_back(proppant_index(i));
+  };
+  if (b == zones() || !tracked(b)) {
+    add(cells_ - 1);  // the front speed: the tip cell
+  } else {
+    // q/A at the interface face: the two cells on its sides (widths, viscosities), and
+    // the inlet cell (w(0) sets the first face width when the face is face 1)
+    const int f = interface_face(b);
+    add(f - 1);
+    add(f);
+    if (f == 1 && cells_ > 2) add(0);
+  }
+  return cells;
+}
+
+void PknModel::add_inlet_zone(int cells, const Stage& stage, double dt, std::vector<double>& y) {
+  assert(cells >= 1 && !arrested_);
+  const std::vector<double> old = y;
+  const PknModel before = *this;  // the old layout, to read the old state
+  // The old fluid at the inlet is pushed to x = e by the new slurry, which carries the flux
+  // q0 with its own viscosity: w^4 = w_e^4 + k (e - x), k = 512 mu_new q0/(pi E'), with w_e the
+  // inlet width before the birth and e from the volume injected in the birth step.
+  const double w_e = inlet_width(old.data());
+  const double mu_new = p_.viscosity * p_.closure->relative_viscosity(proppant_ ? stage.concentration : 0.0);
+  const double k = 512.0 * mu_new * stage.rate / (pi * p_.plane_strain_modulus);
+  const double volume = stage.rate * dt;  // injected during the birth step (no leak-off in it)
+  const auto width = [&](double x, double e) { return std::pow(std::pow(w_e, 4) + k * (e - x), 0.25); };
+  double extent = volume / (area_factor_ * w_e);
+  for (int it = 0; it < 3; ++it) extent = volume / (area_factor_ * width(0.5 * extent, extent));
+  std::vector<double> born(static_cast<std::size_t>(cells));
+  double born_total = 0.0;
+  for (int i = 0; i < cells; ++i) {
+    born[static_cast<std::size_t>(i)] = width((i + 0.5) * extent / cells, extent);
+    born_total += born[static_cast<std::size_t>(i)];
+  }
+  // New layout: `cells` cells first, an interface (tracked) after them.
+  for (int& first : zone_first_) first += cells;
+  zone_first_.insert(zone_first_.begin(), 0);
+  tracked_.insert(tracked_.begin() + 1, 1);
+  cells_ += cells;
+  packed_.insert(packed_.begin(), static_cast<std::size_t>(cells), 0);
+  layout();
+  y.assign(size_, 0.0);
+  for (int i = 0; i < before.cells(); ++i) {
+    y[volume_index(i + cells)] = old[before.volume_index(i)];
+    if (proppant_) y[proppant_index(i + cells)] = old[before.proppant_index(i)];
+    if (leakoff_) y[exposure_index(i + cells)] = old[before.exposure_index(i)] + dt;
+  }
+  for (int i = 0; i < cells; ++i) {
+    // cell volumes in proportion to the profile, summing exactly to the injected volume
+    y[volume_index(i)] = volume * born[static_cast<std::size_t>(i)] / born_total;
+    if (proppant_) y[proppant_index(i)] = stage.concentration * y[volume_index(i)];
+    if (leakoff_) y[exposure_index(i)] = old[before.exposure_index(0)] + dt;
+  }
+  y[position_index(1)] = extent;
+  for (int b = 1; b <= before.zones(); ++b) y[position_index(b + 1)] = old[before.position_index(b)];
+  if (proppant_) y[entered_index()] = old[before.entered_index()] + stage.concentration * volume;
+  if (leakoff_) y[leaked_index()] = old[before.leaked_index()];
+}
+
+void PknModel::geometry(const double* y) const {
+  const int zones = this->zones();
+  boundary_[0] = 0.0;
+  for (int b = 1; b <= zones; ++b) boundary_[static_cast<std::size_t>(b)] = y[position_index(b)];
+  for (int f = 0; f <= cells_; ++f) {
+    const auto z = static_cast<std::size_t>(face_zone_[static_cast<std::size_t>(f)]);
+    const double zeta = face_zeta_[static_cast<std::size_t>(f)];
+    x_face_[static_cast<std::size_t>(f)] = boundary_[z] + zeta * (boundary_[z + 1] - boundary_[z]);
+  }
+  const double l = boundary_.back();
+  for (int i = 0; i < cells_; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    dx_[k] = x_face_[k + 1] - x_face_[k];
+    x_centre_[k] = 0.5 * (x_face_[k] + x_face_[k + 1]);
+    // Centre/mean on the tip asymptote; a function of the ratio of the distances to the tip
+    // only (so fixed in time on the scaled grid).
+    const double s_a = l - x_face_[k + 1], s_b = l - x_face_[k];
+    shape_factor_[k] = s_b > s_a && s_b > 0.0 ? tip_shape_factor(std::max(s_a, 0.0), s_b) : 1.0;
+  }
+}
+
+double PknModel::face_position(const double* y, int face) const {
+  geometry(y);
+  return x_face_[static_cast<std::size_t>(face)];
+}
+
+double PknModel::cell_position(const double* y, int i) const {
+  geometry(y);
+  return x_centre_[static_cast<std::size_t>(i)];
+}
+
 void PknModel::initial_state(double t0, std::vector<double>& y) {
+  assert(zones() == 1);
   y.assign(size_, 0.0);
   const Stage& first = p_.schedule.front();
   const double c0 = proppant_ ? first.concentration : 0.0;
@@ -92,7 +203,7 @@ void PknModel::initial_state(double t0, std::vector<double>& y) {
     l0 = scale.length;
     for (int i = 0; i < cells_; ++i)
       volume[i] = area_factor_ * scale.width_scale * l0 *
-                  (similarity.tail_integral(xi_face_[i]) - similarity.tail_integral(xi_face_[i + 1]));
+                  (similarity.tail_integral(face_zeta_[i]) - similarity.tail_integral(face_zeta_[i + 1]));
   } else {
     // Large leak-off: q = q0 (1 - (2/pi) asin xi), so
     //   w^4 = (512 mu q0 l/(pi E')) g(xi),  g = (2/pi)(xi asin xi + sqrt(1 - xi^2)) - xi,
@@ -113,7 +224,7 @@ void PknModel::initial_state(double t0, std::vector<double>& y) {
       double sum = 0.0;
       const int pieces = 16;
       for (int k = 0; k < pieces; ++k) {
-        const double a = xi_face_[i] + dxi_[i] * k / pieces, b = a + dxi_[i] / pieces;
+        const double a = face_zeta_[i] + (face_zeta_[i + 1] - face_zeta_[i]) * k / pieces, b = a + (face_zeta_[i + 1] - face_zeta_[i]) / pieces;
         const double mid = 0.5 * (a + b), half = 0.5 * (b - a);
         for (int g = 0; g < 4; ++g)
           sum += gw[g] * half * (width(mid - gx[g] * half) + width(mid + gx[g] * half));
@@ -137,63 +248,111 @@ void PknModel::initial_state(double t0, std::vector<double>& y) {
     // Exposure time: tau(x) = t0 (x/l0)^(5/4) on Nordgren's path, t0 (x/l0)^2 on Carter's.
     const double power = carter_start_ ? 2.0 : 1.25;
     for (int f = 0; f < cells_; ++f)
-      y[exposure_index(f)] = t0 * (1.0 - std::pow(xi_face_[f], power));
+      y[exposure_index(f)] = t0 * (1.0 - std::pow(face_zeta_[f], power));
   }
 }
 
 double PknModel::cell_concentration(const double* y, int i) const {
+  geometry(y);
+  return concentration(y, i);
+}
+
+double PknModel::concentration(const double* y, int i) const {
   if (!proppant_) return 0.0;
   // c = M/V, with V floored at the closed width's volume: a drained (closed) cell keeps a
-  // defined concentration instead of 0/0 round-off.
-  const double closed = area_factor_ * p_.closed_width * y[length_index_] * dxi_[i];
+  // defined concentration instead of 0/0 round-off. (geometry() set dx.)
+  const double closed = area_factor_ * p_.closed_width * dx_[static_cast<std::size_t>(i)];
   return std::max(y[proppant_index(i)], 0.0) / std::max(y[volume_index(i)], closed);
 }
 
 void PknModel::cell_fields(const double* y) const {
-  const double l = y[length_index_];
+  geometry(y);
   for (int i = 0; i < cells_; ++i) {
     const double v = std::max(y[volume_index(i)], 0.0);
-    mean_width_[i] = v / (area_factor_ * l * dxi_[i]);
-    conc_[i] = cell_concentration(y, i);
+    mean_width_[i] = v / (area_factor_ * dx_[i]);
+    conc_[i] = concentration(y, i);
     mu_[i] = proppant_ ? p_.viscosity * p_.closure->relative_viscosity(conc_[i]) : p_.viscosity;
     // Point values at the centres: with the tip asymptote's shape while the front moves.
     centre_width_[i] = arrested_ ? mean_width_[i] : shape_factor_[i] * mean_width_[i];
   }
   // Face widths: w^3 (linear in the distance to a moving tip) interpolated between centres.
-  face_width_[0] = inlet_width(y);
+  face_width_[0] = inlet_width_from_fields(y);
   for (int f = 1; f < cells_; ++f) {
     const int i = f - 1, j = f;
-    const double u = (xi_face_[f] - xi_centre_[i]) / (xi_centre_[j] - xi_centre_[i]);
+    const double u = (x_face_[f] - x_centre_[i]) / (x_centre_[j] - x_centre_[i]);
     const double ci = std::pow(centre_width_[i], 3), cj = std::pow(centre_width_[j], 3);
     face_width_[f] = std::cbrt(ci + u * (cj - ci));
   }
   face_width_[cells_] = 0.0;
 }
 
-double PknModel::front_speed(const double* y) const {
+double PknModel::face_flux(int f) const {
+  const int i = f - 1, j = f;
+  const double dxc = x_centre_[j] - x_centre_[i];
+  const double u = (x_face_[f] - x_centre_[i]) / dxc;
+  // Half cells in series: the resistance int mu dx adds, so mu_face is length-weighted.
+  // At an interface the viscosity jumps exactly at the face, and this is the exact series
+  // resistance of the two half cells (the ghost-fluid flux of a jump on a face).
+  const double mu_face = u * mu_[i] + (1.0 - u) * mu_[j];
+  // q = -(pi E'/(128 mu)) w^3 w_x = -(pi E'/(384 mu)) w (w^3)_x: w^3 is linear at the
+  // tip, so this two-point flux is exact on the tip asymptote and O(dx^2) inside.
+  const double ci = std::pow(centre_width_[i], 3), cj = std::pow(centre_width_[j], 3);
+  return -(pi * p_.plane_strain_modulus / (384.0 * mu_face)) * face_width_[f] * (cj - ci) / dxc;
+}
+
+double PknModel::tip_speed_from_fields() const {
   if (arrested_) return 0.0;
   const int tip = cells_ - 1;
-  const double l = y[length_index_];
-  const double tip_length = l * dxi_[tip];
-  const double w_mean = std::max(y[volume_index(tip)], 0.0) / (area_factor_ * tip_length);
-  const double mu =
-      proppant_ ? p_.viscosity * p_.closure->relative_viscosity(cell_concentration(y, tip))
-                : p_.viscosity;
-  const double w_scale = tip_face_factor * w_mean / std::cbrt(tip_length);  // W
-  return p_.plane_strain_modulus * w_scale * w_scale * w_scale / (96.0 * mu * p_.height);
+  const double tip_length = dx_[tip];
+  const double w_scale = tip_face_factor * mean_width_[tip] / std::cbrt(tip_length);  // W
+  return p_.plane_strain_modulus * w_scale * w_scale * w_scale / (96.0 * mu_[tip] * p_.height);
+}
+
+void PknModel::speeds_from_fields(double* out) const {
+  const int zones = this->zones();
+  const double front = tip_speed_from_fields();
+  const double l = boundary_.back();
+  for (int b = 1; b < zones; ++b) {
+    double speed = 0.0;
+    if (arrested_) {
+      speed = 0.0;
+    } else if (tracked(b)) {
+      // the slurry velocity at the interface face: a material point
+      const int f = interface_face(b);
+      speed = face_width_[f] > 0.0 ? face_flux(f) / (area_factor_ * face_width_[f]) : 0.0;
+    } else {
+      speed = boundary_[static_cast<std::size_t>(b)] / l * front;  // fixed x/l
+    }
+    out[b - 1] = speed;
+  }
+  out[zones - 1] = front;
+}
+
+void PknModel::speeds(const double* y, double* out) const {
+  cell_fields(y);
+  speeds_from_fields(out);
+}
+
+double PknModel::front_speed(const double* y) const {
+  cell_fields(y);
+  return tip_speed_from_fields();
+}
+
+double PknModel::inlet_width_from_fields(const double* y) const {
+  // The inlet flux condition q(0) = q0 across the half cell in front of the first centre:
+  //   w(0)^4 = w_0^4 + (512 mu q0 / (pi E')) x_0.
+  const double w = std::max(y[volume_index(0)], 0.0) / (area_factor_ * dx_[0]) *
+                   (arrested_ ? 1.0 : shape_factor_[0]);
+  const double c = concentration(y, 0);
+  const double mu = proppant_ ? p_.viscosity * p_.closure->relative_viscosity(c) : p_.viscosity;
+  const double w4 = std::pow(w, 4) +
+                    512.0 * mu * stage_.rate * x_centre_[0] / (pi * p_.plane_strain_modulus);
+  return std::pow(std::max(w4, 0.0), 0.25);
 }
 
 double PknModel::inlet_width(const double* y) const {
-  // The inlet flux condition q(0) = q0 across the half cell in front of the first centre:
-  //   w(0)^4 = w_0^4 + (512 mu q0 / (pi E')) x_0.
-  const double l = y[length_index_];
-  const double w = std::max(y[volume_index(0)], 0.0) / (area_factor_ * l * dxi_[0]) *
-                   (arrested_ ? 1.0 : shape_factor_[0]);
-  const double c = cell_concentration(y, 0);
-  const double mu = proppant_ ? p_.viscosity * p_.closure->relative_viscosity(c) : p_.viscosity;
-  const double w4 = std::pow(w, 4) +
-                    512.0 * mu * stage_.rate * xi_centre_[0] * l / (pi * p_.plane_strain_modulus);
-  return std::pow(std::max(w4, 0.0), 0.25);
+  geometry(y);
+  return inlet_width_from_fields(y);
 }
 
 double PknModel::blocking(double width) const {
@@ -211,28 +370,38 @@ double PknModel::leakoff_factor(double mean_width) const {
   return x >= 0.0 ? -std::expm1(-x) : x;
 }
 
-void PknModel::rhs(double /*t*/, const double* y, double* ydot, double lambda) const {
-  const double l = y[length_index_];
-  const double modulus = p_.plane_strain_modulus;
+void PknModel::rhs(double t, const double* y, double* ydot) const {
   cell_fields(y);
-  // Fluid: relative flux F = q - xi l' A through the moving faces.
+  std::vector<double>& s = speed_work_;
+  s.resize(static_cast<std::size_t>(zones()));
+  speeds_from_fields(s.data());
+  rhs_from_fields(t, y, ydot, s.data());
+}
+
+void PknModel::rhs(double t, const double* y, double* ydot, const double* speeds) const {
+  cell_fields(y);
+  rhs_from_fields(t, y, ydot, speeds);
+}
+
+void PknModel::rhs_from_fields(double /*t*/, const double* y, double* ydot,
+                               const double* speeds) const {
+  const int zones = this->zones();
+  // Face speeds: linear in the local coordinate between the zone's boundary speeds.
+  for (int f = 0; f <= cells_; ++f) {
+    const int z = face_zone_[f];
+    const double zeta = face_zeta_[f];
+    const double lo = z == 0 ? 0.0 : speeds[z - 1], hi = speeds[z];
+    face_speed_[f] = (1.0 - zeta) * lo + zeta * hi;
+  }
+  // Fluid: relative flux F = q - v A through the moving faces.
   face_flux_[0] = stage_.rate;
   face_flux_[cells_] = 0.0;
   for (int f = 1; f < cells_; ++f) {
-    const int i = f - 1, j = f;
-    if (packed(i) || packed(j)) {
+    if (packed(f - 1) || packed(f)) {
       face_flux_[f] = 0.0;
       continue;
     }
-    const double dxc = xi_centre_[j] - xi_centre_[i];
-    const double u = (xi_face_[f] - xi_centre_[i]) / dxc;
-    // Half cells in series: the resistance int mu dx adds, so mu_face is length-weighted.
-    const double mu_face = u * mu_[i] + (1.0 - u) * mu_[j];
-    // q = -(pi E'/(128 mu)) w^3 w_x = -(pi E'/(384 mu)) w (w^3)_x: w^3 is linear at the
-    // tip, so this two-point flux is exact on the tip asymptote and O(dx^2) inside.
-    const double ci = std::pow(centre_width_[i], 3), cj = std::pow(centre_width_[j], 3);
-    const double q = -(pi * modulus / (384.0 * mu_face)) * face_width_[f] * (cj - ci) / (l * dxc);
-    face_flux_[f] = q - xi_face_[f] * lambda * area_factor_ * face_width_[f];
+    face_flux_[f] = face_flux(f) - face_speed_[f] * area_factor_ * face_width_[f];
   }
   // Leak-off (Carter): int 2 h C_L / sqrt(theta) dx over the cell, exact for theta linear
   // between its faces (theta = 0 at the tip face):  2 h C_L dx 2 / (sqrt(th_a) + sqrt(th_b)).
@@ -241,26 +410,26 @@ void PknModel::rhs(double /*t*/, const double* y, double* ydot, double lambda) c
     const double scale = 2.0 * p_.height * p_.leakoff_coefficient;
     for (int i = 0; i < cells_; ++i) {
       const double ra = std::sqrt(exposure(y, i)), rb = std::sqrt(exposure(y, i + 1));
-      const double integral = ra + rb > 0.0 ? 2.0 * l * dxi_[i] / (ra + rb) : 0.0;
-      const double signed_width = y[volume_index(i)] / (area_factor_ * l * dxi_[i]);
+      const double integral = ra + rb > 0.0 ? 2.0 * dx_[i] / (ra + rb) : 0.0;
+      const double signed_width = y[volume_index(i)] / (area_factor_ * dx_[i]);
       leak_[i] = packed(i) ? 0.0 : scale * integral * leakoff_factor(signed_width);
       leaked += leak_[i];
     }
-    // Exposure: d theta/dt = 1 + (xi l'/l) d theta/dxi, one-sided (towards the tip, where
-    // the information comes from) second-order differences; first order next to the tip
-    // (theta is linear there).
+    // Exposure: d theta/dt = 1 + v_f d theta/dx on the moving face, one-sided (towards the
+    // tip, where the information comes from) second-order differences; first order next to
+    // the tip (theta is linear there).
     for (int f = 0; f < cells_; ++f) {
       double slope;
       if (f + 2 <= cells_) {
-        const double h0 = xi_face_[f + 1] - xi_face_[f], h1 = xi_face_[f + 2] - xi_face_[f + 1];
+        const double h0 = x_face_[f + 1] - x_face_[f], h1 = x_face_[f + 2] - x_face_[f + 1];
         const double a = exposure(y, f), b = exposure(y, f + 1), c = exposure(y, f + 2);
-        // derivative at xi_f of the parabola through the three faces
+        // derivative at x_f of the parabola through the three faces
         slope = -(2.0 * h0 + h1) / (h0 * (h0 + h1)) * a + (h0 + h1) / (h0 * h1) * b -
                 h0 / (h1 * (h0 + h1)) * c;
       } else {
-        slope = (exposure(y, f + 1) - exposure(y, f)) / (xi_face_[f + 1] - xi_face_[f]);
+        slope = (exposure(y, f + 1) - exposure(y, f)) / (x_face_[f + 1] - x_face_[f]);
       }
-      ydot[exposure_index(f)] = 1.0 + xi_face_[f] * lambda / l * slope;
+      ydot[exposure_index(f)] = 1.0 + face_speed_[f] * slope;
     }
   }
   for (int i = 0; i < cells_; ++i) {
@@ -269,6 +438,8 @@ void PknModel::rhs(double /*t*/, const double* y, double* ydot, double lambda) c
   }
   // Proppant: upwind in the relative flux with a van Leer limited face value (bounded by
   // its neighbours, so advection makes no new extrema); blocked where the face is narrow.
+  // Inside a zone of the front-tracking scheme c is smooth; at its tracked interfaces F = 0
+  // up to round-off and the Newton iterates, so the jump is not smeared.
   if (proppant_) {
     const double c_in = stage_.concentration;
     prop_flux_[0] = packed(0) ? 0.0 : stage_.rate * c_in * blocking(face_width_[0]);
@@ -276,36 +447,51 @@ void PknModel::rhs(double /*t*/, const double* y, double* ydot, double lambda) c
     for (int f = 1; f < cells_; ++f) {
       const int i = f - 1, j = f;
       const double flux = face_flux_[f];
-      if (flux == 0.0 || packed(i) || packed(j)) {
+      // A tracked interface is a material surface: no proppant crosses it. (F is 0 there at
+      // the solution; upwinding it would put a kink, d(cF)/dF = c_i or c_j, right where the
+      // Newton iterates sit.)
+      if (flux == 0.0 || packed(i) || packed(j) || tracked_face(f)) {
         prop_flux_[f] = 0.0;
         continue;
       }
       double upwind, centre, downwind;
+      bool upwind_across = false;  // the upwind cell lies beyond an interface (another zone)
       if (flux > 0.0) {
         centre = conc_[i];
         upwind = i > 0 ? conc_[i - 1] : c_in;
+        upwind_across = i > 0 && tracked_face(i);
         downwind = conc_[j];
       } else {
         centre = conc_[j];
         upwind = j + 1 < cells_ ? conc_[j + 1] : conc_[j];
+        upwind_across = j + 1 < cells_ && tracked_face(j + 1);
         downwind = conc_[i];
       }
       const double a = centre - upwind, b = downwind - centre;
-      const double c_face = centre + (a * b > 0.0 ? a * b / (a + b) : 0.0);
+      double c_face;
+      if (smooth_zones()) {
+        // Front tracking: c is smooth inside a zone, so no limiter (van Leer's has a kink at
+        // a = b = 0, i.e. in every uniform zone, which stalls Newton): the kappa = 1/3
+        // upwind-biased reconstruction, third order on the uniform cells of a zone; next to
+        // an interface the slope comes from the zone's own side (linear, second order).
+        c_face = upwind_across ? centre + 0.5 * b : centre + a / 6.0 + b / 3.0;
+      } else {
+        c_face = centre + (a * b > 0.0 ? a * b / (a + b) : 0.0);  // MUSCL, van Leer limiter
+      }
       prop_flux_[f] = flux * c_face * blocking(face_width_[f]);
     }
     for (int i = 0; i < cells_; ++i)
       ydot[proppant_index(i)] = packed(i) ? 0.0 : prop_flux_[i] - prop_flux_[i + 1];
     ydot[entered_index()] = prop_flux_[0];
   }
-  ydot[length_index_] = arrested_ ? 0.0 : lambda;
+  for (int b = 1; b <= zones; ++b) ydot[position_index(b)] = arrested_ ? 0.0 : speeds[b - 1];
   if (leakoff_) ydot[leaked_index()] = leaked;
 }
 
 int PknModel::root_count(bool with_bridging) const {
   if (!proppant_) return 0;
   assert(!with_bridging || p_.bridging_factor > 0.0);
-  return cells_ * (with_bridging ? 2 : 1);
+  return cells_ * (with_bridging ? 2 : 1) + (zones() - 1);
 }
 
 void PknModel::roots(const double* y, double* g, bool with_bridging) const {
@@ -326,6 +512,14 @@ void PknModel::roots(const double* y, double* g, bool with_bridging) const {
   }
   for (int i = 0; i < cells_; ++i)
     g[k++] = packed(i) ? 1.0 : (p_.max_concentration - conc_[i]) / p_.max_concentration;
+  // A tracked interface whose zone ahead closes up (e.g. the pad leaks off and the slurry
+  // reaches the tip): below 1/1000 of l it is no longer tracked.
+  const double l = boundary_.back();
+  for (int b = 1; b < zones(); ++b)
+    g[k++] = !tracked(b) || arrested_
+                 ? 1.0
+                 : (boundary_[static_cast<std::size_t>(b + 1)] - boundary_[static_cast<std::size_t>(b)]) / l -
+                       closing_zone_fraction;
 }
 
 double PknModel::fracture_volume(const double* y) const {
@@ -347,31 +541,30 @@ double PknModel::exposure(const double* y, int face) const {
 
 double PknModel::leaked_volume_from_exposure(const double* y) const {
   if (!leakoff_) return 0.0;
+  geometry(y);
   // int sqrt(theta) dx for theta linear on a cell: (2/3) dx (a + sqrt(ab) + b)/(sqrt a + sqrt b)
-  const double l = y[length_index_];
   double total = 0.0;
   for (int i = 0; i < cells_; ++i) {
     const double a = exposure(y, i), b = exposure(y, i + 1);
     const double ra = std::sqrt(a), rb = std::sqrt(b);
-    if (ra + rb > 0.0) total += (2.0 / 3.0) * l * dxi_[i] * (a + ra * rb + b) / (ra + rb);
+    if (ra + rb > 0.0) total += (2.0 / 3.0) * dx_[i] * (a + ra * rb + b) / (ra + rb);
   }
   return 4.0 * p_.height * p_.leakoff_coefficient * total;
 }
 
 double PknModel::min_signed_width(const double* y) const {
-  const double l = y[length_index_];
+  geometry(y);
   double w = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < cells_; ++i)
-    w = std::min(w, y[volume_index(i)] / (area_factor_ * l * dxi_[i]));
+  for (int i = 0; i < cells_; ++i) w = std::min(w, y[volume_index(i)] / (area_factor_ * dx_[i]));
   return w;
 }
 
 std::pair<double, double> PknModel::signed_concentration_range(const double* y) const {
   if (!proppant_) return {0.0, 0.0};
-  const double l = y[length_index_];
+  geometry(y);
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (int i = 0; i < cells_; ++i) {
-    const double closed = area_factor_ * p_.closed_width * l * dxi_[i];
+    const double closed = area_factor_ * p_.closed_width * dx_[i];
     const double c = y[proppant_index(i)] / std::max(y[volume_index(i)], closed);
     lo = std::min(lo, c);
     hi = std::max(hi, c);
@@ -380,29 +573,32 @@ std::pair<double, double> PknModel::signed_concentration_range(const double* y) 
 }
 
 double PknModel::max_concentration(const double* y) const {
+  geometry(y);
   double c = 0.0;
-  for (int i = 0; i < cells_; ++i) c = std::max(c, cell_concentration(y, i));
+  for (int i = 0; i < cells_; ++i) c = std::max(c, concentration(y, i));
   return c;
 }
 
 double PknModel::proppant_front(const double* y) const {
   if (!proppant_) return 0.0;
-  const double l = y[length_index_];
+  geometry(y);
+  const double l = boundary_.back();
   for (int i = cells_ - 1; i >= 0; --i) {
-    const double c = cell_concentration(y, i);
+    const double c = concentration(y, i);
     if (c < front_concentration_) continue;
     if (i == cells_ - 1) return l;
-    const double cn = cell_concentration(y, i + 1);
+    // A tracked interface on the face ahead: the front is sharp and sits on it.
+    if (tracked_face(i + 1)) return x_face_[i + 1];
+    const double cn = concentration(y, i + 1);
     const double u = (c - front_concentration_) / (c - cn);
-    return l * (xi_centre_[i] + u * (xi_centre_[i + 1] - xi_centre_[i]));
+    return x_centre_[i] + u * (x_centre_[i + 1] - x_centre_[i]);
   }
   return 0.0;
 }
 
 Profile PknModel::profile(double t, const double* y) const {
   std::vector<double> ydot(size_);
-  const double lambda = front_speed(y);
-  rhs(t, y, ydot.data(), lambda);  // fills the face fluxes and widths
+  rhs(t, y, ydot.data());  // fills the face fluxes, widths and speeds
   Profile out;
   out.time = t;
   out.length = y[length_index_];
@@ -414,10 +610,10 @@ Profile PknModel::profile(double t, const double* y) const {
   out.flux.resize(n);
   std::vector<double> q(n + 1);
   for (std::size_t f = 0; f <= n; ++f)
-    q[f] = face_flux_[f] + xi_face_[f] * lambda * area_factor_ * face_width_[f];
+    q[f] = face_flux_[f] + face_speed_[f] * area_factor_ * face_width_[f];
   q[0] = stage_.rate;
   for (std::size_t i = 0; i < n; ++i) {
-    out.x[i] = xi_centre_[i] * out.length;
+    out.x[i] = x_centre_[i];
     out.width[i] = mean_width_[i];
     out.concentration[i] = conc_[i];
     out.net_pressure[i] = p_.plane_strain_modulus * mean_width_[i] / (2.0 * p_.height);

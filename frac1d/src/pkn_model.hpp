@@ -16,8 +16,18 @@
 // an advection towards xi = 0 (upwinded, second order); the leak-off of a cell is the exact
 // integral of 2 h C_L / sqrt(theta) for theta linear across it.
 //
-// State layout (bandwidth kept small; l last so that the tip couples in-band):
-//   [M_in] [V_0 (M_0) (theta_0)] ... [V_{N-1} (M_{N-1}) (theta_{N-1})] l [V_leak]
+// Zones (the proppant front, frac1d/README.md "Proppant scheme"): the cells are grouped
+// into zones separated by moving interfaces x = s_b; inside zone z the faces are uniform in
+// the local coordinate zeta in [0, 1], x = s_z + zeta (s_{z+1} - s_z), s_0 = 0 (the inlet) and
+// s_Z = l (the tip), so a face moves at (1 - zeta) s_z' + zeta s_{z+1}'. With the `muscl`
+// scheme there is one zone (x = xi l, the scaled grid). With `front-tracking` a new zone is
+// born at the inlet at every change of the injected concentration and its inner boundary is
+// a material interface: s_b' = q/A at the face (the slurry velocity), so no fluid (without
+// leak-off) and no proppant cross it, and the concentration (and viscosity) jump sits on a
+// face instead of being smeared. Each zone is smooth, and the scheme is second order.
+//
+// State layout (cell blocks banded; the boundary positions after the cells):
+//   [M_in] [V_0 (M_0) (theta_0)] ... [V_{N-1} (M_{N-1}) (theta_{N-1})] s_1 .. s_{Z-1} l [V_leak]
 // M_in (proppant that entered) and M_i exist only when the schedule carries proppant;
 // theta_f (on the inner face of cell f) and V_leak only when C_L > 0.
 #pragma once
@@ -45,12 +55,26 @@ class PknModel {
   std::size_t length_index() const { return length_index_; }
   std::size_t leaked_index() const { return length_index_ + 1; }
   std::size_t entered_index() const { return 0; }
-  // Half-bandwidths of the local (frozen l and l') Jacobian.
+  // Zones and their boundaries b = 0 (inlet) .. zones() (tip); boundaries 1 .. zones() are
+  // unknowns (moving), the last one is l.
+  int zones() const { return static_cast<int>(zone_first_.size()); }
+  std::size_t position_index(int b) const { return length_index_ - static_cast<std::size_t>(zones() - b); }
+  int moving_boundaries() const { return zones(); }
+  int interface_face(int b) const { return zone_first_[static_cast<std::size_t>(b)]; }
+  bool tracked(int b) const { return tracked_[static_cast<std::size_t>(b)] != 0; }
+  // Face f is a tracked (material) interface, and the front still moves.
+  bool tracked_face(int f) const {
+    const int z = face_zone_[static_cast<std::size_t>(f)];
+    return !arrested_ && z > 0 && face_zeta_[static_cast<std::size_t>(f)] == 0.0 && tracked(z);
+  }
+  // Cell unknowns (volumes, proppant, exposure) whose change moves boundary b's speed.
+  std::vector<std::size_t> speed_dependencies(int b) const;
+  // Half-bandwidths of the local (frozen positions and speeds) Jacobian.
   long upper_bandwidth() const { return upper_; }
   long lower_bandwidth() const { return lower_; }
   // Unknowns perturbed by the coloured finite-difference Jacobian (cell unknowns).
   std::size_t first_cell_unknown() const { return cell_offset_; }
-  std::size_t end_cell_unknown() const { return length_index_; }
+  std::size_t end_cell_unknown() const { return cell_offset_ + stride_ * static_cast<std::size_t>(cells_); }
 
   // ---- mode (changed only between CVODE integrations)
   void set_stage(const Stage& stage) { stage_ = stage; }
@@ -59,6 +83,16 @@ class PknModel {
   bool arrested() const { return arrested_; }
   void pack(int cell) { packed_[cell] = 1; }
   bool packed(int cell) const { return packed_[cell] != 0; }
+  // Front tracking: a new zone of `cells` cells at the inlet holding the slurry of `stage`
+  // injected during `dt` (the birth step, README): the state y (at the end of the previous
+  // stage) is rewritten to the new layout at t + dt. Conserves both balances exactly.
+  void add_inlet_zone(int cells, const Stage& stage, double dt, std::vector<double>& y);
+  // The proppant face values: unlimited inside the smooth zones of the front-tracking scheme
+  // until the first screen-out event (bridging, packing), then the van Leer limited MUSCL.
+  void limit() { limited_ = true; }
+  bool smooth_zones() const { return !limited_ && !arrested_; }
+  // Stop tracking interface b (it moves with the scaled grid from now on, x/l fixed).
+  void untrack(int b) { tracked_[static_cast<std::size_t>(b)] = 0; }
 
   // ---- the initial state at t0 for the first stage's slurry (rate, concentration, viscosity
   // mu0 mu_r(c)): Nordgren's similarity solution, or -- with leak-off, once t0 is past the
@@ -69,14 +103,16 @@ class PknModel {
   bool carter_start() const { return carter_start_; }
 
   // ---- evaluation
-  // Front speed l' = S(y) from the tip cell [m/s]; 0 once arrested.
+  // Speeds of the moving boundaries 1 .. zones() (the last is the front speed l') [m/s].
+  void speeds(const double* y, double* out) const;
   double front_speed(const double* y) const;
-  // dy/dt at (t, y) with the front speed `lambda` given (the Jacobian freezes it); throws
+  // dy/dt at (t, y) with the boundary speeds given (the Jacobian freezes them); throws
   // suspension::Error if mu_r cannot be evaluated.
-  void rhs(double t, const double* y, double* ydot, double lambda) const;
-  void rhs(double t, const double* y, double* ydot) const { rhs(t, y, ydot, front_speed(y)); }
+  void rhs(double t, const double* y, double* ydot, const double* speeds) const;
+  void rhs(double t, const double* y, double* ydot) const;
 
-  // Screen-out root functions: faces 0..N-1 (bridging), then cells 0..N-1 (packing).
+  // Screen-out root functions: faces 0..N-1 (bridging), then cells 0..N-1 (packing), then
+  // (front tracking) one per tracked interface: the zone ahead of it closing up.
   int root_count(bool with_bridging) const;
   void roots(const double* y, double* g, bool with_bridging) const;
 
@@ -87,7 +123,7 @@ class PknModel {
   double fracture_volume(const double* y) const;
   double fracture_proppant(const double* y) const;
   double max_concentration(const double* y) const;
-  // The raw (unclamped) extremes, to show positivity honestly: min over cells of V/(A l dxi)
+  // The raw (unclamped) extremes, to show positivity honestly: min over cells of V/(A dx)
   // [m], and of M/V [-].
   double min_signed_width(const double* y) const;
   std::pair<double, double> signed_concentration_range(const double* y) const;
@@ -96,33 +132,46 @@ class PknModel {
   double leaked_volume_from_exposure(const double* y) const;
   Profile profile(double t, const double* y) const;
   double cell_concentration(const double* y, int i) const;
-  double face_position(const double* y, int face) const { return xi_face_[face] * length(y); }
-  double cell_position(const double* y, int i) const { return xi_centre_[i] * length(y); }
+  double face_position(const double* y, int face) const;
+  double cell_position(const double* y, int i) const;
 
  private:
+  // Face positions, cell sizes and centres from the boundary positions (work arrays).
+  void geometry(const double* y) const;
   // Cell-mean widths and concentrations, viscosities, centre widths (work arrays).
   void cell_fields(const double* y) const;
+  double face_flux(int f) const;  // lubrication flux q at an inner face (fields set)
+  double concentration(const double* y, int i) const;  // c of cell i (geometry set)
+  double inlet_width_from_fields(const double* y) const;  // (geometry set)
+  double tip_speed_from_fields() const;
+  void speeds_from_fields(double* out) const;
+  void rhs_from_fields(double t, const double* y, double* ydot, const double* speeds) const;
   double blocking(double width) const;  // proppant passing factor B(w/(k d_p)) in [0, 1]
   double leakoff_factor(double mean_width) const;
   double exposure(const double* y, int face) const;  // theta_f >= 0; 0 at the tip face
+  void layout();  // indices and work arrays from the zones
 
   Params p_;
   int cells_;
   bool proppant_, leakoff_;
   std::size_t stride_, cell_offset_, length_index_, size_;
   long upper_ = 0, lower_ = 0;
-  std::vector<double> xi_face_, xi_centre_, dxi_;
-  std::vector<double> shape_factor_;  // centre/mean width of each cell on the tip asymptote
+  std::vector<int> zone_first_;    // first cell of each zone (zone z: [first_z, first_{z+1}))
+  std::vector<char> tracked_;      // per boundary: a material interface (front tracking)
+  std::vector<int> face_zone_;     // zone whose local coordinate places face f
+  std::vector<double> face_zeta_;  // that coordinate
   double area_factor_;  // A = area_factor * w = pi h / 4 * w
   Stage stage_;
   bool arrested_ = false;
+  bool limited_ = false;
   bool carter_start_ = false;
   std::vector<char> packed_;
   double front_concentration_;
 
   // work arrays (the model is used by one thread)
+  mutable std::vector<double> x_face_, x_centre_, dx_, shape_factor_, boundary_;
   mutable std::vector<double> mean_width_, centre_width_, conc_, mu_, face_flux_, face_width_,
-      prop_flux_, leak_;
+      prop_flux_, leak_, face_speed_, speed_work_;
 };
 
 }  // namespace suspension::frac1d

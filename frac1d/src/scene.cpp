@@ -149,6 +149,10 @@ Scene read_scene_text(const std::string& text, const std::string& source,
   p.jacobian = solver.choice("jacobian", "bordered", {"bordered", "banded"}) == "banded"
                    ? JacobianMode::banded
                    : JacobianMode::bordered;
+  p.proppant_scheme =
+      solver.choice("proppant_scheme", "front-tracking", {"front-tracking", "muscl"}) == "muscl"
+          ? ProppantScheme::muscl
+          : ProppantScheme::front_tracking;
   p.closed_width = solver.number("closed_width", p.closed_width, yaml::positive());
   p.bridging_ramp = solver.number("bridging_ramp", p.bridging_ramp, {0.0, 10.0, true, false});
   solver.finish();

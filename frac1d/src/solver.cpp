@@ -14,6 +14,7 @@
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <memory>
 #include <sstream>
 
 #include "bordered_band.hpp"
@@ -70,8 +71,10 @@ class Integrator {
     band_.reset(SUNBandMatrix(static_cast<sunindextype>(n_), static_cast<sunindextype>(mu),
                               static_cast<sunindextype>(ml), ctx_));
     sundials::check_created(band_.get(), "SUNBandMatrix");
-    for (auto& u : coupling_.u) u.assign(static_cast<std::size_t>(n_), 0.0);
-    for (auto& v : coupling_.v) v.assign(static_cast<std::size_t>(n_), 0.0);
+    // Two rank-one terms per moving boundary (position, speed): bordered_band.hpp.
+    const auto rank = static_cast<std::size_t>(2 * model.moving_boundaries());
+    coupling_.u.assign(rank, std::vector<double>(static_cast<std::size_t>(n_), 0.0));
+    coupling_.v.assign(rank, std::vector<double>(static_cast<std::size_t>(n_), 0.0));
     // The two balances, kept by every Newton iterate (bordered_band.hpp).
     if (model.leakoff()) {
       LowRankCoupling::ClosedRow leaked{static_cast<long>(model.leaked_index()), -1.0, {}};
@@ -215,8 +218,9 @@ class Integrator {
     }
   }
 
-  // Coloured finite differences: B (local part, l and l' frozen) column group by column
-  // group; then df/dl (one column), df/dl' (one column) and dl'/dy (tip cell).
+  // Coloured finite differences: B (local part, boundary positions and speeds frozen)
+  // column group by column group; then, per moving boundary b, df/ds_b (one column, the
+  // speeds following), df/ds_b' (speeds perturbed) and ds'/dy (the cells the speeds read).
   static int jacobian_callback(double t, N_Vector y, N_Vector fy, SUNMatrix jac, void* user,
                                N_Vector tmp1, N_Vector tmp2, N_Vector tmp3) {
     auto* self = static_cast<Integrator*>(user);
@@ -256,65 +260,77 @@ class Integrator {
     const long mu = m.upper_bandwidth(), ml = m.lower_bandwidth();
     const std::size_t colours = static_cast<std::size_t>(mu + ml + 1);
     const std::size_t first = m.first_cell_unknown(), end = m.end_cell_unknown();
-    const std::size_t length = m.length_index();
-    const double lambda = m.front_speed(yd);
+    const int boundaries = m.moving_boundaries();
+    std::vector<double> speeds(static_cast<std::size_t>(boundaries)), perturbed(speeds.size());
+    m.speeds(yd, speeds.data());
     std::copy(yd, yd + n, yt);
     for (std::size_t g = 0; g < colours; ++g) {
       for (std::size_t j = first + g; j < end; j += colours) yt[j] = yd[j] + increment(j);
-      m.rhs(t, yt, ft, lambda);
+      m.rhs(t, yt, ft, speeds.data());
       ++jacobian_rhs_;
       for (std::size_t j = first + g; j < end; j += colours) {
         const double inc = yt[j] - yd[j];
         const std::size_t lo = j > static_cast<std::size_t>(mu) ? j - static_cast<std::size_t>(mu) : 0;
-        const std::size_t hi = std::min(length, j + static_cast<std::size_t>(ml) + 1);  // cell rows
+        const std::size_t hi = std::min(end, j + static_cast<std::size_t>(ml) + 1);  // cell rows
         for (std::size_t i = lo; i < hi; ++i)
           SM_ELEMENT_B(jac, i, j) = (ft[i] - f0[i]) / inc;
         yt[j] = yd[j];
       }
     }
-    // dl'/dy on the tip cell: row l of B, and v1.
-    std::fill(coupling_.v[1].begin(), coupling_.v[1].end(), 0.0);
+    for (auto& v : coupling_.v) std::fill(v.begin(), v.end(), 0.0);
+    for (auto& u : coupling_.u) std::fill(u.begin(), u.end(), 0.0);
+    // ds'/dy: the speeds read a few cells (the tip cell; the cells beside an interface).
+    std::vector<std::size_t> readers;
+    for (int b = 1; b <= boundaries; ++b)
+      for (std::size_t j : m.speed_dependencies(b)) readers.push_back(j);
+    std::sort(readers.begin(), readers.end());
+    readers.erase(std::unique(readers.begin(), readers.end()), readers.end());
     if (!m.arrested()) {
-      const int tip = m.cells() - 1;
-      std::vector<std::size_t> tip_unknowns{m.volume_index(tip)};
-      if (m.proppant()) tip_unknowns.push_back(m.proppant_index(tip));
-      for (std::size_t j : tip_unknowns) {
+      for (std::size_t j : readers) {
         const double inc = increment(j);
         yt[j] = yd[j] + inc;
-        const double ds = (m.front_speed(yt) - lambda) / inc;
+        m.speeds(yt, perturbed.data());
         yt[j] = yd[j];
-        SM_ELEMENT_B(jac, length, j) = ds;
-        coupling_.v[1][j] = ds;
+        for (int b = 0; b < boundaries; ++b)
+          coupling_.v[static_cast<std::size_t>(2 * b + 1)][j] = (perturbed[b] - speeds[b]) / inc;
       }
     }
-    // df/dl (total: l' follows l): the l row and the leak-off row go into B, the rest is u0.
-    {
-      const double inc = increment(length);
-      yt[length] = yd[length] + inc;
+    for (int b = 1; b <= boundaries; ++b) {
+      const std::size_t k = static_cast<std::size_t>(2 * (b - 1));
+      const std::size_t at = m.position_index(b);
+      // df/ds_b (total: the speeds follow the geometry)
+      const double inc = increment(at);
+      yt[at] = yd[at] + inc;
       m.rhs(t, yt, ft);
       ++jacobian_rhs_;
-      yt[length] = yd[length];
-      auto& u0 = coupling_.u[0];
-      for (std::size_t i = 0; i < n; ++i) u0[i] = (ft[i] - f0[i]) / inc;
-      SM_ELEMENT_B(jac, length, length) = u0[length];
-      u0[length] = 0.0;
-      if (m.leakoff()) {
-        SM_ELEMENT_B(jac, m.leaked_index(), length) = u0[m.leaked_index()];
-        u0[m.leaked_index()] = 0.0;
+      yt[at] = yd[at];
+      for (std::size_t i = 0; i < n; ++i) coupling_.u[k][i] = (ft[i] - f0[i]) / inc;
+      coupling_.v[k][at] = 1.0;
+      // df/ds_b' with y frozen
+      if (!m.arrested()) {
+        const double ds = srur * std::max(std::abs(speeds[b - 1]), 1e-30);
+        perturbed = speeds;
+        perturbed[b - 1] += ds;
+        m.rhs(t, yd, ft, perturbed.data());
+        ++jacobian_rhs_;
+        for (std::size_t i = 0; i < n; ++i) coupling_.u[k + 1][i] = (ft[i] - f0[i]) / ds;
       }
-      std::fill(coupling_.v[0].begin(), coupling_.v[0].end(), 0.0);
-      coupling_.v[0][length] = 1.0;
-    }
-    // df/dl' with y frozen: u1 (cell rows only).
-    auto& u1 = coupling_.u[1];
-    std::fill(u1.begin(), u1.end(), 0.0);
-    if (!m.arrested()) {
-      const double inc = srur * std::max(std::abs(lambda), 1e-30);
-      m.rhs(t, yd, ft, lambda + inc);
-      ++jacobian_rhs_;
-      for (std::size_t i = 0; i < length; ++i) u1[i] = (ft[i] - f0[i]) / inc;
     }
     coupling_.active = params_.jacobian == JacobianMode::bordered;
+    if (!coupling_.active) {
+      // Band only: keep what of the couplings falls inside the band (the boundary rows'
+      // own diagonal and their dependence on nearby cells); drop the rest.
+      const auto in_band = [&](std::size_t i, std::size_t j) {
+        return (j > i ? j - i <= static_cast<std::size_t>(mu) : i - j <= static_cast<std::size_t>(ml));
+      };
+      for (int b = 1; b <= boundaries; ++b) {
+        const std::size_t k = static_cast<std::size_t>(2 * (b - 1));
+        const std::size_t at = m.position_index(b);
+        SM_ELEMENT_B(jac, at, at) = coupling_.u[k][at];
+        for (std::size_t j : readers)
+          if (in_band(at, j)) SM_ELEMENT_B(jac, at, j) = coupling_.v[k + 1][j];
+      }
+    }
   }
 
   PknModel& model_;
@@ -333,6 +349,87 @@ class Integrator {
   long steps_taken_ = 0;
 };
 
+// The zones of the front-tracking scheme: one per run of stages with the same injected
+// concentration (a zone for every front), with its share of the cells. The share follows
+// the zone's injected volume (without leak-off a zone's volume is exactly that), but at
+// least a quarter of an equal share, so a short pad still resolves the tip; at least 4 cells.
+// The muscl scheme and proppant-free schedules: one zone with all cells.
+struct Segment {
+  std::size_t first_stage = 0;
+  int cells = 0;
+};
+
+std::vector<Segment> plan_zones(const Params& p) {
+  std::vector<Segment> segments{{0, p.cells}};
+  if (p.proppant_scheme == ProppantScheme::muscl || !p.has_proppant()) return segments;
+  std::vector<double> volume{0.0};
+  double begin = 0.0;
+  for (std::size_t k = 0; k < p.schedule.size(); ++k) {
+    const Stage& s = p.schedule[k];
+    if (k > 0 && s.concentration != p.schedule[k - 1].concentration) {
+      segments.push_back({k, 0});
+      volume.push_back(0.0);
+    }
+    volume.back() += s.rate * (s.until - begin);
+    begin = s.until;
+  }
+  const auto zones = static_cast<int>(segments.size());
+  if (p.cells < 4 * zones)
+    throw Error("frac1d: solver.cells = " + std::to_string(p.cells) + " is too few for the " +
+                std::to_string(zones) + " zones of the front-tracking scheme (" +
+                std::to_string(zones - 1) + " concentration fronts); allowed: >= " +
+                std::to_string(4 * zones) + " (or solver.proppant_scheme: muscl)");
+  double total = 0.0;
+  for (double v : volume) total += v;
+  std::vector<double> weight(volume.size());
+  double sum = 0.0;
+  for (std::size_t z = 0; z < volume.size(); ++z) {
+    weight[z] = std::max(total > 0.0 ? volume[z] / total : 0.0, 0.25 / zones);
+    sum += weight[z];
+  }
+  // Round each share; the largest zone takes what rounding left over.
+  int assigned = 0;
+  std::size_t largest = 0;
+  for (std::size_t z = 0; z < segments.size(); ++z) {
+    segments[z].cells = std::max(4, static_cast<int>(std::lround(p.cells * weight[z] / sum)));
+    assigned += segments[z].cells;
+    if (weight[z] > weight[largest]) largest = z;
+  }
+  segments[largest].cells += p.cells - assigned;
+  if (segments[largest].cells < 4)
+    throw Error("frac1d: solver.cells = " + std::to_string(p.cells) +
+                " leaves too few cells for a zone of the front-tracking scheme; allowed: >= " +
+                std::to_string(8 * zones));
+  return segments;
+}
+
+// A zone is born after a step of this fraction of t (its first slurry, injected in one
+// forward-Euler step, README "Proppant scheme"); the error it makes is ~3e-7 x fraction
+// relative in l (measured: fractions 1e-1 .. 1e-4 at 100 cells, rtol 1e-10). A far smaller
+// fraction makes the new zone's cells so small that round-off swamps their fluxes.
+constexpr double birth_step_fraction = 1e-3;
+
+SolverStatistics add(SolverStatistics a, const SolverStatistics& b) {
+  a.steps += b.steps;
+  a.rhs_evaluations += b.rhs_evaluations;
+  a.jacobian_rhs_evaluations += b.jacobian_rhs_evaluations;
+  a.jacobian_evaluations += b.jacobian_evaluations;
+  a.linear_setups += b.linear_setups;
+  a.error_test_failures += b.error_test_failures;
+  a.nonlinear_iterations += b.nonlinear_iterations;
+  a.nonlinear_failures += b.nonlinear_failures;
+  a.root_evaluations += b.root_evaluations;
+  a.reinitializations += b.reinitializations;
+  if (b.steps > 0) {
+    a.last_order = b.last_order;
+    a.last_step = b.last_step;
+  }
+  a.bandwidth_lower = b.bandwidth_lower;
+  a.bandwidth_upper = b.bandwidth_upper;
+  a.unknowns = b.unknowns;
+  return a;
+}
+
 std::string format_time(double t) {
   std::ostringstream s;
   s.precision(6);
@@ -345,7 +442,12 @@ std::string format_time(double t) {
 Result run(const Params& params) {
   const auto wall_start = std::chrono::steady_clock::now();
   params.validate();
-  PknModel model(params);
+  // Front tracking: one zone per run of equal injected concentrations; the first exists
+  // from t0, the others are born at their stage changes.
+  const std::vector<Segment> segments = plan_zones(params);
+  Params first_zone = params;
+  first_zone.cells = segments.front().cells;
+  PknModel model(first_zone);
   const double t0 = params.start_time > 0.0
                         ? params.start_time
                         : 1e-3 * params.schedule.front().until;
@@ -353,14 +455,16 @@ Result run(const Params& params) {
   result.start_time = t0;
   std::vector<double> y0;
   model.initial_state(t0, y0);
-  Integrator integrator(model, params, t0, y0);
+  auto integrator = std::make_unique<Integrator>(model, params, t0, y0);
+  SolverStatistics retired;  // of the integrators replaced at zone births
+  long retired_steps = 0;
   result.start_state = model.carter_start() ? "carter" : "nordgren";
 
   std::vector<double> outputs = params.output_times;
   std::sort(outputs.begin(), outputs.end());
   std::size_t next_output = 0;
   while (next_output < outputs.size() && outputs[next_output] <= t0) {
-    result.profiles.push_back(model.profile(t0, integrator.y()));  // requested before t0
+    result.profiles.push_back(model.profile(t0, integrator->y()));  // requested before t0
     result.profiles.back().time = outputs[next_output++];
   }
 
@@ -403,7 +507,7 @@ Result run(const Params& params) {
           std::max(result.proppant_balance_error, std::abs(entered - in_fracture) / entered);
   };
   double t = t0;
-  record(t, integrator.y());
+  record(t, integrator->y());
 
   const auto fail = [&](Status status, const std::string& message) {
     result.status = status;
@@ -412,12 +516,12 @@ Result run(const Params& params) {
   // Screen-out events: `found` flags the root functions (bridging faces first while watched,
   // then packing cells) that reached zero. Returns true when the run must stop.
   const auto handle_events = [&](const std::vector<int>& found) {
-    double* y = integrator.y();
+    double* y = integrator->y();
     const int cells = model.cells();
-    const int offset = integrator.bridging_watched() ? cells : 0;
+    const int offset = integrator->bridging_watched() ? cells : 0;
     bool changed = false, bridged = false;
     std::string what;
-    if (integrator.bridging_watched()) {
+    if (integrator->bridging_watched()) {
       for (int f = 0; f < cells; ++f) {
         if (found[static_cast<std::size_t>(f)] == 0) continue;
         result.screenouts.push_back({t, model.face_position(y, f), "bridging"});
@@ -431,6 +535,8 @@ Result run(const Params& params) {
         }
         what = "bridging at x = " + std::to_string(model.face_position(y, f)) + " m";
         bridged = true;
+        model.limit();  // c is no longer smooth in its zone: the limited MUSCL from here on
+        changed = true;
         break;  // the first (nearest the inlet) is the one recorded
       }
     }
@@ -441,6 +547,11 @@ Result run(const Params& params) {
         what = "packing (c = c_max) at x = " + std::to_string(model.cell_position(y, i)) + " m";
       model.pack(i);
       model.arrest();
+      changed = true;
+    }
+    for (int b = 1; b < model.zones(); ++b) {
+      if (found[static_cast<std::size_t>(offset + cells + b - 1)] == 0) continue;
+      model.untrack(b);  // its zone ahead closed up: it moves with the scaled grid now
       changed = true;
     }
     if (model.packed(0)) {
@@ -455,8 +566,8 @@ Result run(const Params& params) {
       return true;
     }
     try {
-      if (bridged) integrator.stop_watching_bridging();  // only the first bridging matters
-      if (changed) integrator.reinit(t);  // packed cells freeze, the front is arrested
+      if (bridged) integrator->stop_watching_bridging();  // only the first bridging matters
+      if (changed) integrator->reinit(t);  // packed cells freeze, the front is arrested
     } catch (const Error& e) {
       fail(Status::failed, e.what());
       return true;
@@ -465,10 +576,10 @@ Result run(const Params& params) {
   };
   // Conditions already met when an integration (re)starts cross no zero: test them here.
   const auto initial_events = [&]() {
-    const int count = model.root_count(integrator.bridging_watched());
+    const int count = model.root_count(integrator->bridging_watched());
     if (count == 0) return false;
     std::vector<double> g(static_cast<std::size_t>(count));
-    model.roots(integrator.y(), g.data(), integrator.bridging_watched());
+    model.roots(integrator->y(), g.data(), integrator->bridging_watched());
     std::vector<int> found(g.size(), 0);
     bool any = false;
     for (std::size_t k = 0; k < g.size(); ++k)
@@ -481,46 +592,65 @@ Result run(const Params& params) {
   for (std::size_t k = 0; k < params.schedule.size() && !done; ++k) {
     const Stage& stage = params.schedule[k];
     if (stage.until <= t) continue;
-    if (k > 0 || model.stage().until != stage.until) {
+    const auto segment = std::find_if(segments.begin(), segments.end(),
+                                      [&](const Segment& s) { return s.first_stage == k; });
+    if (k > 0 && segment != segments.end() && segment != segments.begin() && !model.arrested()) {
+      // A new concentration front at the inlet: a zone is born (the birth step, README).
+      std::vector<double> y(integrator->y(), integrator->y() + model.size());
+      const double dt = birth_step_fraction * t;
+      try {
+        model.set_stage(stage);
+        model.add_inlet_zone(segment->cells, stage, dt, y);
+        retired = add(retired, integrator->statistics());
+        retired_steps += integrator->steps_taken();
+        ++retired.reinitializations;
+        integrator = std::make_unique<Integrator>(model, params, t + dt, y);
+      } catch (const Error& e) {
+        fail(Status::failed, e.what());
+        break;
+      }
+      t += dt;
+      record(t, integrator->y());
+    } else if (k > 0 || model.stage().until != stage.until) {
       model.set_stage(stage);
-      integrator.reinit(t);  // the inlet rate and concentration jump here
+      integrator->reinit(t);  // the inlet rate and concentration jump here
     }
     if (initial_events()) break;
-    integrator.set_stop_time(stage.until);
+    integrator->set_stop_time(stage.until);
     while (t < stage.until && !done) {
       int flag = 0;
       try {
-        flag = integrator.step(stage.until, t);
+        flag = integrator->step(stage.until, t);
       } catch (const Error& e) {
         fail(Status::failed, e.what());
         done = true;
         break;
       }
       if (flag < 0) {
-        std::string why = integrator.callback_error();
+        std::string why = integrator->callback_error();
         fail(Status::failed, "CVODE could not go on at t = " + format_time(t) + ": " +
                                  sundials::flag_name(flag) +
                                  (why.empty() ? std::string() : " (" + why + ")"));
         done = true;
         break;
       }
-      if (integrator.steps_taken() > params.max_steps) {
+      if (retired_steps + integrator->steps_taken() > params.max_steps) {
         fail(Status::failed, "more than solver.max_steps = " + std::to_string(params.max_steps) +
                                  " steps by t = " + format_time(t));
         done = true;
       }
-      double* y = integrator.y();
+      double* y = integrator->y();
       while (next_output < outputs.size() && outputs[next_output] <= t) {
-        integrator.interpolate(outputs[next_output], y_out);
+        integrator->interpolate(outputs[next_output], y_out);
         result.profiles.push_back(model.profile(outputs[next_output], y_out.data()));
         ++next_output;
       }
       record(t, y);
       if (flag != CV_ROOT_RETURN) continue;
-      if (handle_events(integrator.roots_found())) done = true;
+      if (handle_events(integrator->roots_found())) done = true;
     }
   }
-  result.statistics = integrator.statistics();
+  result.statistics = add(retired, integrator->statistics());
   result.statistics.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;

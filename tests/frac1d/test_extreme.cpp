@@ -46,10 +46,14 @@ TEST(Frac1dExtreme, LongTime) {
 namespace {
 
 // Tip screen-out: pad, then a 0.3 slurry of 0.6 mm proppant (bridging below 1.8 mm) in a
-// 0.5 Pa s gel, leak-off 2e-4 m/s^0.5: the proppant front bridges at ~0.8 l, leak-off packs
-// the slurry behind the bridge, the front is arrested.
-Params tip_screenout(ScreenoutAction action) {
+// 0.5 Pa s gel, leak-off 2e-4 m/s^0.5. With the smeared (muscl) front the proppant reaches
+// the narrow tip region first and bridges at ~0.8 l, then leak-off packs the slurry behind
+// the bridge. With the sharp (front-tracking) front the pad keeps the proppant out of the
+// narrow tip, and leak-off packs the front cell first (at 156 s). Either way the front is
+// arrested.
+Params tip_screenout(ScreenoutAction action, ProppantScheme scheme = ProppantScheme::muscl) {
   Params p;
+  p.proppant_scheme = scheme;
   p.schedule = {{100.0, 0.0, 0.02}, {600.0, 0.3, 0.02}};
   p.viscosity = 0.5;
   p.leakoff_coefficient = 2e-4;
@@ -102,6 +106,31 @@ TEST(Frac1dExtreme, TipScreenoutGoesOn) {
 
 // The same with on_screenout = stop: stops at the first screen-out (the bridging) with a
 // message that says so, and keeps the history computed up to there.
+// Front tracking: the sharp front packs (c = c_max by leak-off) before it bridges; the
+// front is arrested there, the inlet pressure rises, the balances hold; and with
+// on_screenout = stop the run stops at the packing with a message naming it.
+TEST(Frac1dExtreme, TipScreenoutWithASharpFront) {
+  const Params p = tip_screenout(ScreenoutAction::keep_going, ProppantScheme::front_tracking);
+  const Result r = run(p);
+  ASSERT_EQ(r.status, Status::completed) << r.message;
+  ASSERT_TRUE(finite_history(r));
+  ASSERT_FALSE(r.screenouts.empty());
+  EXPECT_EQ(r.screenouts[0].kind, "packing");
+  const History& h = r.history;
+  std::size_t k = 0;
+  while (h.time[k] < r.screenouts[0].time) ++k;
+  EXPECT_GT(r.screenouts[0].position, 0.5 * h.length[k]);
+  EXPECT_DOUBLE_EQ(h.length.back(), h.length[k]);  // arrested
+  EXPECT_GT(h.inlet_net_pressure.back(), 1.5 * h.inlet_net_pressure[k]);
+  EXPECT_GT(r.min_width, -1e-9);
+  EXPECT_LT(r.max_concentration, p.max_concentration + 1e-6);
+  EXPECT_LT(r.volume_balance_error, 1e-10);
+  EXPECT_LT(r.proppant_balance_error, 1e-10);
+  const Result stopped = run(tip_screenout(ScreenoutAction::stop, ProppantScheme::front_tracking));
+  EXPECT_EQ(stopped.status, Status::screened_out);
+  EXPECT_NE(stopped.message.find("screen-out (packing"), std::string::npos) << stopped.message;
+}
+
 TEST(Frac1dExtreme, TipScreenoutStops) {
   const Result r = run(tip_screenout(ScreenoutAction::stop));
   EXPECT_EQ(r.status, Status::screened_out);

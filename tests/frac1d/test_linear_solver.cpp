@@ -74,6 +74,8 @@ TEST(BorderedBand, MatchesDenseSolve) {
       dense[i][j] = SM_ELEMENT_B(band.get(), i, j);
     }
   suspension::frac1d::LowRankCoupling coupling;
+  coupling.u.resize(2);
+  coupling.v.resize(2);
   for (auto& u : coupling.u) {
     u.resize(n);
     for (double& v : u) v = uni(rng);

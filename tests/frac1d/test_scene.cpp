@@ -172,9 +172,12 @@ TEST(Frac1dScene, ResultFile) {
   ASSERT_EQ(f.list("/profiles").size(), 4u);
   for (int k = 0; k < 4; ++k) {
     const std::string g = "/profiles/" + std::to_string(k);
-    EXPECT_EQ(f.read_doubles(g + "/x").size(), 60u);
-    EXPECT_EQ(f.read_doubles(g + "/width").size(), 60u);
-    EXPECT_EQ(f.read_doubles(g + "/concentration").size(), 60u);
+    // Front tracking: the pad zone's cells until the slurry's zone is born at 50 s, then all
+    // 60 (profiles at 10, 50, 100, 500 s).
+    const std::size_t cells = f.read_doubles(g + "/x").size();
+    EXPECT_EQ(cells == 60u, k >= 2) << cells;
+    EXPECT_EQ(f.read_doubles(g + "/width").size(), cells);
+    EXPECT_EQ(f.read_doubles(g + "/concentration").size(), cells);
     EXPECT_TRUE(f.exists(g + "/net_pressure"));
   }
   EXPECT_EQ(f.attribute_double("/profiles/3", "time"), 500.0);

@@ -23,6 +23,12 @@ enum class ScreenoutAction { keep_going, stop };
 // length l, and the front speed that depends on the tip cell): `bordered` keeps them
 // exactly (banded LU + rank-2 Woodbury correction), `banded` drops them (band only).
 enum class JacobianMode { bordered, banded };
+// How proppant is transported (frac1d/README.md "Proppant scheme"): `front_tracking` (scene
+// value `front-tracking`) puts every concentration front of the schedule on a mesh face that
+// moves with the slurry (second order on pad-then-slurry schedules); `muscl` is the one-zone
+// scaled grid with van Leer limited upwinding, which smears the fronts over cells (kept for
+// comparison; order ~0.65 on a pad-then-slurry schedule).
+enum class ProppantScheme { front_tracking, muscl };
 
 struct Params {
   // fracture
@@ -52,6 +58,7 @@ struct Params {
                                // of the first stage
   long max_steps = 200000;     // CVODE internal steps over the whole run
   JacobianMode jacobian = JacobianMode::bordered;
+  ProppantScheme proppant_scheme = ProppantScheme::front_tracking;
   double closed_width = 1.0e-7;  // a cell narrower than this is closed: its leak-off fades
                                  // out and c is taken as M over this width [m]
   double bridging_ramp = 0.1;  // proppant passes fully for w >= (1 + ramp) k d_p [-]

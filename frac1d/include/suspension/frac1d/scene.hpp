@@ -14,7 +14,7 @@
 //   output:    {times: [s, ...]}
 //   solver:    {cells (200), rtol (1e-6), atol (1e-10), start_time: s (1e-3 x first stage),
 //               max_steps (200000), jacobian: bordered|banded, closed_width: m (1e-7),
-//               bridging_ramp: - (0.1)}
+//               bridging_ramp: - (0.1), proppant_scheme: front-tracking|muscl}
 //   name: a label for reports (default: the file's stem)
 #pragma once
 
