@@ -1,6 +1,6 @@
 // frac1d: a PKN fracture carrying proppant, on SUNDIALS CVODE (issue 4).
 //   frac1d run [SCENE.yaml] [-o OUT.h5]     one scene, or the embedded default per closure
-//   frac1d convergence [-o DIR]              the work-precision report on Nordgren's problem
+//   frac1d convergence [-o DIR]              the work-precision report (Nordgren, pad-then-slurry)
 #include <suspension/closure.hpp>
 #include <suspension/common/atomic_file.hpp>
 #include <suspension/common/error.hpp>
@@ -183,8 +183,10 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--no-plots", no_plots, "skip the PNG plots");
   run_cmd->add_flag("-q,--quiet", quiet, "only the summary");
 
-  auto* conv = app.add_subcommand("convergence", "Work-precision report on Nordgren's problem: "
-                                                 "errors of l and w(0) against wall-clock time");
+  auto* conv = app.add_subcommand("convergence", "Work-precision report on Nordgren's problem and "
+                                                 "three pad-then-slurry schedules: errors of l, "
+                                                 "w(0), p(0) and the proppant front against "
+                                                 "wall-clock time, observed orders");
   std::string conv_dir = "frac1d-convergence";
   bool quick = false;
   int repeats = 3;
@@ -204,12 +206,15 @@ int main(int argc, char** argv) {
         options.cells = {25, 50, 100, 200};
         options.rtols = {1e-6, 1e-9};
         options.repeats = 1;
+        options.front_cells = {50, 100, 200};
+        options.front_rtols = {1e-6, 1e-9};
+        options.muscl_cells = {50};
       }
       std::string command = "frac1d convergence -o " + conv_dir + (quick ? " --quick" : "") +
                             " --repeats " + std::to_string(options.repeats);
       const WorkPrecisionReport report = work_precision(options);
       std::cout << write_work_precision(report, conv_dir, command);
-      std::printf("frac1d: wrote %s/work_precision.{csv,txt,png}\n", conv_dir.c_str());
+      std::printf("frac1d: wrote %s/work_precision{,_fronts}.{csv,txt,png}\n", conv_dir.c_str());
     }
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
