@@ -12,7 +12,7 @@ suspension_add_test(frac1d_tests
 target_include_directories(frac1d_tests PRIVATE ${PROJECT_SOURCE_DIR}/frac1d/src)
 
 suspension_add_test(frac1d_extreme_tests
-  SOURCES test_leakoff.cpp test_extreme.cpp
+  SOURCES test_leakoff.cpp test_extreme.cpp test_front.cpp
   LIBRARIES suspension::frac1d_io
   LABELS frac1d
   TIMEOUT 300)

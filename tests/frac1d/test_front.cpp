@@ -1,0 +1,212 @@
+// The proppant front resolved (issue 17): on pad-then-slurry schedules the front-tracking
+// scheme converges at second order in l(T), w(0,T), p(0,T) and the front position; it
+// agrees with an independent reference (the old muscl scheme on 100..1600 cells,
+// extrapolated with its own measured order); each zone keeps its injected concentration
+// exactly (no leak-off); the scene key solver.proppant_scheme chooses the scheme.
+#include <gtest/gtest.h>
+
+#include <suspension/frac1d/convergence.hpp>
+
+#include <cmath>
+
+#include "cases.hpp"
+
+using namespace frac1d_test;
+
+namespace {
+
+FrontCase named(const std::string& name) {
+  for (const FrontCase& c : front_cases())
+    if (c.name == name) return c;
+  ADD_FAILURE() << "no case " << name;
+  return {};
+}
+
+struct Values {
+  double l, w0, p0, front;
+};
+
+Values at_end(const Params& p) {
+  const Result r = run(p);
+  EXPECT_EQ(r.status, Status::completed) << r.message;
+  const History& h = r.history;
+  return {h.length.back(), h.inlet_width.back(), h.inlet_net_pressure.back(),
+          h.proppant_front.back()};
+}
+
+// Observed orders log2(|f_N - f_2N| / |f_2N - f_4N|) on N = 50, 100, 200 at rtol 1e-9 (the
+// time error ~1e-8 is far below the differences, >= 1e-7).
+Values observed_orders(const FrontCase& c) {
+  const Values a = at_end(front_case_params(c, 50, 1e-9, ProppantScheme::front_tracking));
+  const Values b = at_end(front_case_params(c, 100, 1e-9, ProppantScheme::front_tracking));
+  const Values d = at_end(front_case_params(c, 200, 1e-9, ProppantScheme::front_tracking));
+  const auto order = [](double x, double y, double z) { return std::log2(std::abs(x - y) / std::abs(y - z)); };
+  return {order(a.l, b.l, d.l), order(a.w0, b.w0, d.w0), order(a.p0, b.p0, d.p0),
+          order(a.front, b.front, d.front)};
+}
+
+}  // namespace
+
+// The issue's case (pad 50 s, then c = 0.4, Maron-Pierce c* = 0.77, no leak-off): order >= 1.8
+// in all four quantities (measured 1.96, 1.88, 1.88, 2.00; the muscl scheme: ~0.65).
+TEST(Frac1dFront, SecondOrderWithoutLeakoff) {
+  const Values p = observed_orders(named("pad-slurry"));
+  EXPECT_GE(p.l, 1.8);
+  EXPECT_GE(p.w0, 1.8);
+  EXPECT_GE(p.p0, 1.8);
+  EXPECT_GE(p.front, 1.8);
+}
+
+// Two slurry stages of different c (0.2, then 0.4): two tracked fronts; order >= 1.8
+// (measured 1.95, 2.12, 2.12, 2.07).
+TEST(Frac1dFront, SecondOrderWithTwoSlurries) {
+  const Values p = observed_orders(named("pad-two-slurries"));
+  EXPECT_GE(p.l, 1.8);
+  EXPECT_GE(p.w0, 1.8);
+  EXPECT_GE(p.p0, 1.8);
+  EXPECT_GE(p.front, 1.8);
+}
+
+// Carter leak-off (C_L = 1e-5): the front is still sharp, but the order is that of the
+// leak-off near the tip, which the front does not cause: the same schedule without proppant
+// converges at ~1.05 in l (README "Limits"). Measured 1.58, 1.32, 1.32, 1.16; asserted >= 1.1
+// (so that a regression to the smeared front, ~0.6, fails), and the front tracking error at
+// 50 cells is >= 10x below the muscl scheme's (measured 30x in l against the reference of the
+// convergence report).
+TEST(Frac1dFront, CarterLeakoffOrderIsTheLeakoffTips) {
+  const FrontCase c = named("pad-slurry-carter");
+  const Values p = observed_orders(c);
+  EXPECT_GE(p.l, 1.1);
+  EXPECT_GE(p.w0, 1.1);
+  EXPECT_GE(p.front, 1.1);
+  const Values fine = at_end(front_case_params(c, 200, 1e-9, ProppantScheme::front_tracking));
+  const Values tracked = at_end(front_case_params(c, 50, 1e-8, ProppantScheme::front_tracking));
+  const Values smeared = at_end(front_case_params(c, 50, 1e-8, ProppantScheme::muscl));
+  EXPECT_GT(relative(smeared.l, fine.l), 5.0 * relative(tracked.l, fine.l));
+  EXPECT_GT(relative(smeared.front, fine.front), 10.0 * relative(tracked.front, fine.front));
+}
+
+// The independent reference for the issue's case: the old (muscl) scheme at 400, 800 and
+// 1600 cells (rtol 1e-9; 33, 111 and 338 s), extrapolated by Aitken's delta-squared with its
+// own observed order (0.67, 0.73, 0.63 for l, w0, front), frac1d/results/
+// pad_slurry_muscl_reference.txt. Its uncertainty is the change of that extrapolation from
+// 200-400-800 to 400-800-1600: 3.2e-5 (l), 3.8e-6 (w0, p0), 2.7e-4 (front). The front-tracking
+// solution (200 cells, rtol 1e-9, its own error ~2e-6) agrees to 1.5e-5 (l; measured 8.6e-6
+// against the converged front tracking), 1e-5 (w0, p0; 4.4e-6) and 1e-4 (front; 3.0e-5).
+TEST(Frac1dFront, AgreesWithTheExtrapolatedMusclReference) {
+  const Values ref{116.89349628, 0.0080615955697, 5037968.467 * 0.0080615955697 / 0.008060749547,
+                   90.699719078};
+  const Values v = at_end(front_case_params(named("pad-slurry"), 200, 1e-9,
+                                            ProppantScheme::front_tracking));
+  EXPECT_LT(relative(v.l, ref.l), 1.5e-5);
+  EXPECT_LT(relative(v.w0, ref.w0), 1e-5);
+  EXPECT_LT(relative(v.p0, ref.p0), 1e-5);
+  EXPECT_LT(relative(v.front, ref.front), 1e-4);
+}
+
+// At the default resolution and tolerances (200 cells, rtol 1e-6, atol 1e-10) the three cases
+// are within 1e-4 (l, w0, p0) and 1e-3 (front) of their converged values (the Richardson limits
+// of frac1d/results/work_precision_fronts.txt). Measured: 1.3e-6 / 4.9e-7 / 1.3e-6 (pad-slurry),
+// 7.8e-5 / 6.5e-6 / 4.0e-5 (Carter), 1.6e-6 / 3.8e-7 / 3.5e-7 (two slurries).
+TEST(Frac1dFront, DefaultResolutionIsAccurate) {
+  struct Case {
+    const char* name;
+    Values reference;
+  };
+  for (const Case& k : {Case{"pad-slurry", {116.894505, 0.008061630893, 5038519.308, 90.70243909}},
+                        Case{"pad-slurry-carter", {103.0874476, 0.007285228783, 4553267.99, 92.45414487}},
+                        Case{"pad-two-slurries", {128.0137341, 0.007616547826, 4760342.391, 102.3952401}}}) {
+    FrontCase c = named(k.name);
+    const Values v = at_end(c.params);  // the defaults: front tracking, 200 cells, rtol 1e-6
+    EXPECT_LT(relative(v.l, k.reference.l), 1e-4) << k.name;
+    EXPECT_LT(relative(v.w0, k.reference.w0), 1e-4) << k.name;
+    EXPECT_LT(relative(v.p0, k.reference.p0), 1e-4) << k.name;
+    EXPECT_LT(relative(v.front, k.reference.front), 1e-3) << k.name;
+  }
+}
+
+// Without leak-off each zone keeps its injected concentration exactly: the profile holds 0
+// (pad) and 0.4 (slurry) only, to 1e-12 (the muscl scheme smears values in between); the
+// front is on a face; each interface adds one unknown (the position), and the volume and
+// proppant balances hold to round-off.
+TEST(Frac1dFront, ZonesKeepTheirConcentration) {
+  Params p = front_case_params(named("pad-slurry"), 60, 1e-8, ProppantScheme::front_tracking);
+  p.output_times = {100.0, 500.0};
+  const Result r = run(p);
+  ASSERT_EQ(r.status, Status::completed) << r.message;
+  EXPECT_EQ(r.statistics.unknowns, 1 + 2 * 60 + 2);  // M_in, (V, M) per cell, s_1, l
+  for (const Profile& pr : r.profiles) {
+    int pad = 0, slurry = 0;
+    for (double c : pr.concentration) {
+      if (std::abs(c) < 1e-12) ++pad;
+      else if (std::abs(c - 0.4) < 1e-12) ++slurry;
+    }
+    EXPECT_EQ(pad + slurry, 60) << pr.time;
+    EXPECT_GT(pad, 0);
+    EXPECT_GT(slurry, 0);
+  }
+  EXPECT_LT(r.volume_balance_error, 1e-12);
+  EXPECT_LT(r.proppant_balance_error, 1e-12);
+  EXPECT_GE(r.min_concentration, 0.0);
+  EXPECT_LE(r.max_concentration, 0.4 * (1 + 10 * p.rtol));  // raw state, every step (BDF)
+
+  p.proppant_scheme = ProppantScheme::muscl;
+  const Result smeared = run(p);
+  int between = 0;
+  for (double c : smeared.profiles.back().concentration) between += c > 0.01 && c < 0.39;
+  EXPECT_GE(between, 2);  // the limited scheme spreads the front over cells
+}
+
+// The scene key: solver.proppant_scheme front-tracking (default) | muscl; a bad value names
+// the key and the allowed values.
+TEST(Frac1dFront, SceneKey) {
+  const std::string base =
+      "injection: {rate: 0.02, schedule: [{until: 10.0}, {until: 20.0, concentration: 0.3}]}\n";
+  EXPECT_EQ(read_scene_text(base, "a.yaml").params.proppant_scheme, ProppantScheme::front_tracking);
+  EXPECT_EQ(read_scene_text(base + "solver: {proppant_scheme: muscl}\n", "b.yaml")
+                .params.proppant_scheme,
+            ProppantScheme::muscl);
+  try {
+    read_scene_text(base + "solver: {proppant_scheme: weno}\n", "c.yaml");
+    FAIL() << "no error";
+  } catch (const suspension::InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("solver.proppant_scheme"), std::string::npos) << what;
+    EXPECT_NE(what.find("weno"), std::string::npos) << what;
+    EXPECT_NE(what.find("muscl"), std::string::npos) << what;
+  }
+}
+
+// The stiff and extreme schedules with the front tracked: c0 = 0.75 just below c* = 0.77
+// after a pad (mu_r jumps x1482 across the front) completes, balanced; a zero pad (slurry
+// from t = 0) is one zone; a schedule that returns to the pad concentration makes a zone
+// for each change.
+TEST(Frac1dFront, StiffAndExtremeSchedules) {
+  Params p = nordgren_case(100, 1e-6);
+  p.schedule = {{30.0, 0.0, 0.02}, {100.0, 0.75, 0.02}};
+  p.max_concentration = 0.76;
+  p.closure = law("maron-pierce", 0.77, 0.76);
+  p.bridging_factor = 0.0;
+  p.atol = 1e-10;
+  p.start_time = 0.0;
+  const Result stiff = run(p);
+  ASSERT_EQ(stiff.status, Status::completed) << stiff.message;
+  EXPECT_LT(stiff.volume_balance_error, 1e-12);
+  EXPECT_LT(stiff.proppant_balance_error, 1e-12);
+  EXPECT_LT(stiff.max_concentration, 0.75 * (1 + 10 * p.rtol));  // raw state (BDF)
+  EXPECT_GT(stiff.history.proppant_front.back(), 0.1 * stiff.history.length.back());
+
+  p.schedule = {{100.0, 0.75, 0.02}};  // zero pad
+  const Result no_pad = run(p);
+  ASSERT_EQ(no_pad.status, Status::completed) << no_pad.message;
+  EXPECT_EQ(no_pad.statistics.unknowns, 1 + 2 * 100 + 1);
+
+  p.schedule = {{20.0, 0.0, 0.02}, {50.0, 0.3, 0.02}, {80.0, 0.0, 0.02}, {100.0, 0.3, 0.02}};
+  p.max_concentration = 0.6;
+  p.closure = law("maron-pierce", 0.77, 0.6);
+  const Result pulses = run(p);
+  ASSERT_EQ(pulses.status, Status::completed) << pulses.message;
+  EXPECT_EQ(pulses.statistics.unknowns, 1 + 2 * 100 + 4);  // three interfaces and l
+  EXPECT_LT(pulses.proppant_balance_error, 1e-12);
+  EXPECT_NEAR(pulses.history.fracture_proppant.back(), 0.02 * 0.3 * 50.0, 1e-9);
+}
