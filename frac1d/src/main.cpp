@@ -214,7 +214,7 @@ int main(int argc, char** argv) {
                             " --repeats " + std::to_string(options.repeats);
       const WorkPrecisionReport report = work_precision(options);
       std::cout << write_work_precision(report, conv_dir, command);
-      std::printf("frac1d: wrote %s/work_precision{,_fronts}.{csv,txt,png}\n", conv_dir.c_str());
+      std::printf("frac1d: wrote %s/work_precision.{csv,txt,png}, work_precision_fronts.{csv,png}\n", conv_dir.c_str());
     }
   } catch (const CLI::ParseError& e) {
     return app.exit(e);

@@ -106,16 +106,16 @@ TEST(Frac1dFront, AgreesWithTheExtrapolatedMusclReference) {
 
 // At the default resolution and tolerances (200 cells, rtol 1e-6, atol 1e-10) the three cases
 // are within 1e-4 (l, w0, p0) and 1e-3 (front) of their converged values (the Richardson limits
-// of frac1d/results/work_precision_fronts.txt). Measured: 1.3e-6 / 4.9e-7 / 1.3e-6 (pad-slurry),
-// 7.8e-5 / 6.5e-6 / 4.0e-5 (Carter), 1.6e-6 / 3.8e-7 / 3.5e-7 (two slurries).
+// in frac1d/results/work_precision.txt). Measured: 1.3e-6 / 4.8e-7 / 1.3e-6 (pad-slurry),
+// 7.2e-5 / 6.4e-6 / 3.8e-5 (Carter), 1.6e-6 / 3.7e-7 / 3.6e-7 (two slurries).
 TEST(Frac1dFront, DefaultResolutionIsAccurate) {
   struct Case {
     const char* name;
     Values reference;
   };
-  for (const Case& k : {Case{"pad-slurry", {116.894505, 0.008061630893, 5038519.308, 90.70243909}},
-                        Case{"pad-slurry-carter", {103.0874476, 0.007285228783, 4553267.99, 92.45414487}},
-                        Case{"pad-two-slurries", {128.0137341, 0.007616547826, 4760342.391, 102.3952401}}}) {
+  for (const Case& k : {Case{"pad-slurry", {116.8945052, 0.008061630807, 5038519.254, 90.70243871}},
+                        Case{"pad-slurry-carter", {103.0868476, 0.007285228247, 4553267.655, 92.45434351}},
+                        Case{"pad-two-slurries", {128.0137315, 0.007616547803, 4760342.377, 102.3952409}}}) {
     FrontCase c = named(k.name);
     const Values v = at_end(c.params);  // the defaults: front tracking, 200 cells, rtol 1e-6
     EXPECT_LT(relative(v.l, k.reference.l), 1e-4) << k.name;

@@ -87,7 +87,8 @@ struct WorkPrecisionReport {
 
 WorkPrecisionReport work_precision(const WorkPrecisionOptions& options);
 // Write <dir>/work_precision.csv, work_precision.txt, work_precision.png (returns the text),
-// and with the front cases <dir>/work_precision_fronts.{csv,txt,png}.
+// and with the front cases <dir>/work_precision_fronts.{csv,png} (their table is appended
+// to work_precision.txt).
 std::string write_work_precision(const WorkPrecisionReport& report,
                                  const std::filesystem::path& dir, const std::string& command);
 
