@@ -304,8 +304,30 @@ double PknModel::tip_speed_from_fields() const {
   if (arrested_) return 0.0;
   const int tip = cells_ - 1;
   const double tip_length = dx_[tip];
-  const double w_scale = tip_face_factor * mean_width_[tip] / std::cbrt(tip_length);  // W
-  return p_.plane_strain_modulus * w_scale * w_scale * w_scale / (96.0 * mu_[tip] * p_.height);
+  const double modulus = p_.plane_strain_modulus, h = p_.height, mu = mu_[tip];
+  double w_scale = tip_face_factor * mean_width_[tip] / std::cbrt(tip_length);  // W
+  if (leakoff_ && w_scale > 0.0) {
+    // Two-term tip asymptote with Carter leak-off (README "Tip condition"): behind a tip
+    // moving at V = E' W^3/(96 mu h), q = (pi h/4) V w + 4 h C_L sqrt(V s), and lubrication
+    // gives w = W s^(1/3) (1 + a s^(1/6) - (15/8) a^2 s^(1/3) + ...), a = 3 beta/(14 W^4),
+    // beta = 2048 mu h C_L sqrt(V)/(pi E'), i.e. a = k W^(-5/2). The cell mean
+    // (3/4 + (2/3) a S^(1/6) - (9/8) a^2 S^(1/3)) W S^(1/3) fixes W (Newton).
+    const double k = (3.0 / 14.0) * 2048.0 * mu * h * p_.leakoff_coefficient / (pi * modulus) *
+                     std::sqrt(modulus / (96.0 * mu * h));
+    const double s3 = std::cbrt(tip_length), s2 = std::sqrt(tip_length);
+    const double w_mean = mean_width_[tip];
+    double w = w_scale;
+    for (int it = 0; it < 8; ++it) {
+      const double f = 0.75 * w * s3 + (2.0 / 3.0) * k * std::pow(w, -1.5) * s2 -
+                       (9.0 / 8.0) * k * k * std::pow(w, -4.0) * s3 * s3 - w_mean;
+      const double df = 0.75 * s3 - k * std::pow(w, -2.5) * s2 + 4.5 * k * k * std::pow(w, -5.0) * s3 * s3;
+      if (!(df > 0.25 * s3)) break;  // leak-off dominated: the expansion does not hold
+      w -= f / df;
+      if (!(w > 0.0)) { w = w_scale; break; }
+    }
+    w_scale = w;
+  }
+  return modulus * w_scale * w_scale * w_scale / (96.0 * mu * h);
 }
 
 void PknModel::speeds_from_fields(double* out) const {
@@ -426,6 +448,11 @@ void PknModel::rhs_from_fields(double /*t*/, const double* y, double* ydot,
         // derivative at x_f of the parabola through the three faces
         slope = -(2.0 * h0 + h1) / (h0 * (h0 + h1)) * a + (h0 + h1) / (h0 * h1) * b -
                 h0 / (h1 * (h0 + h1)) * c;
+      } else if (f >= 1) {
+        // next to the tip: the parabola through the faces either side (theta_tip = 0)
+        const double h0 = x_face_[f] - x_face_[f - 1], h1 = x_face_[f + 1] - x_face_[f];
+        const double a = exposure(y, f - 1), b = exposure(y, f), c = exposure(y, f + 1);
+        slope = -h1 / (h0 * (h0 + h1)) * a + (h1 - h0) / (h0 * h1) * b + h0 / (h1 * (h0 + h1)) * c;
       } else {
         slope = (exposure(y, f + 1) - exposure(y, f)) / (x_face_[f + 1] - x_face_[f]);
       }
