@@ -35,11 +35,12 @@ Values at_end(const Params& p) {
 }
 
 // Observed orders log2(|f_N - f_2N| / |f_2N - f_4N|) on N = 50, 100, 200 at rtol 1e-9 (the
-// time error ~1e-8 is far below the differences, >= 1e-7).
-Values observed_orders(const FrontCase& c) {
+// time error ~1e-8 is far below the differences, >= 1e-7). `finest` gets the 200-cell values.
+Values observed_orders(const FrontCase& c, Values* finest = nullptr) {
   const Values a = at_end(front_case_params(c, 50, 1e-9, ProppantScheme::front_tracking));
   const Values b = at_end(front_case_params(c, 100, 1e-9, ProppantScheme::front_tracking));
   const Values d = at_end(front_case_params(c, 200, 1e-9, ProppantScheme::front_tracking));
+  if (finest) *finest = d;
   const auto order = [](double x, double y, double z) { return std::log2(std::abs(x - y) / std::abs(y - z)); };
   return {order(a.l, b.l, d.l), order(a.w0, b.w0, d.w0), order(a.p0, b.p0, d.p0),
           order(a.front, b.front, d.front)};
@@ -67,19 +68,19 @@ TEST(Frac1dFront, SecondOrderWithTwoSlurries) {
   EXPECT_GE(p.front, 1.8);
 }
 
-// Carter leak-off (C_L = 1e-5): the front is still sharp, but the order is that of the
-// leak-off near the tip, which the front does not cause: the same schedule without proppant
-// converges at ~1.05 in l (README "Limits"). Measured 1.58, 1.32, 1.32, 1.16; asserted >= 1.1
-// (so that a regression to the smeared front, ~0.6, fails), and the front tracking error at
-// 50 cells is >= 10x below the muscl scheme's (measured 30x in l against the reference of the
-// convergence report).
+// Carter leak-off (C_L = 1e-5): the front is still sharp, but the order in l is that of the
+// leak-off near the tip, which the front does not cause (README "Tip condition", "Limits"):
+// measured 1.23 / 1.59 / 1.59 / 1.91 (l, w0, p0, front) on 50-100-200 and 1.32 / 1.61 / 1.61 /
+// 2.00 on 100-200-400, rising with N. Asserted >= 1.1 (a regression to the smeared front,
+// ~0.6, or to the one-term tip, ~1.05 on clean fluid, fails), and the front-tracking error at
+// 50 cells is >= 5x (l) and 10x (front) below the muscl scheme's (measured 25x and 190x).
 TEST(Frac1dFront, CarterLeakoffOrderIsTheLeakoffTips) {
   const FrontCase c = named("pad-slurry-carter");
-  const Values p = observed_orders(c);
+  Values fine{};
+  const Values p = observed_orders(c, &fine);
   EXPECT_GE(p.l, 1.1);
   EXPECT_GE(p.w0, 1.1);
   EXPECT_GE(p.front, 1.1);
-  const Values fine = at_end(front_case_params(c, 200, 1e-9, ProppantScheme::front_tracking));
   const Values tracked = at_end(front_case_params(c, 50, 1e-8, ProppantScheme::front_tracking));
   const Values smeared = at_end(front_case_params(c, 50, 1e-8, ProppantScheme::muscl));
   EXPECT_GT(relative(smeared.l, fine.l), 5.0 * relative(tracked.l, fine.l));
@@ -107,14 +108,14 @@ TEST(Frac1dFront, AgreesWithTheExtrapolatedMusclReference) {
 // At the default resolution and tolerances (200 cells, rtol 1e-6, atol 1e-10) the three cases
 // are within 1e-4 (l, w0, p0) and 1e-3 (front) of their converged values (the Richardson limits
 // in frac1d/results/work_precision.txt). Measured: 1.3e-6 / 4.8e-7 / 1.3e-6 (pad-slurry),
-// 7.2e-5 / 6.4e-6 / 3.8e-5 (Carter), 1.6e-6 / 3.7e-7 / 3.6e-7 (two slurries).
+// 4.1e-5 / 1.5e-6 / 6.5e-6 (Carter), 1.6e-6 / 3.7e-7 / 3.6e-7 (two slurries).
 TEST(Frac1dFront, DefaultResolutionIsAccurate) {
   struct Case {
     const char* name;
     Values reference;
   };
   for (const Case& k : {Case{"pad-slurry", {116.8945052, 0.008061630807, 5038519.254, 90.70243871}},
-                        Case{"pad-slurry-carter", {103.0868476, 0.007285228247, 4553267.655, 92.45434351}},
+                        Case{"pad-slurry-carter", {103.0863099, 0.007285227046, 4553266.904, 92.45440529}},
                         Case{"pad-two-slurries", {128.0137315, 0.007616547803, 4760342.377, 102.3952409}}}) {
     FrontCase c = named(k.name);
     const Values v = at_end(c.params);  // the defaults: front tracking, 200 cells, rtol 1e-6
