@@ -49,7 +49,7 @@ namespace {
 // 0.5 Pa s gel, leak-off 2e-4 m/s^0.5. With the smeared (muscl) front the proppant reaches
 // the narrow tip region first and bridges at ~0.8 l, then leak-off packs the slurry behind
 // the bridge. With the sharp (front-tracking) front the pad keeps the proppant out of the
-// narrow tip, and leak-off packs the front cell first (at 156 s). Either way the front is
+// narrow tip, and leak-off packs the front cell first (~155 s). Either way the front is
 // arrested.
 Params tip_screenout(ScreenoutAction action, ProppantScheme scheme = ProppantScheme::muscl) {
   Params p;
