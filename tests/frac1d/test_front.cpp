@@ -48,25 +48,21 @@ Values observed_orders(const FrontCase& c, Values* finest = nullptr) {
 
 }  // namespace
 
-// The case (pad 50 s, then c = 0.4, Maron-Pierce c* = 0.77, no leak-off): order >= 1.8
-// in all four quantities (measured 1.96, 1.88, 1.88, 2.00; the muscl scheme: ~0.65).
-TEST(Frac1dFront, SecondOrderWithoutLeakoff) {
-  const Values p = observed_orders(named("pad-slurry"));
-  EXPECT_GE(p.l, 1.8);
-  EXPECT_GE(p.w0, 1.8);
-  EXPECT_GE(p.p0, 1.8);
-  EXPECT_GE(p.front, 1.8);
+static void expect_second_order(const char* name) {
+  const Values p = observed_orders(named(name));
+  EXPECT_GE(p.l, 1.8) << name;
+  EXPECT_GE(p.w0, 1.8) << name;
+  EXPECT_GE(p.p0, 1.8) << name;
+  EXPECT_GE(p.front, 1.8) << name;
 }
 
+// The case (pad 50 s, then c = 0.4, Maron-Pierce c* = 0.77, no leak-off): order >= 1.8
+// in all four quantities (measured 1.96, 1.92, 1.92, 2.00; the muscl scheme: ~0.65).
+TEST(Frac1dFront, SecondOrderWithoutLeakoff) { expect_second_order("pad-slurry"); }
+
 // Two slurry stages of different c (0.2, then 0.4): two tracked fronts; order >= 1.8
-// (measured 1.95, 2.12, 2.12, 2.07).
-TEST(Frac1dFront, SecondOrderWithTwoSlurries) {
-  const Values p = observed_orders(named("pad-two-slurries"));
-  EXPECT_GE(p.l, 1.8);
-  EXPECT_GE(p.w0, 1.8);
-  EXPECT_GE(p.p0, 1.8);
-  EXPECT_GE(p.front, 1.8);
-}
+// (measured 1.95, 2.12, 2.12, 2.06).
+TEST(Frac1dFront, SecondOrderWithTwoSlurries) { expect_second_order("pad-two-slurries"); }
 
 // Carter leak-off (C_L = 1e-5): the front is still sharp, but the order in l is that of the
 // leak-off near the tip, which the front does not cause (README "Tip condition", "Limits"):
