@@ -1,15 +1,17 @@
-// The semi-discrete PKN model of frac1d: finite volumes on the scaled coordinate
-// xi = x/l(t) in [0, 1], plus the front position l(t) (issue 4; frac1d/README.md).
+// The semi-discrete PKN model of frac1d: finite volumes on a moving grid -- one zone on the
+// scaled coordinate xi = x/l(t) in [0, 1] (issue 4), or one zone per injected concentration
+// with the fronts on moving faces (issue 17) -- plus the boundary positions (frac1d/README.md).
 //
 // Equations (SI; one wing, fixed height h, elliptic cross-section of maximum width w):
 //   p = E' w/(2h),  A = pi h w/4,  q = -(pi h w^3/(64 mu_s(c))) dp/dx = -(pi E'/(512 mu_s)) d(w^4)/dx
 //   dA/dt + dq/dx + q_L = 0,         q_L = 2 h C_L / sqrt(t - tau(x))   (Carter)
 //   d(cA)/dt + d(cq)/dx = 0,         mu_s(c) = mu0 mu_r(c)              (closure)
-// On a cell [xi_a, xi_b], V = l int A dxi (slurry volume) and M = l int c A dxi (proppant
-// volume) obey, since the cell faces move with dx/dt = xi l':
-//   dV/dt = -[q - xi l' A]_a^b - int q_L dx,     dM/dt = -[c (q - xi l' A)]_a^b.
+// On a cell [x_a, x_b], V = int A dx (slurry volume) and M = int c A dx (proppant volume)
+// obey, since the cell faces move with dx/dt = v (xi l' on the scaled grid):
+//   dV/dt = -[q - v A]_a^b - int q_L dx,     dM/dt = -[c (q - v A)]_a^b.
 // Tip condition: the tip cell carries the PKN tip asymptote w = W (l - x)^(1/3); its volume
-// gives W, and the front speed is the fluid speed at the tip, l' = q/A|_tip = E' W^3/(96 mu h).
+// gives W, and the front speed is the fluid speed at the tip, l' = q/A|_tip = E' W^3/(96 mu h);
+// with leak-off the tip cell carries the two-term asymptote W s^(1/3) (1 + a s^(1/6) - ...).
 // Leak-off: tau(x) is tracked as the exposure time theta(xi, t) = t - tau(xi l(t)) on the
 // faces; at fixed x it grows at rate 1, so on the moving grid
 //   d theta/dt = 1 + (xi l'/l) d theta/d xi,   theta = 0 at the tip (xi = 1),
