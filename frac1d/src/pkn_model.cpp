@@ -20,6 +20,9 @@ constexpr double tip_face_factor = 4.0 / 3.0;
 // A tracked interface stops being tracked when the zone ahead of it is shorter than this
 // fraction of l (the zone would otherwise collapse onto the tip).
 constexpr double closing_zone_fraction = 1e-3;
+// Power of the tip zone's grading with leak-off (1: uniform). 1.5 measured best-robust: 2
+// and 1.75 broke the unlimited face values at 200-400 cells.
+constexpr double tip_grading = 1.5;
 
 // Centre width / mean width of a cell [s_a, s_b] (distances to the tip) on which
 // w ~ s^(1/3): the tip asymptote's shape. 1.058 in the tip cell, 1.004 in the next, and
@@ -74,8 +77,11 @@ void PknModel::layout() {
     const int end = z + 1 < zones ? zone_first_[static_cast<std::size_t>(z + 1)] : cells_;
     for (int f = first; f <= end; ++f) {
       face_zone_[static_cast<std::size_t>(f)] = f == end && z + 1 < zones ? z + 1 : z;
-      face_zeta_[static_cast<std::size_t>(f)] =
-          f == end && z + 1 < zones ? 0.0 : static_cast<double>(f - first) / (end - first);
+      const double u = static_cast<double>(f - first) / (end - first);
+      // With leak-off the tip zone's cells are graded towards the tip, zeta = 1 - (1 - u)^1.5:
+      // w^3 carries the s^(7/6) leak-off term there (README "Tip condition").
+      const double zeta = z + 1 == zones && leakoff_ ? 1.0 - std::pow(1.0 - u, tip_grading) : u;
+      face_zeta_[static_cast<std::size_t>(f)] = f == end && z + 1 < zones ? 0.0 : zeta;
     }
   }
   packed_.resize(n, 0);
@@ -496,9 +502,11 @@ void PknModel::rhs_from_fields(double /*t*/, const double* y, double* ydot,
       }
       const double a = centre - upwind, b = downwind - centre;
       double c_face;
-      if (smooth_zones()) {
-        // Front tracking: c is smooth inside a zone, so no limiter (van Leer's has a kink at
-        // a = b = 0, i.e. in every uniform zone, which stalls Newton): the kappa = 1/3
+      if (smooth_zones() && !leakoff_) {
+        // Front tracking without leak-off: c is uniform inside a zone, so no limiter (van
+        // Leer's has a kink at a = b = 0, i.e. in every uniform zone, which stalls Newton).
+        // With leak-off c varies along the zone and the limiter stays (unlimited values went
+        // negative on the graded tip cells at 800 cells). The kappa = 1/3
         // upwind-biased reconstruction, third order on the uniform cells of a zone; next to
         // an interface the slope comes from the zone's own side (linear, second order).
         c_face = upwind_across ? centre + 0.5 * b : centre + a / 6.0 + b / 3.0;

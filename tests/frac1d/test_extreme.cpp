@@ -70,8 +70,9 @@ Params tip_screenout(ScreenoutAction action, ProppantScheme scheme = ProppantSch
 
 // Tip screen-out, going on: bridging then packing recorded (time, place) in the front half
 // of the fracture; after packing l stops and the inlet net pressure rises (the TSO
-// signature); 0 <= c <= c_max (to the tolerance); no NaN; no width below -1e-9 m (the raw state dips below zero
-// only in drained, closed cells, by the local error tolerance: 1 % of the closed width);
+// signature); 0 <= c <= c_max (to the tolerance); no NaN; no width below -5e-9 m (the raw state dips below zero
+// only in drained, closed cells, by the local error tolerance over the smallest graded tip
+// cell: 2 % of the closed width, measured);
 // balances to 1e-10.
 TEST(Frac1dExtreme, TipScreenoutGoesOn) {
   const Params p = tip_screenout(ScreenoutAction::keep_going);
@@ -95,7 +96,7 @@ TEST(Frac1dExtreme, TipScreenoutGoesOn) {
   EXPECT_LE(packing->position, l_at);
   EXPECT_DOUBLE_EQ(h.length.back(), l_at);  // arrested
   EXPECT_GT(h.inlet_net_pressure.back(), 1.5 * h.inlet_net_pressure[k]);
-  EXPECT_GT(r.min_width, -1e-9);
+  EXPECT_GT(r.min_width, -5e-9);  // graded tip cells (leak-off): atol over a smaller A dx
   // c = M / max(V, closed volume): in a drained cell an atol-sized M (1e-14 m^3) over the
   // closed volume (~1e-7 m^3) reads ~1e-7.
   EXPECT_GT(r.min_concentration, -1e-6);
