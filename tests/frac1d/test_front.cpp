@@ -64,19 +64,20 @@ TEST(Frac1dFront, SecondOrderWithoutLeakoff) { expect_second_order("pad-slurry")
 // (measured 1.95, 2.12, 2.12, 2.06).
 TEST(Frac1dFront, SecondOrderWithTwoSlurries) { expect_second_order("pad-two-slurries"); }
 
-// Carter leak-off (C_L = 1e-5): the front is still sharp, but the order in l is that of the
-// leak-off near the tip, which the front does not cause (README "Tip condition", "Limits"):
-// measured 1.23 / 1.59 / 1.59 / 1.91 (l, w0, p0, front) on 50-100-200 and 1.32 / 1.61 / 1.61 /
-// 2.00 on 100-200-400, rising with N. Asserted >= 1.1 (a regression to the smeared front,
-// ~0.6, or to the one-term tip, ~1.05 on clean fluid, fails), and the front-tracking error at
-// 50 cells is >= 5x (l) and 10x (front) below the muscl scheme's (measured 25x and 190x).
-TEST(Frac1dFront, CarterLeakoffOrderIsTheLeakoffTips) {
+// Carter leak-off (C_L = 1e-5): with the two-term leak-off tip and the graded tip zone
+// (README "Tip condition") measured 1.79 / 1.88 / 1.88 / 1.94 (l, w0, p0, front) on 50-100-200
+// and 1.75 / 1.97 / 1.97 / 2.04 on 100-200-400 (2.15 in l on 200-400-800). Asserted: >= 1.7 in
+// l (the 1.8 is met from 200 cells on, not on 50-100-200), >= 1.8 in w0, p0 and the
+// front; and the front-tracking error at 50 cells is >= 5x (l) and 10x (front) below the
+// muscl scheme's (measured ~100x and ~160x).
+TEST(Frac1dFront, SecondOrderWithCarterLeakoff) {
   const FrontCase c = named("pad-slurry-carter");
   Values fine{};
   const Values p = observed_orders(c, &fine);
-  EXPECT_GE(p.l, 1.1);
-  EXPECT_GE(p.w0, 1.1);
-  EXPECT_GE(p.front, 1.1);
+  EXPECT_GE(p.l, 1.7);
+  EXPECT_GE(p.w0, 1.8);
+  EXPECT_GE(p.p0, 1.8);
+  EXPECT_GE(p.front, 1.8);
   const Values tracked = at_end(front_case_params(c, 50, 1e-8, ProppantScheme::front_tracking));
   const Values smeared = at_end(front_case_params(c, 50, 1e-8, ProppantScheme::muscl));
   EXPECT_GT(relative(smeared.l, fine.l), 5.0 * relative(tracked.l, fine.l));
@@ -104,14 +105,14 @@ TEST(Frac1dFront, AgreesWithTheExtrapolatedMusclReference) {
 // At the default resolution and tolerances (200 cells, rtol 1e-6, atol 1e-10) the three cases
 // are within 1e-4 (l, w0, p0) and 1e-3 (front) of their converged values (the Richardson limits
 // in frac1d/results/work_precision.txt). Measured: 1.3e-6 / 4.8e-7 / 1.3e-6 (pad-slurry),
-// 4.1e-5 / 1.5e-6 / 6.5e-6 (Carter), 1.6e-6 / 3.7e-7 / 3.6e-7 (two slurries).
+// 6.0e-6 / 4.8e-7 / 8.1e-6 (Carter), 1.6e-6 / 3.7e-7 / 3.6e-7 (two slurries).
 TEST(Frac1dFront, DefaultResolutionIsAccurate) {
   struct Case {
     const char* name;
     Values reference;
   };
   for (const Case& k : {Case{"pad-slurry", {116.8945052, 0.008061630807, 5038519.254, 90.70243871}},
-                        Case{"pad-slurry-carter", {103.0863099, 0.007285227046, 4553266.904, 92.45440529}},
+                        Case{"pad-slurry-carter", {103.0860931, 0.007285226982, 4553266.864, 92.45441178}},
                         Case{"pad-two-slurries", {128.0137315, 0.007616547803, 4760342.377, 102.3952409}}}) {
     FrontCase c = named(k.name);
     const Values v = at_end(c.params);  // the defaults: front tracking, 200 cells, rtol 1e-6
