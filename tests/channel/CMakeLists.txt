@@ -3,6 +3,7 @@
 # end (killed with SIGTERM and SIGKILL, then resumed).
 suspension_add_test(channel_tests
   SOURCES mock_simulation.cpp test_support.cpp test_driver.cpp test_snapshots.cpp test_report.cpp
+          test_disc_density.cpp
   LIBRARIES suspension::channel suspension::common
   LABELS channel
   TIMEOUT 120)

@@ -94,6 +94,15 @@ void expect_same_results(const std::filesystem::path& a, const std::filesystem::
     const double x = fa.read_scalar(name), y = fb.read_scalar(name);
     EXPECT_EQ(std::memcmp(&x, &y, sizeof x), 0) << name << ": " << x << " vs " << y;
   }
+  // Runs with discs: the hydrodynamic radius (its accumulator is in the checkpoint).
+  EXPECT_EQ(fa.exists("/result/hydrodynamic_radius"), fb.exists("/result/hydrodynamic_radius"));
+  if (fa.exists("/result/hydrodynamic_radius") && fb.exists("/result/hydrodynamic_radius")) {
+    for (const char* name : {"/result/hydrodynamic_radius", "/result/hydrodynamic_radius_stderr",
+                             "/result/effective_concentration"}) {
+      const double x = fa.read_scalar(name), y = fb.read_scalar(name);
+      EXPECT_EQ(std::memcmp(&x, &y, sizeof x), 0) << name << ": " << x << " vs " << y;
+    }
+  }
 }
 
 channel::RunControl quiet_control(const std::filesystem::path& output) {

@@ -8,6 +8,7 @@ add_library(suspension_channel STATIC
   run_options.cpp
   series.cpp
   profile_accumulator.cpp
+  disc_density.cpp
   estimator.cpp
   result_file.cpp
   h5md_writer.cpp

@@ -18,6 +18,7 @@
 #include <optional>
 
 #include "estimator.hpp"
+#include "disc_density.hpp"
 #include "h5md_writer.hpp"
 #include "pictures.hpp"
 #include "profile_accumulator.hpp"
@@ -122,6 +123,7 @@ class Driver {
   ChannelConstants constants_;
   Series series_;
   ProfileAccumulator profile_;
+  DiscDensityAccumulator density_;  // runs with discs: the hydrodynamic radius (passive)
   std::optional<H5mdWriter> snapshots_;
   double wall_before_ = 0;  // wall seconds of the earlier segments
   double cpu_before_ = 0;   // CPU seconds of the earlier segments (NaN: not recorded)
@@ -150,6 +152,13 @@ void Driver::build(std::optional<int> checkpoint_threads) {
   scene.finish();  // unknown keys: errors, after both the driver and the method have read theirs
   constants_ = sim_->constants();
   if (!(constants_.length > 0)) throw Error("method '" + options_.method + "' reports a channel width L <= 0");
+  if (constants_.discs > 0 && constants_.particle_distance > 0 && constants_.disc_ring_radius > 0) {
+    DiscDensityGeometry g;
+    g.length = constants_.length;
+    g.distance = constants_.particle_distance;
+    g.ring_radius = constants_.disc_ring_radius;
+    density_ = DiscDensityAccumulator(g);
+  }
 }
 
 void Driver::open_snapshots(std::int64_t committed_frames) {
@@ -225,6 +234,10 @@ RunOutcome Driver::resume(const std::filesystem::path& result) {
     sim_->read_checkpoint(f, "/checkpoint/simulation");
     series_ = Series::read(f, "/series");
     profile_ = ProfileAccumulator::read(f, "/checkpoint/profile");
+    // Result files of earlier commits have no density accumulator: it starts empty.
+    if (density_.enabled() && f.exists("/checkpoint/disc_density")) {
+      density_ = DiscDensityAccumulator::read(f, "/checkpoint/disc_density");
+    }
     wall_before_ = f.attribute_double(d, "wall_seconds");
     cpu_before_ = f.has_attribute(d, "cpu_seconds") ? f.attribute_double(d, "cpu_seconds")
                                                      : std::numeric_limits<double>::quiet_NaN();
@@ -250,6 +263,9 @@ void Driver::take_sample() {
   if (profile_.bins() == 0) profile_ = ProfileAccumulator(constants_.length, options_.profile_bins);
   sim_->add_to_profile(profile_.current());
   profile_.end_sample(static_cast<std::int64_t>(series_.size()) - 1);
+  // The density measurement reads a snapshot: it never changes the simulation's state.
+  const auto index = static_cast<std::int64_t>(series_.size()) - 1;
+  if (density_.due(index)) density_.add(index, sim_->snapshot());
 }
 
 bool Driver::target_reached(const Estimates& e) const {
@@ -355,7 +371,18 @@ void Driver::write(const std::string& status, const std::string& message, Estima
     analysis_error_ += std::string(analysis_error_.empty() ? "" : "; ") + "profile: " + e.what();
     profile.reset();
   }
-  const ResultContent content{options_,
+  std::optional<HydrodynamicRadius> hydrodynamic;
+  if (density_.enabled()) {
+    // The steady window of v_av; before it is known, the second half of the series.
+    const auto first = estimates.steady_start_sample >= 0 ? estimates.steady_start_sample
+                                                          : static_cast<std::int64_t>(series_.size() / 2);
+    try {
+      hydrodynamic = density_.estimate(first);
+    } catch (const Error& e) {
+      analysis_error_ += std::string(analysis_error_.empty() ? "" : "; ") + "disc density: " + e.what();
+    }
+  }
+  ResultContent content{options_,
                               scene_text_,
                               scene_name_,
                               threads_,
@@ -373,6 +400,8 @@ void Driver::write(const std::string& status, const std::string& message, Estima
                               target_reached_,
                               analysis_error_,
                               cpu()};
+  if (density_.enabled()) content.disc_density = &density_;
+  if (hydrodynamic) content.hydrodynamic = &*hydrodynamic;
   write_result_file(output_, content);
   last_checkpoint_ = Clock::now();
 }

@@ -6,6 +6,7 @@
 #include <suspension/common/hdf5.hpp>
 
 #include <cmath>
+#include <numbers>
 
 namespace suspension::channel {
 namespace {
@@ -90,6 +91,56 @@ void write_profile(h5::File& f, const ResultContent& c) {
   }
 }
 
+// "What c means" (issue 12): the nominal c of the discs' count and radius beside the
+// effective c_eff = N_p pi R_h^2 / L^2 of the measured hydrodynamic radius R_h.
+void write_hydrodynamic(h5::File& f, const ResultContent& c) {
+  const auto& k = c.constants;
+  const std::string r = "/result";
+  const double area = k.length * k.length;
+  const double nominal = k.discs > 0 ? static_cast<double>(k.discs) * std::numbers::pi * k.disc_radius * k.disc_radius / area : 0.0;
+  f.write_scalar(r + "/concentration", nominal, "1 (nominal area fraction N_p pi R^2 / L^2)");
+  if (k.discs == 0 || !c.hydrodynamic) {
+    f.write_scalar(r + "/effective_concentration", 0.0, "1 (N_p pi R_h^2 / L^2; no discs)");
+    return;
+  }
+  const auto& h = *c.hydrodynamic;
+  const double a = k.particle_distance;
+  const double ceff = static_cast<double>(k.discs) * std::numbers::pi * h.radius * h.radius / area;
+  f.write_scalar(r + "/hydrodynamic_radius", h.radius / a,
+                 "a (Gibbs dividing radius of the fluid density around the disc centres)");
+  f.write_scalar(r + "/hydrodynamic_radius_stderr", h.radius_stderr / a, "a (jackknife over blocks)");
+  f.write_scalar(r + "/effective_concentration", ceff, "1 (N_p pi R_h^2 / L^2)");
+  f.write_scalar(r + "/effective_concentration_stderr", 2.0 * ceff * h.radius_stderr / h.radius, "1");
+  f.set_attribute(r, "hydrodynamic_radius_reliable", static_cast<std::int64_t>(h.reliable));
+  f.set_attribute(r, "hydrodynamic_radius_note", h.note);
+  const std::string d = "/disc_density";
+  f.create_group(d);
+  std::vector<double> r_in_a(h.r.size());
+  for (std::size_t i = 0; i < h.r.size(); ++i) r_in_a[i] = h.r[i] / a;
+  f.write(d + "/r", r_in_a, "a (distance from a disc centre, bin centre)");
+  f.write(d + "/g", h.g, "1 (fluid number density / bulk density, pooled over discs, Voronoi cells, out of the wall bands)");
+  const auto& g = c.disc_density->geometry();
+  parameter(f, d, "bulk_density", h.bulk_density, "fluid particles per model length^2 (n_b, far region)");
+  parameter(f, d, "bulk_area_fraction", h.bulk_area_fraction, "1 (far region / L^2)");
+  parameter(f, d, "measurements", h.measurements, "density measurements in the window");
+  parameter(f, d, "jackknife_groups", h.groups, "groups of consecutive blocks");
+  parameter(f, d, "ring_radius", g.ring_radius / a, "a (outer ring R + ring_offset)");
+  parameter(f, d, "nominal_radius", k.disc_radius / a, "a (R)");
+  parameter(f, d, "integration_radius", g.ring_radius / a + g.window, "a (r_max = ring radius + window)");
+  parameter(f, d, "average_from", g.ring_radius / a + g.average_from,
+            "a (pi R_h^2 = mean running Gibbs area over (this, r_max])");
+  parameter(f, d, "wall_band", g.wall_band, "a (points this close to a wall plane left out)");
+  parameter(f, d, "bin_width", g.bin_width, "a");
+  parameter(f, d, "ghost_spacing", g.ghost_spacing, "a (ghost grid measuring the accessible areas)");
+  parameter(f, d, "interval", c.disc_density->interval(), "samples between density measurements");
+  parameter(f, d, "block_samples", c.disc_density->block_samples(), "samples per block");
+  f.set_attribute(d, "first_sample", c.estimates.steady_start_sample);
+  f.set_attribute(d, "estimator",
+                  "pi R_h^2 n_b = integral_0^r_max (n_b - n(r)) 2 pi r dr; n(r)/n_b = g(r) per bin from the fluid "
+                  "count over a ghost-grid (ideal gas) count in each disc's Voronoi cell out of the wall bands; "
+                  "n_b in the region farther than r_max from every disc; error: delete-one-group jackknife");
+}
+
 void write_results(h5::File& f, const ResultContent& c) {
   const auto& e = c.estimates;
   const std::string r = "/result";
@@ -131,6 +182,8 @@ void write_results(h5::File& f, const ResultContent& c) {
   f.set_attribute(r, "analysis_error", c.analysis_error);
   f.set_attribute(r, "reynolds_definition", "Re = rho_s v_av L / mu_s (mu_s from eq. 5) = 12 v_av^2 / (g L)");
 
+  write_hydrodynamic(f, c);
+
   const std::string pf = "/performance";
   f.create_group(pf);
   const double steps = static_cast<double>(c.simulation.step_count());
@@ -157,6 +210,7 @@ void write_checkpoint(h5::File& f, const ResultContent& c) {
   f.set_attribute(d, "snapshot_frames", c.snapshot_frames);
   f.set_attribute(d, "threads", static_cast<std::int64_t>(c.threads));
   c.profile.write(f, "/checkpoint/profile");
+  if (c.disc_density) c.disc_density->write(f, "/checkpoint/disc_density");
   f.create_group("/checkpoint/simulation");
   c.simulation.write_checkpoint(f, "/checkpoint/simulation");
 }

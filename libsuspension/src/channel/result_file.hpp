@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <string>
 
+#include "disc_density.hpp"
 #include "estimator.hpp"
 #include "profile_accumulator.hpp"
 #include "series.hpp"
@@ -39,6 +40,10 @@ struct ResultContent {
   bool target_reached = false;
   std::string analysis_error;  // empty, or why the estimates could not be made
   double cpu_seconds = 0;      // CPU seconds of computing, all segments (NaN: not recorded)
+  // Runs with discs: the density accumulator (checkpoint) and its estimate over the steady
+  // window (disc_density.hpp); null without discs.
+  const DiscDensityAccumulator* disc_density = nullptr;
+  const HydrodynamicRadius* hydrodynamic = nullptr;
 };
 
 // Write the whole file atomically (temporary file + rename). On an exception the old

@@ -49,6 +49,10 @@ struct ChannelConstants {
   double time_unit = 0;     // t* = 2 pi sqrt(m a / 6 f)
   double reference_viscosity = 0;  // SPH: the model's input viscosity; PD: 0 (unknown a priori)
   std::int64_t fluid_particles = 0, discs = 0;
+  // The geometry the driver's disc-density measurement needs (channel/disc_density.hpp).
+  double particle_distance = 0;  // a (the equilibrium distance of eq. 6 at this resolution)
+  double disc_radius = 0;        // nominal R (c = pi R^2 N_p / L^2); 0 without discs
+  double disc_ring_radius = 0;   // radius of the outer ring of members, R + ring_offset
 };
 
 // Positions for a picture or an H5MD snapshot.
