@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -179,4 +180,86 @@ TEST(Placement, LatticeAtPointSixAndItsLimit) {
   EXPECT_EQ(rigid::resolve_placement(rigid::Placement::automatic, 0.45), rigid::Placement::lattice);
   EXPECT_EQ(rigid::placement_from_name("lattice"), rigid::Placement::lattice);
   EXPECT_THROW(rigid::placement_from_name("hex"), Error);
+}
+
+// ring_offset (issue 12): the rings move to R_r = R + ring_offset, Fig. 1's spacings kept
+// (inner ring a inside the outer, central particles a apart); mass and inertia stay those
+// of the nominal R; offset 0 is the paper's shape to the bit.
+TEST(DiscShape, RingOffsetMovesTheRingsNotTheMass) {
+  const auto paper = rigid::make_disc_shape(radius, a, 2.0);
+  const auto same = rigid::make_disc_shape(radius, a, 2.0, 0.0);
+  EXPECT_EQ(paper.offset_x, same.offset_x);
+  EXPECT_EQ(paper.ring_radius, radius);
+  const auto moved = rigid::make_disc_shape(radius, a, 2.0, -0.5 * a);
+  EXPECT_DOUBLE_EQ(moved.ring_radius, radius - 0.5 * a);
+  EXPECT_EQ(moved.outer, static_cast<int>(std::lround(2 * std::numbers::pi * (radius - 0.5 * a) / a)));
+  EXPECT_EQ(moved.outer, 58);  // round(2 pi 9.3)
+  EXPECT_EQ(moved.inner, static_cast<int>(std::lround(2 * std::numbers::pi * (radius - 1.5 * a) / a)));
+  EXPECT_NEAR(std::hypot(moved.offset_x[0], moved.offset_y[0]), radius - 0.5 * a, 1e-12);
+  const auto first_inner = static_cast<std::size_t>(moved.outer);
+  EXPECT_NEAR(std::hypot(moved.offset_x[first_inner], moved.offset_y[first_inner]), radius - 1.5 * a, 1e-12);
+  EXPECT_EQ(moved.mass, paper.mass);
+  EXPECT_EQ(moved.inertia, paper.inertia);
+  EXPECT_THROW(rigid::make_disc_shape(radius, a, 2.0, -(radius - 1.9 * a)), Error);  // no room for the inner ring
+}
+
+// packed (issue 12): random dense configurations by compression. At c = 0.6 (76 discs at
+// R = L/20, gap a, clearance a, the §3 geometry) every pair keeps 2R + gap and every
+// centre the clearance (tolerance 1e-12: the algorithm ends only when no pair is closer
+// than 2R + gap); the same seed gives the same bits, another seed another configuration
+// (differing in every disc, not a relabelling: the sorted x differ by more than a).
+TEST(Placement, PackedAtPointSixHasNoOverlapAndDiffersBetweenSeeds) {
+  const ChannelBox box = channel();
+  rigid::PlacementRule rule{radius, a, a};
+  particles::Random r1(21), r2(21), r3(22);
+  const auto p1 = rigid::place_packed(box, discs_for(0.6), rule, r1);
+  const auto p2 = rigid::place_packed(box, discs_for(0.6), rule, r2);
+  const auto p3 = rigid::place_packed(box, discs_for(0.6), rule, r3);
+  ASSERT_EQ(p1.size(), 76u);
+  expect_valid(p1, rule, box);
+  expect_valid(p3, rule, box);
+  for (std::size_t k = 0; k < p1.size(); ++k) {
+    EXPECT_EQ(p1[k].x, p2[k].x);
+    EXPECT_EQ(p1[k].y, p2[k].y);
+  }
+  auto sorted_x = [](const std::vector<rigid::DiscCentre>& p) {
+    std::vector<double> x;
+    for (const auto& c : p) x.push_back(c.x);
+    std::sort(x.begin(), x.end());
+    return x;
+  };
+  const auto x1 = sorted_x(p1), x3 = sorted_x(p3);
+  double differ = 0;
+  for (std::size_t k = 0; k < x1.size(); ++k) differ = std::max(differ, std::abs(x1[k] - x3[k]));
+  EXPECT_GT(differ, a);
+  // Not a lattice, nor the compression's contact network (every disc at exactly 2R + gap
+  // from a neighbour): the nearest-neighbour distances scatter by more than a.
+  std::vector<double> nearest;
+  for (std::size_t i = 0; i < p1.size(); ++i) {
+    double best = 1e300;
+    for (std::size_t j = 0; j < p1.size(); ++j) {
+      if (i == j) continue;
+      best = std::min(best, std::hypot(box.minimum_image(p1[i].x - p1[j].x), p1[i].y - p1[j].y));
+    }
+    nearest.push_back(best);
+  }
+  const auto [lo, hi] = std::minmax_element(nearest.begin(), nearest.end());
+  EXPECT_GT(*hi - *lo, a);
+  EXPECT_EQ(rigid::placement_from_name("packed"), rigid::Placement::packed);
+  EXPECT_EQ(rigid::resolve_placement(rigid::Placement::packed, 0.1), rigid::Placement::packed);
+}
+
+// Beyond what the discs can reach (c = 0.85 with gap a: above random close packing once
+// the gap is counted), a clear error naming the jam; never overlapping discs.
+TEST(Placement, PackedFailsClearlyWhenTheDiscsJam) {
+  const ChannelBox box = channel();
+  rigid::PlacementRule rule{radius, a, a};
+  particles::Random rng(5);
+  try {
+    rigid::place_packed(box, discs_for(0.85), rule, rng);
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("jammed"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("lower the concentration"), std::string::npos) << e.what();
+  }
 }

@@ -81,6 +81,15 @@ TEST(PdScene, BadValuesNameKeyValueAndRange) {
   e = error_of("fluid_particles: 10000\nthermostat: {strip_width: 500}\n");
   EXPECT_NE(e.find("strip_width"), std::string::npos) << e;
   EXPECT_THROW(read("concentraton: 0.1\n"), InputError);  // a typo is an unknown key
+  // ring_offset: the outer ring R + ring_offset a must exceed 2a (R = 4.9 a at N = 1e4).
+  e = error_of("fluid_particles: 10000\nconcentration: 0.1\nring_offset: -3\n");
+  EXPECT_NE(e.find("ring_offset"), std::string::npos) << e;
+  EXPECT_NE(e.find("-3"), std::string::npos) << e;
+  EXPECT_NE(e.find("(-2.9, 2]"), std::string::npos) << e;
+  e = error_of("ring_offset: 2.5\n");
+  EXPECT_NE(e.find("ring_offset"), std::string::npos) << e;
+  EXPECT_EQ(read("ring_offset: -0.5\n").ring_offset, -0.5);
+  EXPECT_EQ(read("placement: packed\n").placement, rigid::Placement::packed);
 }
 
 TEST(PdScene, FactoryBuildsPdAndReportsUnplaceableDiscs) {

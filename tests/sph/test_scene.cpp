@@ -60,6 +60,9 @@ std::string expect_input_error(const std::string& extra, const std::string& key)
 
 TEST(SphScene, BadKeysNameTheKeyAndTheRange) {
   expect_input_error("concentration: 0.9\n", "concentration");
+  const auto ring = expect_input_error("fluid_particles: 10000\nconcentration: 0.1\nring_offset: -3.5\n", "ring_offset");
+  EXPECT_NE(ring.find("(-3, 2]"), std::string::npos) << ring;  // R = 5 a (a0 = a in SPH)
+  expect_input_error("placement: dense\n", "placement");
   expect_input_error("walls:\n  velocity: sideways\n", "walls.velocity");
   expect_input_error("equilibration:\n  compression: 0.2\n", "equilibration.compression");
   expect_input_error("core:\n  cutoff: -1\n", "core.cutoff");

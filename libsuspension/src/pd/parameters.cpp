@@ -38,6 +38,7 @@ Derived derive(const Parameters& p) {
   // (mg/f) at N0 gives g0 = (mg/f) f0 / m0; eq. (8): g1 = (N0/N1) g0.
   d.reference_body_force = p.body_force_on ? d.scale * p.body_force * p.force / p.mass : 0.0;
   d.radius = p.radius_over_length * d.length;
+  d.ring_radius = d.radius + p.ring_offset * d.distance;
   d.discs = static_cast<std::int64_t>(
       std::llround(p.concentration * d.length * d.length / (std::numbers::pi * d.radius * d.radius)));
   d.initial_viscosity = p.initial_viscosity > 0 ? p.initial_viscosity : estimated_viscosity(p);

@@ -57,15 +57,13 @@ void ParticleDynamics::build_initial_state() {
   std::vector<rigid::DiscCentre> centres;
   if (d.discs > 0) {
     rigid::PlacementRule rule;
-    rule.radius = d.radius;
+    rule.radius = d.ring_radius;  // gaps and clearances between the member rings
     rule.gap = params_.disc_gap * a;
     // The clearance is measured from the innermost wall row (y = -a0/2, L + a0/2), the
     // placement rule from the planes y = 0 and y = L.
     rule.wall_clearance = params_.wall_clearance * a - 0.5 * d.spacing;
     const auto count = static_cast<std::size_t>(d.discs);
-    centres = rigid::resolve_placement(params_.placement, params_.concentration) == rigid::Placement::random
-                  ? rigid::place_random(box_, count, rule, random_)
-                  : rigid::place_lattice(box_, count, rule, random_);
+    centres = rigid::place_discs(params_.placement, params_.concentration, box_, count, rule, random_);
   }
   // Fluid sites displaced by the discs. A disc excludes the fluid from its effective
   // area pi (R + delta a0)^2, delta = 1/2 (`fluid_exclusion`): its surface lies half a
@@ -80,12 +78,12 @@ void ParticleDynamics::build_initial_state() {
       double nearest = std::numeric_limits<double>::infinity();
       for (const auto& c : centres) {
         const double dx = box_.minimum_image(lattice.fluid[k].x - c.x), dy = lattice.fluid[k].y - c.y;
-        nearest = std::min(nearest, std::sqrt(dx * dx + dy * dy) - d.radius);
+        nearest = std::min(nearest, std::sqrt(dx * dx + dy * dy) - d.ring_radius);
       }
       if (nearest < 3.0 * a) depth.emplace_back(nearest, k);
     }
     std::sort(depth.begin(), depth.end());  // ties broken by the site index: deterministic
-    const double effective = d.radius + params_.fluid_exclusion * d.spacing;
+    const double effective = d.ring_radius + params_.fluid_exclusion * d.spacing;
     const auto target = static_cast<std::size_t>(std::llround(
         static_cast<double>(centres.size()) * std::numbers::pi * effective * effective / (d.spacing * d.spacing)));
     for (std::size_t k = 0; k < std::min(target, depth.size()); ++k) removed[depth[k].second] = 1;
@@ -96,7 +94,8 @@ void ParticleDynamics::build_initial_state() {
   }
   for (const auto& site : lattice.walls) particles_.add(site.x, site.y, Kind::wall, -1, tag++);
   if (!centres.empty()) {
-    discs_.emplace(rigid::make_disc_shape(d.radius, a, params_.density_ratio * d.fluid_density));
+    discs_.emplace(rigid::make_disc_shape(d.radius, a, params_.density_ratio * d.fluid_density,
+                                          d.ring_radius - d.radius));
     for (const auto& c : centres) discs_->add(c.x, c.y, random_.uniform(0.0, 2 * std::numbers::pi), 0, 0, 0);
     discs_->add_members(particles_);
   }
@@ -527,6 +526,9 @@ channel::ChannelConstants ParticleDynamics::constants() const {
   c.reference_viscosity = 0.0;
   c.fluid_particles = static_cast<std::int64_t>(particles_.count(Kind::fluid));
   c.discs = discs_ ? static_cast<std::int64_t>(discs_->count()) : 0;
+  c.particle_distance = derived_.distance;
+  c.disc_radius = discs_ ? derived_.radius : 0.0;
+  c.disc_ring_radius = discs_ ? discs_->shape().ring_radius : 0.0;
   return c;
 }
 
@@ -546,7 +548,7 @@ channel::Snapshot ParticleDynamics::snapshot() const {
       s.disc_x.push_back(box_.wrap(discs_->x[n]));
       s.disc_y.push_back(discs_->y[n]);
       s.disc_angle.push_back(discs_->angle[n]);
-      s.disc_radius.push_back(discs_->shape().radius);
+      s.disc_radius.push_back(discs_->shape().ring_radius);
     }
   }
   return s;
@@ -597,7 +599,7 @@ void ParticleDynamics::check_health() const {
   }
   if (discs_) {
     const auto& d = *discs_;
-    const double radius = d.shape().radius;
+    const double radius = d.shape().ring_radius;  // the member rings must not overlap
     for (std::size_t n = 0; n < d.count(); ++n) {
       if (!std::isfinite(d.x[n]) || !std::isfinite(d.y[n]) || !std::isfinite(d.vx[n]) ||
           !std::isfinite(d.vy[n]) || !std::isfinite(d.omega[n])) {
@@ -703,7 +705,8 @@ void ParticleDynamics::write_parameters(h5::File& file, const std::string& objec
   put("skin", p.skin, "a");
   put("disc_gap", p.disc_gap, "a");
   put("wall_clearance", p.wall_clearance, "a");
-  put("fluid_exclusion", p.fluid_exclusion, "a0 (disc displaces the fluid of pi (R + this a0)^2)");
+  put("fluid_exclusion", p.fluid_exclusion, "a0 (disc displaces the fluid of pi (R_r + this a0)^2)");
+  put("ring_offset", p.ring_offset, "a (outer ring at R_r = R + ring_offset)");
   put_int("relaxation_iterations", relaxation_.iterations);
   put("relaxation_initial_force", relaxation_.initial_force, "force (largest on a fluid particle)");
   put("relaxation_final_force", relaxation_.final_force, "force");
@@ -726,6 +729,7 @@ void ParticleDynamics::write_parameters(h5::File& file, const std::string& objec
   put("body_force_c0", d.reference_body_force, "length/time^2 (g at c = 0)");
   put("body_force", body_force_, "length/time^2 (g(c) = g0 rho_f / rho_s)");
   put("radius", d.radius, "length (R)");
+  put("ring_radius", d.ring_radius, "length (R_r = R + ring_offset a, the outer ring)");
   put_int("discs", discs_ ? static_cast<std::int64_t>(discs_->count()) : 0);
   put_int("fluid_particles_used", static_cast<std::int64_t>(particles_.count(Kind::fluid)));
   put_int("wall_particles", static_cast<std::int64_t>(particles_.count(Kind::wall)));

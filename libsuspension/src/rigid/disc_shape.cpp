@@ -8,14 +8,16 @@
 
 namespace suspension::rigid {
 
-DiscShape make_disc_shape(double radius, double spacing, double density) {
-  if (!(spacing > 0) || !(radius > 2 * spacing) || !(density > 0)) {
-    throw Error("disc shape: need spacing a > 0, radius R > 2a and density > 0 (got R = " +
-                std::to_string(radius) + ", a = " + std::to_string(spacing) +
-                ", density = " + std::to_string(density) + ")");
+DiscShape make_disc_shape(double radius, double spacing, double density, double ring_offset) {
+  const double ring_radius = radius + ring_offset;
+  if (!(spacing > 0) || !(ring_radius > 2 * spacing) || !(radius > 0) || !(density > 0)) {
+    throw Error("disc shape: need spacing a > 0, ring radius R + ring_offset > 2a and density > 0 (got R = " +
+                std::to_string(radius) + ", ring_offset = " + std::to_string(ring_offset) +
+                ", a = " + std::to_string(spacing) + ", density = " + std::to_string(density) + ")");
   }
   DiscShape shape;
   shape.radius = radius;
+  shape.ring_radius = ring_radius;
   shape.mass = density * std::numbers::pi * radius * radius;
   shape.inertia = 0.5 * shape.mass * radius * radius;
   const double two_pi = 2 * std::numbers::pi;
@@ -28,8 +30,8 @@ DiscShape make_disc_shape(double radius, double spacing, double density) {
     }
     return count;
   };
-  shape.outer = ring(radius);
-  shape.inner = ring(radius - spacing);
+  shape.outer = ring(ring_radius);
+  shape.inner = ring(ring_radius - spacing);
   for (int k = -1; k <= 1; ++k) {
     shape.offset_x.push_back(k * spacing);
     shape.offset_y.push_back(0.0);

@@ -18,7 +18,7 @@ Parameters parameters_from_scene(yaml::Reader& scene, const channel::CommonOptio
   p.concentration = scene.number("concentration", p.concentration, yaml::closed(0.0, 0.7));
   p.radius_over_length = scene.number("radius_over_length", p.radius_over_length, {0.0, 0.25, true, false});
   p.density_ratio = scene.number("density_ratio", p.density_ratio, yaml::positive());
-  p.placement = rigid::placement_from_name(scene.choice("placement", "auto", {"random", "lattice", "auto"}));
+  p.placement = rigid::placement_from_name(scene.choice("placement", "auto", {"random", "lattice", "auto", "packed"}));
   p.time_step = scene.number("time_step", p.time_step, {0.0, 0.5, true, false});
   p.cutoff_ratio = scene.number("cutoff", p.cutoff_ratio, {1.5, 5.0, false, false});
   {
@@ -45,6 +45,7 @@ Parameters parameters_from_scene(yaml::Reader& scene, const channel::CommonOptio
   p.skin = scene.number("skin", p.skin, {0.0, 2.0, true, false});
   p.disc_gap = scene.number("disc_gap", p.disc_gap, yaml::non_negative());
   p.wall_clearance = scene.number("wall_clearance", p.wall_clearance, yaml::non_negative());
+  p.ring_offset = scene.number("ring_offset", p.ring_offset, yaml::closed(-1e3, 2.0));
   p.fluid_exclusion = scene.number("fluid_exclusion", p.fluid_exclusion, {0.5, 3.0, false, false});
   p.fill_voids = scene.boolean("fill_voids", p.fill_voids);
   {
@@ -96,6 +97,13 @@ Parameters parameters_from_scene(yaml::Reader& scene, const channel::CommonOptio
     throw InputError(scene.file(), scene.key_of("radius_over_length"), std::to_string(p.radius_over_length),
                      "R/L > 2a/L = " + std::to_string(2.0 * d.distance / d.length),
                      "gives discs too small for two rings of particles");
+  }
+  if (d.discs > 0 && !(d.ring_radius > 2.0 * d.distance)) {
+    std::ostringstream allowed;
+    allowed << "(" << 2.0 - d.radius / d.distance << ", 2] (the outer ring R + ring_offset a must exceed 2a; R = "
+            << d.radius / d.distance << " a at this resolution)";
+    throw InputError(scene.file(), scene.key_of("ring_offset"), std::to_string(p.ring_offset), allowed.str(),
+                     "leaves no room for the inner ring");
   }
   return p;
 }

@@ -201,6 +201,7 @@ void SphSimulation::write_parameters(h5::File& file, const std::string& object) 
   put("disc_gap", p.disc_gap, "a");
   put("wall_clearance", p.wall_clearance, "a");
   put("fluid_exclusion", p.fluid_exclusion, "a");
+  put("ring_offset", p.ring_offset, "a (outer ring at R_r = R + ring_offset)");
   put_int("fill_voids", p.fill_voids ? 1 : 0);
   put_int("seed", static_cast<std::int64_t>(p.seed));
   put_int("threads", thread_count(p));
@@ -226,6 +227,7 @@ void SphSimulation::write_parameters(h5::File& file, const std::string& object) 
   put("poiseuille_mach", 1.5 * d.reference_body_force * d.length * d.length / (12.0 * d.kinematic_viscosity) / d.sound_speed,
       "1 (peak Poiseuille velocity of the pure fluid / v_s)");
   put("radius", d.radius, "length (R)");
+  put("ring_radius", d.ring_radius, "length (R_r = R + ring_offset a, the outer ring)");
   put("core_force", d.core_force, "force (f_core)");
   put("core_cutoff", d.core_cutoff, "length (a_core)");
   put_int("discs", discs_ ? static_cast<std::int64_t>(discs_->count()) : 0);

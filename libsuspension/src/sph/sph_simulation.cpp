@@ -62,20 +62,18 @@ void SphSimulation::build_initial_state() {
   std::vector<rigid::DiscCentre> centres;
   if (d.discs > 0) {
     rigid::PlacementRule rule;
-    rule.radius = d.radius;
+    rule.radius = d.ring_radius;  // gaps and clearances between the member rings
     rule.gap = params_.disc_gap * a;
     rule.wall_clearance = params_.wall_clearance * a;
     const auto count = static_cast<std::size_t>(d.discs);
-    centres = rigid::resolve_placement(params_.placement, params_.concentration) == rigid::Placement::random
-                  ? rigid::place_random(box_, count, rule, random_)
-                  : rigid::place_lattice(box_, count, rule, random_);
+    centres = rigid::place_discs(params_.placement, params_.concentration, box_, count, rule, random_);
   }
   // The free space holds the fluid at rho0 (fluid_filling.hpp).
   FluidLattice fluid{d.columns, {}};
   if (params_.fill_voids) {
-    fluid = fluid_at_rest_density(box_, d.columns, d.spacing, d.radius, centres);
+    fluid = fluid_at_rest_density(box_, d.columns, d.spacing, d.ring_radius, centres);
   } else {
-    fluid.sites = free_lattice_sites(box_, lattice.fluid, d.radius + params_.fluid_exclusion * a, centres);
+    fluid.sites = free_lattice_sites(box_, lattice.fluid, d.ring_radius + params_.fluid_exclusion * a, centres);
   }
   fluid_columns_ = fluid.columns;
   const auto& kept = fluid.sites;
@@ -86,7 +84,8 @@ void SphSimulation::build_initial_state() {
 
   double disc_mass = 0.0;
   if (!centres.empty()) {
-    discs_.emplace(rigid::make_disc_shape(d.radius, a, params_.density_ratio * d.fluid_density));
+    discs_.emplace(rigid::make_disc_shape(d.radius, a, params_.density_ratio * d.fluid_density,
+                                          d.ring_radius - d.radius));
     for (const auto& c : centres) discs_->add(c.x, c.y, random_.uniform(0.0, 2 * std::numbers::pi), 0, 0, 0);
     disc_mass = discs_->shape().mass * static_cast<double>(discs_->count());
     discs_->add_members(particles_);
@@ -746,6 +745,9 @@ channel::ChannelConstants SphSimulation::constants() const {
   c.reference_viscosity = model_viscosity();
   c.fluid_particles = static_cast<std::int64_t>(particles_.count(Kind::fluid));
   c.discs = discs_ ? static_cast<std::int64_t>(discs_->count()) : 0;
+  c.particle_distance = derived_.distance;
+  c.disc_radius = discs_ ? derived_.radius : 0.0;
+  c.disc_ring_radius = discs_ ? discs_->shape().ring_radius : 0.0;
   return c;
 }
 
@@ -765,7 +767,7 @@ channel::Snapshot SphSimulation::snapshot() const {
       s.disc_x.push_back(box_.wrap(discs_->x[n]));
       s.disc_y.push_back(discs_->y[n]);
       s.disc_angle.push_back(discs_->angle[n]);
-      s.disc_radius.push_back(discs_->shape().radius);
+      s.disc_radius.push_back(discs_->shape().ring_radius);
     }
   }
   return s;
@@ -798,7 +800,7 @@ void SphSimulation::check_health() const {
   }
   if (discs_) {
     const auto& d = *discs_;
-    const double radius = d.shape().radius;
+    const double radius = d.shape().ring_radius;  // the member rings must not overlap
     for (std::size_t n = 0; n < d.count(); ++n) {
       if (!std::isfinite(d.x[n]) || !std::isfinite(d.y[n]) || !std::isfinite(d.vx[n]) ||
           !std::isfinite(d.vy[n]) || !std::isfinite(d.omega[n])) {

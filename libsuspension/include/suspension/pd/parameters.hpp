@@ -54,7 +54,8 @@ struct Parameters {
   double skin = 0.4;               // (a): Verlet-list skin (measured optimum 0.4-0.5, README)
   double disc_gap = 1.0;           // (a): minimum gap between disc surfaces at placement
   double wall_clearance = 1.0;     // (a): minimum gap between a disc's outer ring and the innermost wall row
-  double fluid_exclusion = 0.5;    // (a0): a disc displaces the fluid of pi (R + this a0)^2 (README)
+  double fluid_exclusion = 0.5;    // (a0): a disc displaces the fluid of pi (R_r + this a0)^2 (README)
+  double ring_offset = 0.0;        // (a): the outer ring at R_r = R + ring_offset (issue 12; paper: 0)
 
   std::uint64_t seed = 1;
   int threads = 1;
@@ -74,7 +75,8 @@ struct Derived {
   double cutoff = 0;                // a_cut
   double fluid_density = 0;         // rho_f = m / a0^2
   double reference_body_force = 0;  // g at c = 0: (N0/N) (mg/f)_0 f0 / m0
-  double radius = 0;                // R = (R/L) L
+  double radius = 0;                // R = (R/L) L (nominal: c, mass)
+  double ring_radius = 0;           // R_r = R + ring_offset a: the outer ring of members
   std::int64_t discs = 0;           // N_p = round(c L^2 / (pi R^2))
   double initial_viscosity = 0;     // mu0 used for the initial profile
   double temperature = 0;           // T0 = (T/fa) f a

@@ -10,6 +10,19 @@
 //    (periodic) and rows at (j + 1/2) L/n across; when N_p < n^2 the empty sites are
 //    chosen at random (so realisations differ). Throws if the pitch is below 2R + gap or
 //    the outer rows come closer to a wall than the clearance.
+//  * packed (issue 12; the paper has no such placement): random dense configurations at
+//    any c the discs can reach, by compression: uniform random centres in the allowed
+//    strip (overlaps allowed), then the required centre distance d = 2R + gap is grown
+//    from 0.5 d to d in steps of 0.5% (a Lubachevsky-Stillinger-like growth, with the
+//    dynamics replaced by overlap removal): at each step, sweeps over all pairs push every
+//    overlapping pair apart symmetrically along its centre line to the current distance
+//    (+1e-4 relative; Gauss-Seidel, fixed order) and clamp the centres into the strip,
+//    until no pair is closer than the current distance; then 500 sweeps of hard-disc
+//    Monte Carlo at the final size open the contacts the compression left (every disc at
+//    exactly d from a neighbour) into an equilibrium configuration. Deterministic from the generator;
+//    different seeds give different configurations. Throws suspension::Error naming the
+//    fraction of d reached when a step does not converge within its sweep budget (the
+//    discs jam below the target: lower c, the gap or the wall clearance).
 // Wall clearance: every centre keeps R + clearance from the walls y = 0 and y = L.
 #pragma once
 
@@ -22,8 +35,8 @@
 
 namespace suspension::rigid {
 
-enum class Placement { random, lattice, automatic };
-// "random", "lattice", "auto".
+enum class Placement { random, lattice, automatic, packed };
+// "random", "lattice", "auto", "packed".
 Placement placement_from_name(const std::string& name);
 std::string placement_name(Placement p);
 // automatic -> random for c <= 0.4, lattice above (the paper's rule).
@@ -44,6 +57,12 @@ std::vector<DiscCentre> place_random(const particles::ChannelBox& box, std::size
                                      const PlacementRule& rule, particles::Random& random);
 std::vector<DiscCentre> place_lattice(const particles::ChannelBox& box, std::size_t count,
                                       const PlacementRule& rule, particles::Random& random);
+std::vector<DiscCentre> place_packed(const particles::ChannelBox& box, std::size_t count,
+                                     const PlacementRule& rule, particles::Random& random);
+// The placement `p` (resolved for `concentration`) of `count` discs: the one dispatch both
+// engines use.
+std::vector<DiscCentre> place_discs(Placement p, double concentration, const particles::ChannelBox& box,
+                                    std::size_t count, const PlacementRule& rule, particles::Random& random);
 // Smallest centre distance (minimum image in x) of a set of discs; +inf for < 2 discs.
 double minimum_centre_distance(const particles::ChannelBox& box, const std::vector<double>& x,
                                const std::vector<double>& y);

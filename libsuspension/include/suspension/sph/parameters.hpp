@@ -83,7 +83,8 @@ struct Parameters {
   double disc_gap = 1.0;         // (a): minimum gap between disc surfaces at placement
   double wall_clearance = 1.0;   // (a): minimum gap between a disc surface and a wall
   bool fill_voids = true;        // fill the free space at rho0 (fluid_filling.hpp); false: plain removal
-  double fluid_exclusion = 1.0;  // (a): plain removal only: sites within R + this of a disc centre go
+  double fluid_exclusion = 1.0;  // (a): plain removal only: sites within R_r + this of a disc centre go
+  double ring_offset = 0.0;      // (a): the outer ring at R_r = R + ring_offset (issue 12; paper: 0)
 
   std::uint64_t seed = 1;
   int threads = 1;
@@ -106,7 +107,8 @@ struct Derived {
   double bulk_modulus = 0;          // K = gamma B = rho0 v_s^2
   double kinematic_viscosity = 0;   // nu = (alpha / 8 + beta) a_cut v_s (continuum limit, README)
   double reference_body_force = 0;  // g0 at c = 0: (N0/N) (mg/f)_0 f0 / m0
-  double radius = 0;                // R
+  double radius = 0;                // R (nominal: c, mass)
+  double ring_radius = 0;           // R_r = R + ring_offset a: the outer ring of members
   std::int64_t discs = 0;           // N_p = round(c L^2 / (pi R^2))
   double core_force = 0, core_cutoff = 0;  // f_core, a_core
   double acoustic_time = 0;         // L / v_s
