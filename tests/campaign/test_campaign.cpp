@@ -41,6 +41,10 @@ steps: 12000
 checkpoint_interval: 0.25
 base: {radius_over_length: 0.15, sample_interval: 10, time_step: 0.005}
 fit: {bootstrap_samples: 50}
+# far too short for the production's acceptance: every finished run enters the table here
+# (acceptance: test_table.cpp; continuation: CampaignRuns.ShortRunsAreContinuedToMaxSteps)
+min_window_correlation_times: 0
+require_steady_state: false
 )";
 
 std::string read_file(const fs::path& p) {
@@ -283,6 +287,40 @@ base: {sample_interval: 10}
   const auto retried = campaign::run_campaign(scene, control);
   EXPECT_EQ(retried.failed, 1u);
   EXPECT_EQ(retried.failures.size(), 1u);
+}
+
+// Issue 12: a run whose window is short of min_window tau_int (or whose steady state is
+// not reliable) is continued from its checkpoint up to max_steps; the decision is the
+// run's own, so a second start of the finished campaign runs nothing more.
+TEST(CampaignRuns, ShortRunsAreContinuedToMaxSteps) {
+  campaign_test::TempDir dir("continued");
+  write_text_atomically(dir.path() / "k.yaml", R"(name: k
+fluid_particles: 400
+concentrations: [0]
+realizations: 1
+steps: 600
+max_steps: 3000
+min_window_correlation_times: 1000
+base: {sample_interval: 10}
+)");
+  const auto scene = campaign::load_campaign_scene(dir.path() / "k.yaml");
+  campaign::CampaignControl control;
+  control.cores = 1;
+  const auto out = campaign::run_campaign(scene, control);
+  EXPECT_TRUE(out.complete);
+  EXPECT_EQ(out.finished, 1u);
+  // 1000 tau_int is out of reach: continued (600 -> 1200 -> ... ) to max_steps and kept.
+  const auto run = campaign::products_of(scene).runs / "pd-c0.000-r1.h5";
+  const auto f = h5::File::open_read(run);
+  EXPECT_EQ(f.read_string("/status"), "finished");
+  EXPECT_EQ(f.attribute_int("/status", "step"), 3000);
+  EXPECT_EQ(f.read_ints("/series/step").size(), 301u);
+  EXPECT_GT(f.attribute_int("/performance", "segments"), 1);
+  // Kept in the file, flagged, not in the table: the CSV counts it.
+  const auto csv = read_file(campaign::products_of(scene).csv);
+  EXPECT_NE(csv.find("# pd c = 0: 0 of 1 finished runs accepted"), std::string::npos) << csv;
+  const auto again = campaign::run_campaign(scene, control);
+  EXPECT_EQ(again.ran_now, 0u);
 }
 
 TEST(CampaignRuns, AChangedSceneDoesNotReuseForeignRunFiles) {

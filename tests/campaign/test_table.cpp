@@ -27,6 +27,7 @@ campaign::RunRecord record(const std::string& method, double c, int r, double mu
   x.concentration = c;
   x.realization = r;
   x.status = "finished";
+  x.accepted = true;  // steady and a long enough window (judge_run; tested below)
   x.viscosity = mu;
   x.viscosity_stderr = se;
   x.viscosity_profile = mu * 1.01;
@@ -274,3 +275,55 @@ TEST(CampaignTable, ProductsAreReadableByTheClosureLibrary) {
 }
 
 }  // namespace
+
+// Acceptance (issue 12): a run enters the table only when its steady state is reliable and
+// its window holds >= min_window tau_int of v_av; the others are counted (accepted of
+// finished per c) and a c with none accepted is listed; continuation to max_steps.
+TEST(CampaignTable, OnlyAcceptedRunsEnterAndTheOthersAreCounted) {
+  auto judged = [](double window, bool steady) {
+    auto r = record("pd", 0.1, 1, 2.0, 0.02);
+    r.steady = steady;
+    r.correlation_time = 10;
+    r.steady_start_time = 100;
+    r.simulated_time = 100 + window * 10;
+    r.time_step = 0.01;
+    r.steps = static_cast<std::int64_t>(r.simulated_time / r.time_step);
+    campaign::judge_run(r, 20);
+    return r;
+  };
+  const auto good = judged(25, true), short_window = judged(12, true), unsteady = judged(40, false);
+  EXPECT_TRUE(good.accepted) << good.rejection;
+  EXPECT_NEAR(good.window_correlation_times, 25, 1e-12);
+  EXPECT_FALSE(short_window.accepted);
+  EXPECT_NE(short_window.rejection.find("window 12.0 tau_int < 20"), std::string::npos) << short_window.rejection;
+  EXPECT_FALSE(unsteady.accepted);
+  EXPECT_NE(unsteady.rejection.find("steady state"), std::string::npos);
+  // Continuation: the short run to t_steady + 1.25 x 20 tau = 350 model time = 35000 steps
+  // (<= max_steps); the unsteady one to twice its steps; none past max_steps; none when accepted.
+  EXPECT_EQ(campaign::continuation_steps(short_window, 1000000, 20), 35000);
+  EXPECT_EQ(campaign::continuation_steps(unsteady, 1000000, 20), 2 * unsteady.steps);
+  EXPECT_EQ(campaign::continuation_steps(short_window, 30000, 20), 30000);
+  EXPECT_EQ(campaign::continuation_steps(short_window, short_window.steps, 20), 0);
+  EXPECT_EQ(campaign::continuation_steps(good, 1000000, 20), 0);
+
+  auto scene = scene_for({"pd"}, {0.0, 0.1, 0.2}, 2);
+  std::vector<campaign::RunRecord> records{record("pd", 0.0, 1, 1.0, 0.01), record("pd", 0.0, 2, 1.02, 0.01), good,
+                                           short_window, unsteady};
+  records[2].realization = 1;
+  records[3].realization = 2;
+  records[4].concentration = 0.2;
+  const auto table = campaign::build_table(scene, records, 6);
+  ASSERT_EQ(table.methods.size(), 1u);
+  const auto& rows = table.methods[0].rows;
+  ASSERT_EQ(rows.size(), 2u);  // c = 0 and 0.1; c = 0.2 has no accepted run
+  EXPECT_EQ(rows[1].accepted, 1u);
+  EXPECT_EQ(rows[1].finished, 2u);
+  EXPECT_EQ(rows[1].mu_s.count, 1u);
+  const auto none = table.rejected_only("pd");
+  ASSERT_EQ(none.size(), 1u);
+  EXPECT_EQ(none[0].first, 0.2);
+  EXPECT_EQ(none[0].second, 1u);
+  const auto csv = campaign::table_csv(scene, table);
+  EXPECT_NE(csv.find("# pd c = 0.2: 0 of 1 finished runs accepted"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",c_eff,c_eff_stderr,accepted,finished,half_difference,half_difference_stderr"), std::string::npos);
+}

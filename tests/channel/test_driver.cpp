@@ -114,6 +114,29 @@ TEST_F(Driver, ResultFileHoldsTheLayoutAndEquationFive) {
   EXPECT_EQ(dir.listing(), "run.h5 ");
 }
 
+// Continuation (issue 12, a campaign's max_steps): a finished run taken on from its final
+// checkpoint to a later last step equals a run made that long from the start, bit for bit;
+// the extended last step survives an interruption of the continuation; without a later
+// step a finished run is left alone.
+TEST_F(Driver, FinishedRunContinuedToMoreStepsEqualsALongerRunBitForBit) {
+  const auto longer = dir / "longer.h5", continued = dir / "continued.h5";
+  ASSERT_EQ(channel::run_scene(mock_scene(), "mock.yaml", quiet_control(longer)).status, channel::RunStatus::finished);
+  ASSERT_EQ(channel::run_scene(mock_scene("steps: 8000\n"), "mock.yaml", quiet_control(continued)).status,
+            channel::RunStatus::finished);
+  auto control = quiet_control(continued);
+  EXPECT_EQ(channel::resume_run(continued, control).steps, 8000);  // nothing to do
+  int chunks = 0;
+  control.steps = 20000;
+  control.stop_requested = [&] { return ++chunks == 300; };
+  ASSERT_EQ(channel::resume_run(continued, control).status, channel::RunStatus::stopped);
+  control.steps.reset();  // the extended last step is in the checkpoint
+  control.stop_requested = nullptr;
+  const auto last = channel::resume_run(continued, control);
+  ASSERT_EQ(last.status, channel::RunStatus::finished);
+  EXPECT_EQ(last.steps, 20000);
+  expect_same_results(longer, continued);
+}
+
 TEST_F(Driver, StoppedAndResumedRunEqualsUninterruptedBitForBit) {
   const auto whole = dir / "whole.h5", parts = dir / "parts.h5";
   ASSERT_EQ(channel::run_scene(mock_scene(), "mock.yaml", quiet_control(whole)).status, channel::RunStatus::finished);

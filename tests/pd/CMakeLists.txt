@@ -11,5 +11,14 @@ suspension_add_test(pd_simulation_tests
   LIBRARIES ${pd_libs}
   LABELS slow no-sanitize
   TIMEOUT 300)
+# Simulated physics (issue 12): short PD runs through the channel driver, checked against
+# the physics (hydrodynamic radius, eq. 5 against the profile, scaling 8).
+if(TARGET suspension_channel)
+  suspension_add_test(pd_physics_tests
+    SOURCES test_physics.cpp
+    LIBRARIES ${pd_libs}
+    LABELS slow no-sanitize
+    TIMEOUT 600)
+endif()
 # test_neighbours.cpp instantiates the 4-lane pair loop (fully inlined; see src/pd/CMakeLists.txt).
 set_source_files_properties(test_neighbours.cpp PROPERTIES COMPILE_OPTIONS -Wno-psabi)

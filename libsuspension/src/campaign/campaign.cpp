@@ -172,8 +172,12 @@ Scan scan_runs(const CampaignScene& scene, const std::vector<RunSpec>& runs, boo
                     "move " + dir.string() + " away to start it over");
       }
       if (status == "finished") {
-        s.states[spec.index] = State::finished;
-        s.records[spec.index] = read_run_record(path, spec);
+        auto record = read_run_record(path, spec);
+        // A finished run whose window is short is continued (pending) up to max_steps.
+        if (continuation_steps(record, spec.max_steps, spec.min_window) == 0) {
+          s.states[spec.index] = State::finished;
+          s.records[spec.index] = std::move(record);
+        }
       } else if (status == "failed" && !retry_failed) {
         s.states[spec.index] = State::failed;
         s.records[spec.index] = failed_record(spec, failure_message(path));

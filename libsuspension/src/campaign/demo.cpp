@@ -21,6 +21,10 @@ realizations: 2
 steps: 50000
 threads_per_run: 1
 checkpoint_interval: 30
+# the demo's runs are far too short for the production's acceptance (steady state
+# reliable, window >= 20 tau_int of v_av): every finished run enters its table
+min_window_correlation_times: 0
+require_steady_state: false
 fit:
   bootstrap_samples: 400
 )";

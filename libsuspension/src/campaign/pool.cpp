@@ -1,6 +1,8 @@
 // The worker pool of one process (pool.hpp).
 #include "pool.hpp"
 
+#include <suspension/campaign/record.hpp>
+
 #include <suspension/channel/run.hpp>
 #include <suspension/common/atomic_file.hpp>
 #include <suspension/common/error.hpp>
@@ -24,7 +26,8 @@ StartMode start_mode(const std::filesystem::path& result) {
     throw Error(result.string() + " exists but is not a readable result file of 'suspension run' (" + e.what() +
                 "); move it away to start the run again");
   }
-  if (status == "running" || status == "stopped") return StartMode::resume;
+  // finished: only handed out again for a continuation (max_steps, issue 12)
+  if (status == "running" || status == "stopped" || status == "finished") return StartMode::resume;
   if (status == "failed") return StartMode::fresh;  // only asked for with retry_failed
   throw Error(result.string() + ": status '" + status + "' cannot be started again");
 }
@@ -74,9 +77,18 @@ void LocalPool::work(Task& t) {
     control.force = true;  // start_mode decided: nothing resumable is replaced
     const auto mode = start_mode(path);
     std::filesystem::remove(failure_marker(path));
-    const auto outcome = mode == StartMode::resume
-                             ? channel::resume_run(path, control)
-                             : channel::run_scene(spec.scene_text, origin_ + " [run " + spec.label + "]", control);
+    auto outcome = mode == StartMode::resume
+                       ? channel::resume_run(path, control)
+                       : channel::run_scene(spec.scene_text, origin_ + " [run " + spec.label + "]", control);
+    // Continuation (issue 12): a finished run that is not accepted (steady state not
+    // reliable, or a window < min_window tau_int) is taken on from its final checkpoint,
+    // step by step, up to max_steps; the decision depends only on the run's own file.
+    while (outcome.status == channel::RunStatus::finished && spec.max_steps > 0) {
+      const auto next = continuation_steps(read_run_record(path, spec), spec.max_steps, spec.min_window);
+      if (next == 0) break;
+      control.steps = next;
+      outcome = channel::resume_run(path, control);
+    }
     message = outcome.message;
     switch (outcome.status) {
       case channel::RunStatus::finished:

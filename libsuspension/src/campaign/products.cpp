@@ -80,6 +80,11 @@ void write_scene_parameters(h5::File& f, const CampaignScene& s) {
   f.set_attribute(p, "target_error", s.target_error);
   f.set_attribute(p, "target_error_units", "1 (relative standard error of mu_s per run; 0 = off)");
   f.set_attribute(p, "min_steps", s.min_steps);
+  f.set_attribute(p, "max_steps", s.max_steps);
+  f.set_attribute(p, "max_steps_units", "steps (continuation cap of runs not accepted; 0 = none)");
+  f.set_attribute(p, "min_window_correlation_times", s.min_window);
+  f.set_attribute(p, "min_window_correlation_times_units", "tau_int of v_av (acceptance)");
+  f.set_attribute(p, "require_steady_state", static_cast<std::int64_t>(s.require_steady));
   f.set_attribute(p, "threads_per_run", static_cast<std::int64_t>(s.threads_per_run));
   f.set_attribute(p, "checkpoint_interval", s.checkpoint_interval);
   f.set_attribute(p, "checkpoint_interval_units", "s (wall clock)");
@@ -189,6 +194,23 @@ void write_runs(h5::File& f, const std::vector<RunRecord>& records) {
   f.write(t + "/threads", threads, "OpenMP threads");
   f.write(t + "/steady_state_reliable", steady, "1 = yes");
   f.write_string(t + "/runs", files);
+  // Issue 12: acceptance (finished runs only, in the order above) and "what c means".
+  std::vector<std::int64_t> accepted;
+  std::vector<double> window, ceff, radius;
+  std::string why;
+  for (const auto& r : records) {
+    if (r.status != "finished") continue;
+    accepted.push_back(r.accepted ? 1 : 0);
+    window.push_back(r.window_correlation_times);
+    ceff.push_back(r.effective_concentration);
+    radius.push_back(r.hydrodynamic_radius);
+    why += (why.empty() ? "" : "\n") + r.file + " " + (r.accepted ? "accepted" : r.rejection);
+  }
+  f.write(t + "/accepted", accepted, "1 = enters the table and the fits");
+  f.write(t + "/window_correlation_times", window, "tau_int of v_av (steady window / correlation time)");
+  f.write(t + "/effective_concentration", ceff, "1 (N_p pi R_h^2 / L^2)");
+  f.write(t + "/hydrodynamic_radius", radius, "a");
+  f.write_string(t + "/acceptance", why);
 }
 
 void write_method_table(h5::File& f, const MethodTable& mt) {
@@ -226,6 +248,19 @@ void write_method_table(h5::File& f, const MethodTable& mt) {
   f.write(t + "/reynolds_number", column(mt, [](const auto& r) { return r.reynolds; }), "1 (mean over runs)");
   f.write(t + "/temperature", column(mt, [](const auto& r) { return r.temperature; }), "model energy");
   f.write(t + "/cpu_seconds", column(mt, [](const auto& r) { return r.cpu_seconds; }), "s");
+  std::vector<std::int64_t> accepted, finished;
+  for (const auto& r : mt.rows) {
+    accepted.push_back(static_cast<std::int64_t>(r.accepted));
+    finished.push_back(static_cast<std::int64_t>(r.finished));
+  }
+  f.write(t + "/accepted", accepted, "runs (steady state reliable, window >= min_window tau_int)");
+  f.write(t + "/finished", finished, "runs (accepted or not)");
+  f.write(t + "/half_difference", column(mt, [](const auto& r) { return r.half_difference; }),
+          "1 (mean over accepted runs of (mu_2nd half - mu_1st half) / mu_s)");
+  f.write(t + "/half_difference_stderr", column(mt, [](const auto& r) { return r.half_difference_stderr; }), "1");
+  f.write(t + "/c_eff", column(mt, [](const auto& r) { return r.effective_concentration; }),
+          "1 (mean N_p pi R_h^2 / L^2 of the accepted runs)");
+  f.write(t + "/c_eff_stderr", column(mt, [](const auto& r) { return r.effective_concentration_stderr; }), "1");
   f.set_attribute("/methods/" + mt.method, "mu0", mt.mu0);
   f.set_attribute("/methods/" + mt.method, "mu0_stderr", mt.mu0_stderr);
   f.set_attribute("/methods/" + mt.method, "mu0_units", viscosity_units);
@@ -345,17 +380,27 @@ std::string table_csv(const CampaignScene& scene, const CampaignTable& table) {
       << table.runs_planned << "\n";
   out << "c,method,count,mu_s,mu_s_std,mu_s_stderr,mu_s_within_run_error,mu_s_placement_spread,"
          "heterogeneity_p,mu_r,mu_r_std,mu_r_stderr,mu_r_within_run_error,mu_r_placement_error,"
-         "mu_s_profile,mu_s_profile_stderr,reynolds,temperature\n";
+         "mu_s_profile,mu_s_profile_stderr,reynolds,temperature,c_eff,c_eff_stderr,accepted,finished,"
+         "half_difference,half_difference_stderr\n";
   for (const auto& mt : table.methods) {
     for (const auto& r : mt.rows) {
       char line[1024];
       std::snprintf(line, sizeof line,
-                    "%.4g,%s,%zu,%.10g,%.6g,%.6g,%.6g,%.6g,%.4g,%.10g,%.6g,%.6g,%.6g,%.6g,%.8g,%.6g,%.6g,%.6g\n",
+                    "%.4g,%s,%zu,%.10g,%.6g,%.6g,%.6g,%.6g,%.4g,%.10g,%.6g,%.6g,%.6g,%.6g,%.8g,%.6g,%.6g,%.6g,"
+                    "%.6g,%.4g,%zu,%zu,%.4g,%.4g\n",
                     r.concentration, mt.method.c_str(), r.mu_s.count, r.mu_s.mean, r.mu_s.standard_deviation,
                     r.mu_s.standard_error, r.mu_s.within_run_error, r.mu_s.placement_spread,
                     r.mu_s.heterogeneity_p_value, r.mu_r, r.mu_r_std, r.mu_r_stderr, r.mu_r_within_run,
-                    r.mu_r_placement, r.mu_s_profile, r.mu_s_profile_stderr, r.reynolds, r.temperature);
+                    r.mu_r_placement, r.mu_s_profile, r.mu_s_profile_stderr, r.reynolds, r.temperature,
+                    r.effective_concentration, r.effective_concentration_stderr, r.accepted, r.finished,
+                    r.half_difference, r.half_difference_stderr);
       out << line;
+    }
+  }
+  // Concentrations whose finished runs were all rejected (issue 12: counted, not used).
+  for (const auto& mt : table.methods) {
+    for (const auto& [c, count] : table.rejected_only(mt.method)) {
+      out << "# " << mt.method << " c = " << g(c) << ": 0 of " << count << " finished runs accepted\n";
     }
   }
   return out.str();

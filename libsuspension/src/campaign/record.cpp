@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace suspension::campaign {
@@ -80,10 +81,30 @@ RunRecord read_run_record(const std::filesystem::path& result, const RunSpec& sp
   r.threads = static_cast<int>(f.attribute_int("/performance", "threads"));
   r.segments = f.attribute_int("/performance", "segments");
 
+  r.nominal_concentration = scalar_or_nan(f, "/result/concentration");
+  r.effective_concentration = scalar_or_nan(f, "/result/effective_concentration");
+  r.effective_concentration_stderr = scalar_or_nan(f, "/result/effective_concentration_stderr");
+  r.hydrodynamic_radius = scalar_or_nan(f, "/result/hydrodynamic_radius");
+  r.hydrodynamic_radius_stderr = scalar_or_nan(f, "/result/hydrodynamic_radius_stderr");
+  if (r.discs == 0 && !std::isfinite(r.effective_concentration)) r.effective_concentration = 0.0;
+
   const auto time = f.read_doubles("/series/time");
   const auto v = f.read_doubles("/series/v_av");
   r.simulated_time = time.empty() ? 0.0 : time.back();
   const std::size_t start = steady_start_index(time, r.steady_start_time);
+  r.first_half = r.second_half = r.half_stderr = nan;
+  if (start + 4 <= v.size()) {
+    const std::size_t middle = start + (v.size() - start) / 2;
+    double s1 = 0, s2 = 0;
+    for (std::size_t i = start; i < middle; ++i) s1 += v[i];
+    for (std::size_t i = middle; i < v.size(); ++i) s2 += v[i];
+    s1 /= static_cast<double>(middle - start);
+    s2 /= static_cast<double>(v.size() - middle);
+    const double scale = r.density * r.body_force * r.length * r.length / 12.0;  // eq. (5)
+    r.first_half = scale / s1;
+    r.second_half = scale / s2;
+    r.half_stderr = std::sqrt(2.0) * r.viscosity_stderr;
+  }
   if (start < v.size()) {
     double sum = 0, sum2 = 0;
     r.v_av_min = r.v_av_max = v[start];
@@ -99,7 +120,39 @@ RunRecord read_run_record(const std::filesystem::path& result, const RunSpec& sp
   } else {
     r.v_av_std = r.v_av_min = r.v_av_max = nan;
   }
+  judge_run(r, spec.min_window, spec.require_steady);
   return r;
+}
+
+void judge_run(RunRecord& r, double min_window, bool require_steady) {
+  r.window_correlation_times = std::isfinite(r.correlation_time) && r.correlation_time > 0
+                                   ? (r.simulated_time - r.steady_start_time) / r.correlation_time
+                                   : nan;
+  r.rejection.clear();
+  if (r.status != "finished") {
+    r.rejection = "not finished (" + r.status + ")";
+  } else if (!std::isfinite(r.viscosity) || !(r.viscosity > 0) || !std::isfinite(r.viscosity_stderr)) {
+    r.rejection = "no viscosity";
+  } else if (require_steady && !r.steady) {
+    r.rejection = "steady state not reliable";
+  } else if (!(r.window_correlation_times >= min_window)) {
+    char b[96];
+    std::snprintf(b, sizeof b, "window %.1f tau_int < %.0f", r.window_correlation_times, min_window);
+    r.rejection = b;
+  }
+  r.accepted = r.rejection.empty();
+}
+
+std::int64_t continuation_steps(const RunRecord& r, std::int64_t max_steps, double min_window) {
+  if (r.accepted || r.status != "finished" || max_steps <= r.steps || !(r.time_step > 0)) return 0;
+  // Steady but short: the window must reach min_window tau_int (tau_int itself grows with
+  // a longer series, hence 25% more); not steady: twice the run. At least 25% more steps.
+  double target = 2.0 * static_cast<double>(r.steps);
+  if (r.steady && std::isfinite(r.correlation_time) && r.correlation_time > 0) {
+    target = (r.steady_start_time + 1.25 * min_window * r.correlation_time) / r.time_step;
+  }
+  target = std::max(target, 1.25 * static_cast<double>(r.steps));
+  return std::min(max_steps, static_cast<std::int64_t>(std::ceil(target)));
 }
 
 SteadySeries read_steady_series(const std::filesystem::path& result) {

@@ -171,6 +171,13 @@ CampaignScene read_campaign_scene(const std::string& text, const std::string& fi
     root.fail("min_steps", std::to_string(s.min_steps), "[0, steps = " + std::to_string(s.steps) + "]",
               "is larger than steps (the cap of every run)");
   }
+  s.max_steps = root.integer("max_steps", 0, 0, std::numeric_limits<std::int64_t>::max());
+  if (s.max_steps > 0 && s.max_steps < fewest_steps) {
+    root.fail("max_steps", std::to_string(s.max_steps), "0 (no continuation) or >= steps = " + std::to_string(fewest_steps),
+              "is below the steps every run makes anyway");
+  }
+  s.min_window = root.number("min_window_correlation_times", s.min_window, yaml::closed(0.0, 1e6));
+  s.require_steady = root.boolean("require_steady_state", true);
   s.threads_per_run = static_cast<int>(root.integer("threads_per_run", 1, 1, 4096));
   s.checkpoint_interval = root.number("checkpoint_interval", s.checkpoint_interval, yaml::positive());
   s.run_plots = root.boolean("run_plots", false);
@@ -271,6 +278,9 @@ std::vector<RunSpec> plan_runs(const CampaignScene& scene) {
         run.seed = run_seed(scene.seed, c, r);
         run.file = method + "-c" + concentration_tag(c) + "-r" + std::to_string(r) + ".h5";
         run.label = method + " c=" + concentration_tag(c) + " #" + std::to_string(r);
+        run.max_steps = scene.max_steps;
+        run.min_window = scene.min_window;
+        run.require_steady = scene.require_steady;
 
         YAML::Emitter out;
         out << YAML::BeginMap;

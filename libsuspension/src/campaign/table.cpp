@@ -12,9 +12,11 @@ namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
+// A run enters the table only when accepted (record.hpp: finished, steady state reliable,
+// window >= min_window tau_int); the others are counted per c.
 bool usable(const RunRecord& r) {
-  return r.status == "finished" && std::isfinite(r.viscosity) && r.viscosity > 0 &&
-         std::isfinite(r.viscosity_stderr) && r.viscosity_stderr >= 0;
+  return r.status == "finished" && r.accepted && std::isfinite(r.viscosity) && r.viscosity > 0 && std::isfinite(r.viscosity_stderr) &&
+         r.viscosity_stderr >= 0;
 }
 
 ConcentrationRow make_row(double c, const std::vector<std::size_t>& runs, const std::vector<RunRecord>& records) {
@@ -39,6 +41,28 @@ ConcentrationRow make_row(double c, const std::vector<std::size_t>& runs, const 
     row.cpu_seconds += r.cpu_seconds();
   }
   row.mu_s = analysis::ensemble_statistics(values, errors);
+  row.accepted = runs.size();
+  double half = 0, half_err2 = 0, ceff = 0, ceff_err2 = 0;
+  std::size_t halves = 0, ceffs = 0;
+  for (auto i : runs) {
+    const auto& r = records[i];
+    if (std::isfinite(r.first_half) && std::isfinite(r.second_half) && std::isfinite(r.half_stderr)) {
+      half += (r.second_half - r.first_half) / r.viscosity;
+      half_err2 += 2.0 * r.half_stderr * r.half_stderr / (r.viscosity * r.viscosity);
+      ++halves;
+    }
+    if (std::isfinite(r.effective_concentration)) {
+      ceff += r.effective_concentration;
+      if (std::isfinite(r.effective_concentration_stderr)) {
+        ceff_err2 += r.effective_concentration_stderr * r.effective_concentration_stderr;
+      }
+      ++ceffs;
+    }
+  }
+  row.half_difference = halves ? half / static_cast<double>(halves) : nan;
+  row.half_difference_stderr = halves ? std::sqrt(half_err2) / static_cast<double>(halves) : nan;
+  row.effective_concentration = ceffs ? ceff / static_cast<double>(ceffs) : nan;
+  row.effective_concentration_stderr = ceffs ? std::sqrt(ceff_err2) / static_cast<double>(ceffs) : nan;
   const double n = static_cast<double>(runs.size());
   row.reynolds = reynolds / n;
   row.temperature = temperature / n;
@@ -182,12 +206,22 @@ CampaignTable build_table(const CampaignScene& scene, const std::vector<RunRecor
     for (std::size_t i = 0; i < records.size(); ++i) {
       if (records[i].group == method && usable(records[i])) by_c[records[i].concentration].push_back(i);
     }
+    std::map<double, std::size_t> finished_at;
+    for (const auto& r : records) {
+      if (r.group == method && r.status == "finished") ++finished_at[r.concentration];
+    }
     for (const auto& [c, runs] : by_c) {
       auto ordered = runs;  // realization order: the statistics do not depend on finishing order
       std::sort(ordered.begin(), ordered.end(),
                 [&](std::size_t a, std::size_t b) { return records[a].realization < records[b].realization; });
       mt.rows.push_back(make_row(c, ordered, records));
+      mt.rows.back().finished = finished_at[c];
     }
+    std::vector<std::pair<double, std::size_t>> none;
+    for (const auto& [c, count] : finished_at) {
+      if (!by_c.count(c)) none.emplace_back(c, count);
+    }
+    table.rejected.emplace_back(method, std::move(none));
     const ConcentrationRow* zero = !mt.rows.empty() && mt.rows.front().concentration == 0 ? &mt.rows.front() : nullptr;
     for (auto& row : mt.rows) normalise(row, zero);
     mt.mu0 = zero ? zero->mu_s.mean : nan;

@@ -142,6 +142,7 @@ class Driver {
 void Driver::build(std::optional<int> checkpoint_threads) {
   auto scene = yaml::Reader::load_string(scene_text_, scene_name_);
   options_ = read_run_options(scene);
+  if (control_.steps) options_.steps = *control_.steps;
   threads_ = control_.threads ? *control_.threads : checkpoint_threads ? *checkpoint_threads : options_.threads;
   if (threads_ <= 0) threads_ = omp_get_num_procs();
   omp_set_num_threads(threads_);
@@ -206,7 +207,11 @@ RunOutcome Driver::resume(const std::filesystem::path& result) {
     if (!f.has_attribute("/", "format") || f.attribute_string("/", "format") != result_format) {
       throw Error(result.string() + " is not a result file of 'suspension run'");
     }
-    const auto status = f.read_string("/status");
+    auto status = f.read_string("/status");
+    // A continuation: a finished run taken on to a later last step (RunControl::steps).
+    if (status == "finished" && control_.steps && *control_.steps > f.attribute_int("/status", "step")) {
+      status = "stopped";
+    }
     if (status == "finished") {
       scene_name_ = f.attribute_string("/scene", "file");
       RunOutcome done;
@@ -231,6 +236,8 @@ RunOutcome Driver::resume(const std::filesystem::path& result) {
     scene_name_ = f.attribute_string("/scene", "file");
     const std::string d = "/checkpoint/driver";
     build(static_cast<int>(f.attribute_int(d, "threads")));
+    // A continued run keeps its extended last step through later interruptions.
+    if (!control_.steps && f.has_attribute(d, "steps")) options_.steps = std::max(options_.steps, f.attribute_int(d, "steps"));
     sim_->read_checkpoint(f, "/checkpoint/simulation");
     series_ = Series::read(f, "/series");
     profile_ = ProfileAccumulator::read(f, "/checkpoint/profile");

@@ -209,6 +209,7 @@ void write_checkpoint(h5::File& f, const ResultContent& c) {
   f.set_attribute(d, "segments", c.segments);
   f.set_attribute(d, "snapshot_frames", c.snapshot_frames);
   f.set_attribute(d, "threads", static_cast<std::int64_t>(c.threads));
+  f.set_attribute(d, "steps", c.options.steps);  // the last step (> the scene's when continued)
   c.profile.write(f, "/checkpoint/profile");
   if (c.disc_density) c.disc_density->write(f, "/checkpoint/disc_density");
   f.create_group("/checkpoint/simulation");

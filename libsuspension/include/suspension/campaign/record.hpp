@@ -42,7 +42,28 @@ struct RunRecord {
   int threads = 1;
   std::int64_t segments = 1;      // 1 + number of resumes
   double cpu_seconds() const { return wall_seconds * threads; }
+  // Acceptance (issue 12): the averaging window in units of tau_int of v_av,
+  // (t_end - t_steady) / correlation_time; accepted = finished, steady state reliable and
+  // window >= RunSpec::min_window; `rejection` says why not.
+  double window_correlation_times = 0;
+  bool accepted = false;
+  std::string rejection;
+  // mu_s (eq. 5) from the first and the second half of the steady window, each with the
+  // whole window's relative error x sqrt(2) (half the samples, the same tau_int).
+  double first_half = 0, second_half = 0, half_stderr = 0;
+  // "What c means": nominal and effective concentration (NaN when not measured).
+  double nominal_concentration = 0, effective_concentration = 0, effective_concentration_stderr = 0;
+  double hydrodynamic_radius = 0, hydrodynamic_radius_stderr = 0;
 };
+
+// Acceptance of a finished run: sets window_correlation_times, accepted, rejection.
+void judge_run(RunRecord& r, double min_window, bool require_steady = true);
+// The last step a run that is not accepted should be continued to (<= max_steps), or 0
+// when it should not (accepted, failed, or at max_steps already).
+std::int64_t continuation_steps(const RunRecord& r, std::int64_t max_steps, double min_window);
+inline std::int64_t continuation_steps(const RunRecord& r, const RunSpec& spec) {
+  return continuation_steps(r, spec.max_steps, spec.min_window);
+}
 
 // Read the record of a run from its result file. Throws suspension::Error when the file
 // is not a result file of `suspension run`.

@@ -54,6 +54,13 @@ struct CampaignScene {
   std::vector<std::pair<std::string, std::int64_t>> steps_per_method;
   double target_error = 0;           // relative stderr of mu_s at which a run stops (0: off)
   std::int64_t min_steps = 0;        // with target_error
+  // Acceptance (issue 12): a run enters the table and the fits only if its steady state is
+  // reliable and its averaging window holds >= min_window integrated autocorrelation
+  // times of v_av. One that falls short is continued from its checkpoint up to max_steps
+  // (0: no continuation, max_steps = steps); one still short is kept, flagged, counted.
+  std::int64_t max_steps = 0;
+  double min_window = 20;            // (tau_int of v_av): key min_window_correlation_times
+  bool require_steady = true;        // key require_steady_state (false: demos, toy tests)
   int threads_per_run = 1;           // OpenMP threads of each run (fixed: reproducibility)
   double checkpoint_interval = 300;  // wall seconds between a run's checkpoints
   bool run_plots = false;            // per-run PNGs (series, profile, particles)
@@ -89,6 +96,9 @@ struct RunSpec {
   std::string file;            // result file name inside the runs folder
   std::string scene_text;      // the complete scene of `suspension run` (no output key)
   std::string label;           // "pd c=0.300 #2" for progress lines and messages
+  std::int64_t max_steps = 0;  // continuation cap (CampaignScene::max_steps; 0: none)
+  double min_window = 20;      // acceptance: window >= this many tau_int of v_av
+  bool require_steady = true;  // acceptance: steady state reliable
 };
 
 // The seed of realization r (1-based) at concentration c: seed + (r - 1) + 100 round(1000 c).

@@ -34,6 +34,13 @@ struct ConcentrationRow {
   double mu_r_placement = 0;              // placement share of stderr(mu_r)
   double reynolds = 0, temperature = 0;   // means over the runs
   double cpu_seconds = 0;                 // of these runs
+  // Acceptance (issue 12): finished runs at this c, and how many of them entered the row.
+  std::size_t finished = 0, accepted = 0;
+  // Mean over the accepted runs of (mu_2nd half - mu_1st half) / mu_s, and its error
+  // sqrt(sum (se_1^2 + se_2^2) / mu^2) / n: a drift of the windows shows as |z| >> 1.
+  double half_difference = 0, half_difference_stderr = 0;
+  // "What c means": mean effective concentration of the accepted runs and its error.
+  double effective_concentration = 0, effective_concentration_stderr = 0;
 };
 
 struct MethodTable {
@@ -58,6 +65,14 @@ struct CampaignTable {
   std::size_t runs_planned = 0, runs_finished = 0, runs_failed = 0;
   double cpu_seconds = 0;                 // of every finished run
   std::string closure_from = "all";       // FitSettings::closure_from
+  // Per method, the concentrations with finished runs of which none was accepted: (c, count).
+  std::vector<std::pair<std::string, std::vector<std::pair<double, std::size_t>>>> rejected;
+  std::vector<std::pair<double, std::size_t>> rejected_only(const std::string& method) const {
+    for (const auto& [m, list] : rejected) {
+      if (m == method) return list;
+    }
+    return {};
+  }
   // The set the closure file comes from: the one named closure_from ("all" falls back to the
   // only set of a one-method campaign); nullptr when it has no fits.
   const FitSet* best_set() const;

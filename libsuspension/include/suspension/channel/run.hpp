@@ -66,6 +66,11 @@ struct RunControl {
   double progress_interval = 1.0;
   // Override of the scene's `threads` (the series is bit-identical only for equal counts).
   std::optional<int> threads;
+  // Override of the scene's `steps` (the last step). With resume_run it continues a run:
+  // a `finished` run whose last step is below this is taken up from its final checkpoint
+  // and runs on to this step, as if its scene had said so from the start (issue 12: a
+  // campaign's continuation of runs whose window is too short, up to `max_steps`).
+  std::optional<std::int64_t> steps;
   // Override of the scene's `output` (run_scene only).
   std::optional<std::filesystem::path> output;
   // run_scene refuses to replace an unfinished run (status running or stopped) at the
