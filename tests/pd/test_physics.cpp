@@ -72,3 +72,61 @@ TEST(PdPhysics, HydrodynamicRadiusOfASingleDiscLiesWithinOneSpacingOfTheRing) {
   }
   EXPECT_NEAR(radius[0] - radius[1], 0.5, 0.15);
 }
+
+// Eq. (5) against the curvature of the profile (issue 12). Eq. (5) assumes the Poiseuille
+// parabola vanishes exactly at the wall planes y = 0 and y = L; the curvature estimate
+// -rho g / (2 c2) does not care where it vanishes. If the fluid's no-slip planes lie at
+// y = delta and L - delta (delta < 0: slip, the parabola extrapolates to zero outside the
+// channel), the mean of the parabola over the channel is rho g L^2 (1 - 6 delta/L +
+// 6 delta^2/L^2) / (12 mu), so mu_eq5 / mu_profile = 1 / (1 - 6 delta/L + 6 delta^2/L^2).
+// Measured (pure fluid, seed 7): N = 2500, 1.2e5 steps: delta = -0.018 (-0.015 a),
+// mu_eq5 = 1.2805 +- 0.0069, mu_profile = 1.2844 +- 0.0042, the parabola's channel mean
+// gives 1.2820; N = 4900, 1e5 steps: delta = -0.157 (-0.18 a: slip), mu_eq5 = 0.9839 +-
+// 0.0078, mu_profile = 0.9957 +- 0.0052 (1.2% apart), the parabola's channel mean gives
+// 0.9800 (0.4% from eq. 5). So the two estimates differ by the wall position of the
+// no-slip planes, and the bulk parabola, extended into the margin bins left out of its fit,
+// carries the channel's whole flow. In this test's own window (9e4 steps) the two estimates
+// came out 2.1% apart (1.2686 +- 0.0060 against 1.2950 +- 0.0049, 3.4 sigma), delta =
+// -0.154 a, factor 0.9814, the parabola's mean 1.2710: the explained relation holds where
+// the naive one (mu_eq5 = mu_profile) fails; delta itself is noisy (from the fitted c0, c1,
+// c2), so only the explained relation is asserted. Asserted here at N = 2500 (9e4 steps, ~25 s):
+//  * mu_eq5 = rho g L^2 / (12 <u_fit>_[0, L]) within 3 stderr(mu_eq5) (the two share every
+//    particle of the window; their difference comes only from the margin bins, so the
+//    window's error bounds it from above);
+//  * |delta| < a/2: the no-slip planes lie within half a spacing of the wall planes (the
+//    walls' surface sits half a lattice spacing from their first row by construction);
+//  * the ratio mu_eq5 / mu_profile equals the wall-position factor within the combined
+//    errors (3 sigma).
+TEST(PdPhysics, EquationFiveAgainstTheProfileCurvatureDifferOnlyByTheWallPosition) {
+  const std::string scene = "method: pd\nfluid_particles: 2500\nconcentration: 0\nsteps: 90000\nseed: 7\n"
+                            "threads: 1\nplots: false\ncheckpoint_interval: 1e9\n";
+  const auto path = run(scene, "mu0-profile");
+  auto f = h5::File::open_read(path);
+  const double mu5 = f.read_scalar("/result/viscosity"), se5 = f.read_scalar("/result/viscosity_stderr");
+  const double mup = f.read_scalar("/result/viscosity_profile"), sep = f.read_scalar("/result/viscosity_profile_stderr");
+  // The fitted parabola c0 + c1 y + c2 y^2 from its values at three bin centres.
+  const auto y = f.read_doubles("/profile/y"), fit = f.read_doubles("/profile/vx_fit");
+  ASSERT_GE(y.size(), 3u);
+  const std::size_t i0 = 0, i1 = y.size() / 2, i2 = y.size() - 1;
+  const double d01 = (fit[i1] - fit[i0]) / (y[i1] - y[i0]), d12 = (fit[i2] - fit[i1]) / (y[i2] - y[i1]);
+  double c[3];
+  c[2] = (d12 - d01) / (y[i2] - y[i0]);
+  c[1] = d01 - c[2] * (y[i0] + y[i1]);
+  c[0] = fit[i0] - c[1] * y[i0] - c[2] * y[i0] * y[i0];
+  const double length = f.attribute_double("/parameters/channel", "length");
+  const double rho_g = f.attribute_double("/parameters/channel", "density") * f.attribute_double("/parameters/channel", "body_force");
+  const double a = f.attribute_double("/parameters/pd", "distance");
+  // Mean of the fitted parabola over the channel, and its zeros.
+  const double mean_u = c[0] + c[1] * length / 2 + c[2] * length * length / 3;
+  const double predicted = rho_g * length * length / (12 * mean_u);
+  const double width = std::sqrt(c[1] * c[1] - 4 * c[0] * c[2]) / std::abs(c[2]);
+  const double delta = 0.5 * (length - width);
+  const double factor = 1 / (1 - 6 * delta / length + 6 * delta * delta / (length * length));
+  std::printf("mu_eq5 = %.4f +- %.4f, mu_profile = %.4f +- %.4f, parabola mean -> %.4f, delta = %.3f a, factor %.4f\n",
+              mu5, se5, mup, sep, predicted, delta / a, factor);
+  EXPECT_TRUE(f.attribute_int("/result", "steady_state_reliable"));
+  EXPECT_NEAR(mu5, predicted, 3 * se5);
+  EXPECT_LT(std::abs(delta), 0.5 * a);
+  EXPECT_NEAR(mu5 / mup, factor, 3 * std::hypot(se5 / mu5, sep / mup));
+  std::filesystem::remove(path);
+}
