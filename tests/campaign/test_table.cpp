@@ -327,3 +327,29 @@ TEST(CampaignTable, OnlyAcceptedRunsEnterAndTheOthersAreCounted) {
   EXPECT_NE(csv.find("# pd c = 0.2: 0 of 1 finished runs accepted"), std::string::npos) << csv;
   EXPECT_NE(csv.find(",c_eff,c_eff_stderr,accepted,finished,half_difference,half_difference_stderr"), std::string::npos);
 }
+
+// The error budget (issue 12): the definition systematic is |mu_r(profile) - mu_r(eq. 5)|
+// with mu_r(profile) = mu_s_profile / mu0_profile, the window systematic mu_r |d| / 2 with d
+// the mean relative first-to-second-half difference, the total their quadrature sum; all
+// zero at c = 0 (the normalisation point); in the CSV as syst_* columns.
+TEST(CampaignTable, ErrorBudgetFromTheDefinitionAndTheWindow) {
+  auto scene = scene_for({"pd"}, {0.0, 0.2}, 1);
+  auto zero = record("pd", 0.0, 1, 1.0, 0.01);
+  zero.viscosity_profile = 1.02;  // mu0 from the profile 2% above eq. (5)
+  auto run = record("pd", 0.2, 1, 2.0, 0.02);
+  run.viscosity_profile = 2.0;    // mu_r(profile) = 2/1.02, mu_r(eq. 5) = 2
+  run.first_half = 1.96;
+  run.second_half = 2.04;         // d = 0.08 / 2 = 0.04
+  run.half_stderr = 0.03;
+  const auto table = campaign::build_table(scene, {zero, run}, 2);
+  const auto& rows = table.methods[0].rows;
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].syst_total, 0.0);
+  EXPECT_NEAR(rows[1].half_difference, 0.04, 1e-12);
+  EXPECT_NEAR(rows[1].half_difference_stderr, std::sqrt(2.0) * 0.03 / 2.0, 1e-12);
+  EXPECT_NEAR(rows[1].syst_definition, 2.0 - 2.0 / 1.02, 1e-12);
+  EXPECT_NEAR(rows[1].syst_window, 0.5 * 2.0 * 0.04, 1e-12);
+  EXPECT_NEAR(rows[1].syst_total, std::hypot(2.0 - 2.0 / 1.02, 0.04), 1e-12);
+  const auto csv = campaign::table_csv(scene, table);
+  EXPECT_NE(csv.find(",syst_definition,syst_window,syst_total"), std::string::npos);
+}

@@ -261,6 +261,12 @@ void write_method_table(h5::File& f, const MethodTable& mt) {
   f.write(t + "/c_eff", column(mt, [](const auto& r) { return r.effective_concentration; }),
           "1 (mean N_p pi R_h^2 / L^2 of the accepted runs)");
   f.write(t + "/c_eff_stderr", column(mt, [](const auto& r) { return r.effective_concentration_stderr; }), "1");
+  f.write(t + "/syst_definition", column(mt, [](const auto& r) { return r.syst_definition; }),
+          "1 (|mu_r from the profile curvature - mu_r from eq. 5|, same windows)");
+  f.write(t + "/syst_window", column(mt, [](const auto& r) { return r.syst_window; }),
+          "1 (mu_r |half_difference| / 2: drift left in the windows)");
+  f.write(t + "/syst_total", column(mt, [](const auto& r) { return r.syst_total; }),
+          "1 (quadrature sum of the measured systematics; resolution and shear rate not yet measured)");
   f.set_attribute("/methods/" + mt.method, "mu0", mt.mu0);
   f.set_attribute("/methods/" + mt.method, "mu0_stderr", mt.mu0_stderr);
   f.set_attribute("/methods/" + mt.method, "mu0_units", viscosity_units);
@@ -381,19 +387,19 @@ std::string table_csv(const CampaignScene& scene, const CampaignTable& table) {
   out << "c,method,count,mu_s,mu_s_std,mu_s_stderr,mu_s_within_run_error,mu_s_placement_spread,"
          "heterogeneity_p,mu_r,mu_r_std,mu_r_stderr,mu_r_within_run_error,mu_r_placement_error,"
          "mu_s_profile,mu_s_profile_stderr,reynolds,temperature,c_eff,c_eff_stderr,accepted,finished,"
-         "half_difference,half_difference_stderr\n";
+         "half_difference,half_difference_stderr,syst_definition,syst_window,syst_total\n";
   for (const auto& mt : table.methods) {
     for (const auto& r : mt.rows) {
       char line[1024];
       std::snprintf(line, sizeof line,
                     "%.4g,%s,%zu,%.10g,%.6g,%.6g,%.6g,%.6g,%.4g,%.10g,%.6g,%.6g,%.6g,%.6g,%.8g,%.6g,%.6g,%.6g,"
-                    "%.6g,%.4g,%zu,%zu,%.4g,%.4g\n",
+                    "%.6g,%.4g,%zu,%zu,%.4g,%.4g,%.4g,%.4g,%.4g\n",
                     r.concentration, mt.method.c_str(), r.mu_s.count, r.mu_s.mean, r.mu_s.standard_deviation,
                     r.mu_s.standard_error, r.mu_s.within_run_error, r.mu_s.placement_spread,
                     r.mu_s.heterogeneity_p_value, r.mu_r, r.mu_r_std, r.mu_r_stderr, r.mu_r_within_run,
                     r.mu_r_placement, r.mu_s_profile, r.mu_s_profile_stderr, r.reynolds, r.temperature,
                     r.effective_concentration, r.effective_concentration_stderr, r.accepted, r.finished,
-                    r.half_difference, r.half_difference_stderr);
+                    r.half_difference, r.half_difference_stderr, r.syst_definition, r.syst_window, r.syst_total);
       out << line;
     }
   }

@@ -41,6 +41,13 @@ struct ConcentrationRow {
   double half_difference = 0, half_difference_stderr = 0;
   // "What c means": mean effective concentration of the accepted runs and its error.
   double effective_concentration = 0, effective_concentration_stderr = 0;
+  // The error budget of mu_r (issue 12), each systematic measured in this campaign's own runs:
+  //   definition: |mu_r(profile curvature) - mu_r(eq. 5)|, mu_r(profile) = mu_s_profile /
+  //               mu0_profile (both estimates from the same windows; README "error budget");
+  //   window:     mu_r |half_difference| / 2 (a drift left in the windows moves the whole-
+  //               window mean by about half the first-to-second-half difference);
+  //   total:      the two in quadrature (resolution and shear rate need their own campaigns).
+  double syst_definition = 0, syst_window = 0, syst_total = 0;
 };
 
 struct MethodTable {
