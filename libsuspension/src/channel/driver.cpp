@@ -18,6 +18,7 @@
 #include <optional>
 
 #include "estimator.hpp"
+#include "disc_density.hpp"
 #include "h5md_writer.hpp"
 #include "pictures.hpp"
 #include "profile_accumulator.hpp"
@@ -122,6 +123,7 @@ class Driver {
   ChannelConstants constants_;
   Series series_;
   ProfileAccumulator profile_;
+  DiscDensityAccumulator density_;  // runs with discs: the hydrodynamic radius (passive)
   std::optional<H5mdWriter> snapshots_;
   double wall_before_ = 0;  // wall seconds of the earlier segments
   double cpu_before_ = 0;   // CPU seconds of the earlier segments (NaN: not recorded)
@@ -140,6 +142,7 @@ class Driver {
 void Driver::build(std::optional<int> checkpoint_threads) {
   auto scene = yaml::Reader::load_string(scene_text_, scene_name_);
   options_ = read_run_options(scene);
+  if (control_.steps) options_.steps = *control_.steps;
   threads_ = control_.threads ? *control_.threads : checkpoint_threads ? *checkpoint_threads : options_.threads;
   if (threads_ <= 0) threads_ = omp_get_num_procs();
   omp_set_num_threads(threads_);
@@ -150,6 +153,13 @@ void Driver::build(std::optional<int> checkpoint_threads) {
   scene.finish();  // unknown keys: errors, after both the driver and the method have read theirs
   constants_ = sim_->constants();
   if (!(constants_.length > 0)) throw Error("method '" + options_.method + "' reports a channel width L <= 0");
+  if (constants_.discs > 0 && constants_.particle_distance > 0 && constants_.disc_ring_radius > 0) {
+    DiscDensityGeometry g;
+    g.length = constants_.length;
+    g.distance = constants_.particle_distance;
+    g.ring_radius = constants_.disc_ring_radius;
+    density_ = DiscDensityAccumulator(g);
+  }
 }
 
 void Driver::open_snapshots(std::int64_t committed_frames) {
@@ -197,7 +207,11 @@ RunOutcome Driver::resume(const std::filesystem::path& result) {
     if (!f.has_attribute("/", "format") || f.attribute_string("/", "format") != result_format) {
       throw Error(result.string() + " is not a result file of 'suspension run'");
     }
-    const auto status = f.read_string("/status");
+    auto status = f.read_string("/status");
+    // A continuation: a finished run taken on to a later last step (RunControl::steps).
+    if (status == "finished" && control_.steps && *control_.steps > f.attribute_int("/status", "step")) {
+      status = "stopped";
+    }
     if (status == "finished") {
       scene_name_ = f.attribute_string("/scene", "file");
       RunOutcome done;
@@ -222,9 +236,15 @@ RunOutcome Driver::resume(const std::filesystem::path& result) {
     scene_name_ = f.attribute_string("/scene", "file");
     const std::string d = "/checkpoint/driver";
     build(static_cast<int>(f.attribute_int(d, "threads")));
+    // A continued run keeps its extended last step through later interruptions.
+    if (!control_.steps && f.has_attribute(d, "steps")) options_.steps = std::max(options_.steps, f.attribute_int(d, "steps"));
     sim_->read_checkpoint(f, "/checkpoint/simulation");
     series_ = Series::read(f, "/series");
     profile_ = ProfileAccumulator::read(f, "/checkpoint/profile");
+    // Result files of earlier commits have no density accumulator: it starts empty.
+    if (density_.enabled() && f.exists("/checkpoint/disc_density")) {
+      density_ = DiscDensityAccumulator::read(f, "/checkpoint/disc_density");
+    }
     wall_before_ = f.attribute_double(d, "wall_seconds");
     cpu_before_ = f.has_attribute(d, "cpu_seconds") ? f.attribute_double(d, "cpu_seconds")
                                                      : std::numeric_limits<double>::quiet_NaN();
@@ -250,6 +270,9 @@ void Driver::take_sample() {
   if (profile_.bins() == 0) profile_ = ProfileAccumulator(constants_.length, options_.profile_bins);
   sim_->add_to_profile(profile_.current());
   profile_.end_sample(static_cast<std::int64_t>(series_.size()) - 1);
+  // The density measurement reads a snapshot: it never changes the simulation's state.
+  const auto index = static_cast<std::int64_t>(series_.size()) - 1;
+  if (density_.due(index)) density_.add(index, sim_->snapshot());
 }
 
 bool Driver::target_reached(const Estimates& e) const {
@@ -355,7 +378,18 @@ void Driver::write(const std::string& status, const std::string& message, Estima
     analysis_error_ += std::string(analysis_error_.empty() ? "" : "; ") + "profile: " + e.what();
     profile.reset();
   }
-  const ResultContent content{options_,
+  std::optional<HydrodynamicRadius> hydrodynamic;
+  if (density_.enabled()) {
+    // The steady window of v_av; before it is known, the second half of the series.
+    const auto first = estimates.steady_start_sample >= 0 ? estimates.steady_start_sample
+                                                          : static_cast<std::int64_t>(series_.size() / 2);
+    try {
+      hydrodynamic = density_.estimate(first);
+    } catch (const Error& e) {
+      analysis_error_ += std::string(analysis_error_.empty() ? "" : "; ") + "disc density: " + e.what();
+    }
+  }
+  ResultContent content{options_,
                               scene_text_,
                               scene_name_,
                               threads_,
@@ -373,6 +407,8 @@ void Driver::write(const std::string& status, const std::string& message, Estima
                               target_reached_,
                               analysis_error_,
                               cpu()};
+  if (density_.enabled()) content.disc_density = &density_;
+  if (hydrodynamic) content.hydrodynamic = &*hydrodynamic;
   write_result_file(output_, content);
   last_checkpoint_ = Clock::now();
 }
