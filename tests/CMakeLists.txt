@@ -22,7 +22,7 @@ function(suspension_add_test name)
     PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS "${joined_labels}")
 endfunction()
 
-foreach(component common closure analysis pd sph channel campaign frac1d install)
+foreach(component common closure analysis pd sph channel campaign frac1d install faults fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()

@@ -216,6 +216,11 @@ int main(int argc, char** argv) {
   } catch (const suspension::Error& e) {
     std::fprintf(stderr, "frac1d: error: %s\n", e.what());
     return 1;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // a directory or file operation (create_directories, rename, copy) failed: its path
+    // and the system's cause are in the message; like every failed write, status 1
+    std::fprintf(stderr, "frac1d: error: %s\n", e.what());
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "frac1d: internal error: %s\n", e.what());
     return 2;

@@ -3,10 +3,18 @@
 #include <suspension/common/hdf5.hpp>
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
 #include <limits>
+#include <stdexcept>
+#include <vector>
 
 namespace fs = std::filesystem;
 using suspension::h5::File;
@@ -80,4 +88,74 @@ TEST(Hdf5, ErrorsNameTheFileAndObject) {
   const auto text = scratch("not-hdf5.h5");
   { std::FILE* out = std::fopen(text.c_str(), "w"); std::fputs("hello", out); std::fclose(out); }
   EXPECT_THROW(File::open_read(text), suspension::Error);
+}
+
+// The crash of issue 18: with HDF5's own file driver a close that failed for lack of space
+// left a freed file in HDF5's identifier table, and HDF5's shutdown at exit closed it
+// again (SIGSEGV). Now a failed write is a WriteError naming the file and the cause, the
+// process exits normally (exit() runs HDF5's shutdown), and nothing is left on disk.
+TEST(Hdf5, AFailedWriteIsReportedAndTheProcessExitsCleanly) {
+  const auto path = scratch("limited.h5"), after = scratch("after.h5");
+  fs::remove(path);
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::signal(SIGXFSZ, SIG_IGN);
+    const rlimit limit{64 << 10, 64 << 10};
+    ::setrlimit(RLIMIT_FSIZE, &limit);
+    int code = 4;  // no error
+    try {
+      auto f = File::create(path);
+      f.write("/big", std::vector<double>(100000, 1.0), "1");
+      f.close();
+    } catch (const suspension::WriteError& e) {
+      const std::string what = e.what();
+      code = what.find(path.string()) != std::string::npos && what.find(std::strerror(EFBIG)) != std::string::npos ? 0 : 2;
+    } catch (...) {
+      code = 3;
+    }
+    // A second file after the failure still works, and exit() shuts HDF5 down.
+    {
+      auto g = File::create(after);
+      g.write_scalar("/x", 1.0);
+      g.close();
+    }
+    std::exit(code);
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status)) << "the child died of signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "2: wrong message, 3: another exception, 4: no error";
+  EXPECT_FALSE(fs::exists(path));
+  EXPECT_EQ(File::open_read(after).read_scalar("/x"), 1.0);
+}
+
+// A writable file is written by close(); dropped during an exception, nothing is written.
+TEST(Hdf5, AFileAbandonedByAnExceptionIsNotWritten) {
+  const auto path = scratch("abandoned.h5");
+  fs::remove(path);
+  try {
+    auto f = File::create(path);
+    f.write_scalar("/x", 1.0);
+    throw std::runtime_error("stop");
+  } catch (const std::runtime_error&) {
+  }
+  EXPECT_FALSE(fs::exists(path));
+}
+
+// open_copy reads one file and writes the changed copy to another; the source is untouched.
+TEST(Hdf5, OpenCopyLeavesTheSourceUnchanged) {
+  const auto source = scratch("source.h5"), target = scratch("target.h5");
+  {
+    auto f = File::create(source);
+    f.write_scalar("/x", 1.0);
+    f.close();
+  }
+  {
+    auto f = File::open_copy(source, target);
+    f.write_scalar("/x", 2.0);
+    f.close();
+  }
+  EXPECT_EQ(File::open_read(source).read_scalar("/x"), 1.0);
+  EXPECT_EQ(File::open_read(target).read_scalar("/x"), 2.0);
 }

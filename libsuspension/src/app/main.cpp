@@ -8,6 +8,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <string>
 
 #include "command.hpp"
@@ -24,6 +25,11 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   } catch (const suspension::Error& e) {
+    std::fprintf(stderr, "suspension: error: %s\n", e.what());
+    return 1;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // a directory or file operation (create_directories, rename, copy) failed: its path
+    // and the system's cause are in the message; like every failed write, status 1
     std::fprintf(stderr, "suspension: error: %s\n", e.what());
     return 1;
   } catch (const std::exception& e) {

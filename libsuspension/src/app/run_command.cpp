@@ -60,8 +60,24 @@ void run(const RunArguments& a) {
   if (!a.output.empty()) control.output = a.output;
   control.particles_png = a.png;
   control.force = a.force;
-  const auto outcome = a.resume.empty() ? channel::run_scene(read_text(a.scene), a.scene, control)
-                                        : channel::resume_run(a.resume, control);
+  const auto outcome = [&] {
+    try {
+      return a.resume.empty() ? channel::run_scene(read_text(a.scene), a.scene, control)
+                              : channel::resume_run(a.resume, control);
+    } catch (const WriteError& e) {
+      // Disk full, quota, permission: say how to go on once there is space.
+      const std::string text = e.what();
+      const std::string intact = " is intact at its last checkpoint";
+      std::string hint = "run the same command again once there is space";
+      if (const auto end = text.rfind(intact); end != std::string::npos) {
+        const auto begin = text.rfind("; ", end);
+        const auto result = text.substr(begin == std::string::npos ? 0 : begin + 2,
+                                        end - (begin == std::string::npos ? 0 : begin + 2));
+        hint = "continue with 'suspension run --resume " + result + "' once there is space";
+      }
+      throw WriteError(text + "; " + hint, e.file(), e.error_number());
+    }
+  }();
   std::fputs(channel::summary(outcome).c_str(), stdout);
   std::fflush(stdout);
   switch (outcome.status) {

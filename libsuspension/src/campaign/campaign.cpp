@@ -222,6 +222,7 @@ class Coordinator {
 
  private:
   void on_end(std::size_t index, detail::RunEnd end, const std::string& message);
+  void stop_writing(const std::string& message);  // a write failed: stop the campaign
   void write_intermediate();
   void report_progress(const detail::LocalPool& pool, bool force);
   void handle(const detail::Message& m, std::deque<std::size_t>& queue);
@@ -240,6 +241,7 @@ class Coordinator {
   std::map<std::size_t, double> remote_fraction_;
   std::size_t ran_now_ = 0, ended_now_ = 0;
   std::vector<std::string> failures_;
+  std::string write_error_;  // the first failed write (disk full ...): the campaign stops
   Clock::time_point start_ = Clock::now(), last_progress_ = Clock::now();
 };
 
@@ -275,7 +277,18 @@ void Coordinator::on_end(std::size_t index, detail::RunEnd end, const std::strin
       write_intermediate();
       break;
     }
+    case detail::RunEnd::write_failed:
+      states_[index] = State::pending;  // resumed from its last checkpoint next time
+      stop_writing(spec.label + ": " + (message.empty() ? "a file could not be written" : message));
+      break;
   }
+}
+
+void Coordinator::stop_writing(const std::string& message) {
+  if (write_error_.empty()) write_error_ = message;
+  stopping_ = true;
+  stop_ = true;  // the running runs checkpoint and stop at their next chunk
+  for (int r = 1; transport_ && r < transport_->size(); ++r) transport_->send(r, detail::tag_stop, {});
 }
 
 void Coordinator::handle(const detail::Message& m, std::deque<std::size_t>& queue) {
@@ -363,16 +376,30 @@ CampaignOutcome Coordinator::run(int slots) {
         states_[i] = State::running;
         pool.start(i);
       }
-      for (const auto& e : pool.reap()) on_end(e.index, e.end, e.message);
-      if (transport_) {
-        detail::Message m;
-        while (transport_->poll(m)) handle(m, queue);
+      try {
+        for (const auto& e : pool.reap()) on_end(e.index, e.end, e.message);
+        if (transport_) {
+          detail::Message m;
+          while (transport_->poll(m)) handle(m, queue);
+        }
+      } catch (const WriteError& e) {  // the campaign file could not be written
+        stop_writing(e.what());
       }
       report_progress(pool, false);
       if (pool.idle() && (queue.empty() || stopping_) && remotes_active_ == 0) break;
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
     report_progress(pool, true);
+  }
+  if (!write_error_.empty()) {
+    // Disk full (or quota, permission): stop with the one message; every finished run is
+    // kept in its file, every unfinished one keeps its last checkpoint.
+    std::size_t finished = 0;
+    for (auto s : states_) finished += s == State::finished ? 1 : 0;
+    throw WriteError("campaign " + scene_.name + " stopped: " + write_error_ + "; " + std::to_string(finished) +
+                         " of " + std::to_string(runs_.size()) + " runs are finished and kept in " + dir_.string() +
+                         "; run the same command again once there is space",
+                     "", 0);
   }
 
   CampaignOutcome out;

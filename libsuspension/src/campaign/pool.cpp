@@ -89,6 +89,11 @@ void LocalPool::work(Task& t) {
         end = RunEnd::failed;
         break;
     }
+  } catch (const WriteError& e) {
+    // Disk full, quota, permission: the run keeps its last checkpoint (or has no file)
+    // and is resumed by the next campaign; no failure marker (it could not be written).
+    end = RunEnd::write_failed;
+    message = e.what();
   } catch (const std::exception& e) {
     end = RunEnd::failed;
     message = e.what();

@@ -18,7 +18,9 @@
 
 namespace suspension::campaign::detail {
 
-enum class RunEnd { finished, stopped, failed };
+// write_failed: the run could not write its files (disk full, quota, permission): not a
+// failure of the run (it keeps its last checkpoint and is resumed), but the campaign stops.
+enum class RunEnd { finished, stopped, failed, write_failed };
 
 struct Ended {
   std::size_t index = 0;

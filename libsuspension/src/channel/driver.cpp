@@ -103,8 +103,12 @@ class Driver {
     segment_started_ = true;
   }
   double sample_time() const { return sim_->time_step() * static_cast<double>(options_.sample_interval); }
+  // The checkpoint: snapshots, then the result file. A failed write throws WriteError
+  // saying what is left on disk.
   void write(const std::string& status, const std::string& message, Estimates& estimates,
              std::optional<ProfileEstimate>& profile);
+  void write_files(const std::string& status, const std::string& message, Estimates& estimates,
+                   std::optional<ProfileEstimate>& profile);
   RunOutcome outcome(RunStatus status, const std::string& message, const Estimates& estimates) const;
   RunOutcome finish();
   RunOutcome fail(const std::string& message);
@@ -128,6 +132,7 @@ class Driver {
   double segment_cpu_start_ = 0;
   bool segment_started_ = false;
   std::int64_t segments_ = 1;
+  std::int64_t checkpoint_step_ = -1;  // step of the checkpoint in output_ (-1: none written)
   Clock::time_point segment_start_ = Clock::now(), last_checkpoint_ = Clock::now(),
                     last_progress_ = Clock::now();
   std::int64_t progress_step_ = 0;
@@ -231,6 +236,7 @@ RunOutcome Driver::resume(const std::filesystem::path& result) {
     segments_ = f.attribute_int(d, "segments") + 1;
     frames = f.attribute_int(d, "snapshot_frames");
     const auto step = f.attribute_int(d, "step");
+    checkpoint_step_ = step;
     if (sim_->step_count() != step) {
       throw Error(result.string() + ": the method's checkpoint is at step " + std::to_string(sim_->step_count()) +
                   ", the driver's at step " + std::to_string(step));
@@ -345,6 +351,27 @@ Estimates Driver::analyse_series() {
 
 void Driver::write(const std::string& status, const std::string& message, Estimates& estimates,
                    std::optional<ProfileEstimate>& profile) {
+  try {
+    write_files(status, message, estimates, profile);
+  } catch (const WriteError& e) {
+    // Disk full, quota, permission: the files on disk are those of the last checkpoint
+    // (every write is atomic), so the run can be resumed from it once there is space.
+    if (checkpoint_step_ < 0 && snapshots_ && snapshots_->frames() > 0) {
+      // A fresh run without any result file leaves no trajectory either (the next start
+      // would replace it anyway).
+      std::error_code ignored;
+      std::filesystem::remove(snapshots_->path(), ignored);
+    }
+    const std::string state =
+        checkpoint_step_ >= 0 ? output_.string() + " is intact at its last checkpoint (step " +
+                                    std::to_string(checkpoint_step_) + ")"
+                              : "no result file was written";
+    throw WriteError(std::string(e.what()) + "; " + state, e.file(), e.error_number());
+  }
+}
+
+void Driver::write_files(const std::string& status, const std::string& message, Estimates& estimates,
+                         std::optional<ProfileEstimate>& profile) {
   if (snapshots_) snapshots_->flush();
   analysis_error_.clear();
   estimates = analyse_series();
@@ -374,6 +401,7 @@ void Driver::write(const std::string& status, const std::string& message, Estima
                               analysis_error_,
                               cpu()};
   write_result_file(output_, content);
+  checkpoint_step_ = sim_->step_count();
   last_checkpoint_ = Clock::now();
 }
 
@@ -411,6 +439,11 @@ RunOutcome Driver::finish() {
       } else {
         warnings = "; no PNGs: gnuplot with the pngcairo terminal is not available";
       }
+    } catch (const WriteError& error) {
+      // A picture that cannot be written (disk full, quota, permission) ends the command
+      // with status 1 like every failed write; the finished result file is kept.
+      throw WriteError(std::string(error.what()) + " (the run finished: " + output_.string() + " holds its result)",
+                       error.file(), error.error_number());
     } catch (const Error& error) {
       warnings = std::string("; PNGs not written: ") + error.what();
     }
@@ -423,7 +456,11 @@ RunOutcome Driver::finish() {
 }
 
 RunOutcome Driver::fail(const std::string& message) {
-  mark_result_failed(output_, message, sim_->step_count());
+  try {
+    mark_result_failed(output_, message, sim_->step_count());
+  } catch (const WriteError& e) {
+    throw WriteError(message + "; and the failure could not be recorded: " + e.what(), e.file(), e.error_number());
+  }
   report_progress();
   Estimates e = running_;
   return outcome(RunStatus::failed, message + " (" + output_.string() + " keeps the last checkpoint)", e);

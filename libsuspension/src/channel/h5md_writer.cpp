@@ -1,9 +1,11 @@
 // H5MD snapshot writer (h5md_writer.hpp), on the HDF5 C API: the time-dependent
-// elements need extendible chunked datasets, which the small h5::File layer does not do.
+// elements need extendible chunked datasets, which the small h5::File layer does not do;
+// the file itself is an h5::File (in memory, written by its checked close()).
 #include "h5md_writer.hpp"
 
 #include <suspension/common/atomic_file.hpp>
 #include <suspension/common/error.hpp>
+#include <suspension/common/hdf5.hpp>
 #include <suspension/version.hpp>
 
 #include <hdf5.h>
@@ -13,6 +15,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <numeric>
+#include <optional>
 #include <string>
 
 namespace suspension::channel {
@@ -238,19 +241,22 @@ void H5mdWriter::flush() {
   if (buffer_.empty()) return;
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // our messages say what failed
   AtomicFile out(file_);
-  {
-    hid_t raw = -1;
-    if (committed_ == 0) {
-      raw = H5Fcreate(out.temp_path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-    } else {
-      if (!std::filesystem::exists(file_)) {
-        throw Error("snapshot file " + file_.string() + " is missing; the checkpoint says it holds " +
-                    std::to_string(committed_) + " frames");
-      }
-      std::filesystem::copy_file(file_, out.temp_path(), std::filesystem::copy_options::overwrite_existing);
-      raw = H5Fopen(out.temp_path().c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  // The file is built in memory (h5::File: the old frames read from file_, the new ones
+  // appended) and written to the temporary name by close(), with every write checked; a
+  // failure leaves file_ as it was (its frames match the last checkpoint) and removes the
+  // temporary file.
+  std::optional<h5::File> h5file;
+  if (committed_ == 0) {
+    h5file.emplace(h5::File::create(out.temp_path()));
+  } else {
+    if (!std::filesystem::exists(file_)) {
+      throw Error("snapshot file " + file_.string() + " is missing; the checkpoint says it holds " +
+                  std::to_string(committed_) + " frames");
     }
-    Id file(raw, H5Fclose, "opening snapshot file " + out.temp_path().string());
+    h5file.emplace(h5::File::open_copy(file_, out.temp_path()));
+  }
+  {
+    const hid_t file = h5file->raw_id();
     if (committed_ == 0) create_layout(file, buffer_.front().snapshot);
     Id all(H5Gopen2(file, "/particles/all/position", H5P_DEFAULT), H5Gclose, "opening /particles/all/position");
     const bool has_discs = H5Lexists(file, "/particles/discs", H5P_DEFAULT) > 0;
@@ -299,8 +305,8 @@ void H5mdWriter::flush() {
       }
       ++frame;
     }
-    check(H5Fflush(file, H5F_SCOPE_GLOBAL), "flushing the snapshot file");
   }
+  h5file->close();
   out.commit();
   committed_ += static_cast<std::int64_t>(buffer_.size());
   buffer_.clear();

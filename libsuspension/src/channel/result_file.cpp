@@ -188,9 +188,8 @@ void write_result_file(const std::filesystem::path& path, const ResultContent& c
 void mark_result_failed(const std::filesystem::path& path, const std::string& message, std::int64_t step) {
   if (!std::filesystem::exists(path)) return;
   AtomicFile out(path);
-  std::filesystem::copy_file(path, out.temp_path(), std::filesystem::copy_options::overwrite_existing);
   {
-    auto f = h5::File::open_write(out.temp_path());
+    auto f = h5::File::open_copy(path, out.temp_path());
     f.write_string("/status", "failed");
     f.set_attribute("/status", "message", message);
     f.set_attribute("/status", "step", step);

@@ -1,4 +1,5 @@
 // RAII layer over the HDF5 C API (see hdf5.hpp for the contract).
+#include <suspension/common/atomic_file.hpp>
 #include <suspension/common/error.hpp>
 #include <suspension/common/hdf5.hpp>
 #include <suspension/version.hpp>
@@ -6,9 +7,12 @@
 #include <hdf5.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
+#include <cstdio>
 #include <ctime>
+#include <exception>
 #include <type_traits>
 
 static_assert(std::is_same_v<hid_t, std::int64_t>, "hid_t is expected to be 64-bit");
@@ -189,47 +193,114 @@ std::vector<T> read_numeric(hid_t file, const std::filesystem::path& file_path,
 
 }  // namespace
 
+namespace {
+
+// A file access property list of the core (memory) driver without a backing store: the
+// file lives in memory and HDF5 itself never writes to disk; close() takes the image and
+// writes it with the one checked writer (see hdf5.hpp, "Writing").
+Handle memory_access(std::size_t increment) {
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  if (!fapl.valid() || H5Pset_fapl_core(fapl.get(), increment, 0) < 0) {
+    throw Error("HDF5: cannot set up the memory file driver");
+  }
+  return fapl;
+}
+
+constexpr std::size_t memory_increment = std::size_t{1} << 20;  // grow by 1 MiB
+
+}  // namespace
+
 File File::create(const std::filesystem::path& path) {
-  const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  auto fapl = memory_access(memory_increment);
+  const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get());
   if (id < 0) throw Error("HDF5: cannot create file " + path.string());
-  return File(id, path);
+  return File(id, path, true);
 }
 
 File File::open_read(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path)) throw Error("no such file: " + path.string());
   const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (id < 0) throw Error("HDF5: cannot open " + path.string() + " (not an HDF5 file?)");
-  return File(id, path);
+  return File(id, path, false);
 }
 
-File File::open_write(const std::filesystem::path& path) {
-  if (!std::filesystem::exists(path)) throw Error("no such file: " + path.string());
-  const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-  if (id < 0) throw Error("HDF5: cannot open " + path.string() + " for writing");
-  return File(id, path);
+File File::open_write(const std::filesystem::path& path) { return open_copy(path, path); }
+
+File File::open_copy(const std::filesystem::path& source, const std::filesystem::path& target) {
+  if (!std::filesystem::exists(source)) throw Error("no such file: " + source.string());
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(source, ec);
+  // Read the whole file into memory; grow by a sixteenth of it (at least 1 MiB).
+  auto fapl = memory_access(std::max<std::size_t>(memory_increment, ec ? 0 : size / 16));
+  const hid_t id = H5Fopen(source.c_str(), H5F_ACC_RDWR, fapl.get());
+  if (id < 0) throw Error("HDF5: cannot open " + source.string() + " (not an HDF5 file?)");
+  return File(id, target, true);
 }
 
-File::File(File&& other) noexcept : id_(other.id_), path_(std::move(other.path_)) { other.id_ = -1; }
+File::File(File&& other) noexcept
+    : id_(other.id_), path_(std::move(other.path_)), in_memory_(other.in_memory_),
+      exceptions_(other.exceptions_) {
+  other.id_ = -1;
+}
 
 File& File::operator=(File&& other) noexcept {
   if (this != &other) {
-    if (id_ >= 0) H5Fclose(id_);
+    discard();
     id_ = other.id_;
     path_ = std::move(other.path_);
+    in_memory_ = other.in_memory_;
+    exceptions_ = other.exceptions_;
     other.id_ = -1;
   }
   return *this;
 }
 
 File::~File() {
+  if (id_ < 0) return;
+  if (!in_memory_ || std::uncaught_exceptions() > exceptions_) {
+    discard();  // unwinding: nothing of this file reaches the disk
+    return;
+  }
+  try {
+    close();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "suspension: error: %s\n", e.what());
+  }
+}
+
+void File::discard() noexcept {
   if (id_ >= 0) H5Fclose(id_);
+  id_ = -1;
+}
+
+std::string File::image() const {
+  if (H5Fflush(id_, H5F_SCOPE_GLOBAL) < 0) throw Error("HDF5: cannot flush " + path_.string());
+  const ssize_t size = H5Fget_file_image(id_, nullptr, 0);
+  if (size < 0) throw Error("HDF5: cannot take the image of " + path_.string());
+  std::string bytes(static_cast<std::size_t>(size), '\0');
+  if (size > 0 && H5Fget_file_image(id_, bytes.data(), bytes.size()) != size) {
+    throw Error("HDF5: cannot take the image of " + path_.string());
+  }
+  return bytes;
 }
 
 void File::close() {
   if (id_ < 0) return;
+  std::string bytes;
+  if (in_memory_) {
+    try {
+      bytes = image();
+    } catch (...) {
+      discard();
+      throw;
+    }
+  }
+  // A memory file's close touches no disk and so cannot fail for lack of space; a
+  // read-only file's close writes nothing.
   const herr_t status = H5Fclose(id_);
   id_ = -1;
   if (status < 0) throw Error("HDF5: cannot close " + path_.string());
+  if (in_memory_) write_file(path_, bytes);
 }
 
 bool File::exists(const std::string& object_path) const { return link_exists(id_, object_path); }

@@ -1,6 +1,8 @@
 // PNG figures through gnuplot (see plot.hpp). One data file per series and one script
-// in a private temporary directory; gnuplot writes the PNG to a temporary name that is
-// renamed into place, so a failed plot never leaves a broken picture behind.
+// in a private temporary directory; gnuplot draws the PNG there, the PNG is checked to be
+// complete (gnuplot exits 0 when its PNG write fails, e.g. on a full disk, leaving a
+// truncated file), and its bytes are written to the final path atomically with the
+// checked writer, so a failed plot never leaves a broken picture behind and says why.
 #include <suspension/common/atomic_file.hpp>
 #include <suspension/common/error.hpp>
 #include <suspension/common/plot.hpp>
@@ -45,7 +47,7 @@ class TempDir {
 };
 
 void write_series(const Series& s, const std::filesystem::path& file) {
-  std::ofstream out(file);
+  std::ostringstream out;
   out.precision(17);
   const bool errors = !s.y_error.empty();
   if (s.x.size() != s.y.size() || (errors && s.y_error.size() != s.y.size())) {
@@ -60,6 +62,22 @@ void write_series(const Series& s, const std::filesystem::path& file) {
     if (errors) out << ' ' << s.y_error[i];
     out << '\n';
   }
+  write_file(file, out.str());
+}
+
+std::string read_bytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// A complete PNG: the signature, and the IEND chunk (length 0, type, CRC) at the end.
+bool complete_png(const std::string& bytes) {
+  static const std::string signature = "\x89PNG\r\n\x1a\n";
+  static const std::string end("\0\0\0\0IEND\xae\x42\x60\x82", 12);
+  return bytes.size() >= signature.size() + end.size() && bytes.compare(0, signature.size(), signature) == 0 &&
+         bytes.compare(bytes.size() - end.size(), end.size(), end) == 0;
 }
 
 void write_panel(std::ostream& script, const Figure& f, const std::filesystem::path& dir,
@@ -99,31 +117,38 @@ void render(const std::vector<Figure>& panels, int rows, int cols,
   TempDir dir;
   const int width = panels.empty() ? 900 : panels.front().width * cols;
   const int height = panels.empty() ? 600 : panels.front().height * rows;
-  AtomicFile out(png);
+  const auto drawn = dir.path() / "figure.png";
   const auto script_path = dir.path() / "figure.gp";
   {
-    std::ofstream script(script_path);
+    std::ostringstream script;
     script << "set terminal pngcairo size " << width << "," << height
            << " enhanced font 'DejaVu Sans,11'\n";
-    script << "set output " << quote(out.temp_path().string()) << "\n";
+    script << "set output " << quote(drawn.string()) << "\n";
     if (rows * cols > 1) script << "set multiplot layout " << rows << "," << cols << "\n";
     for (std::size_t p = 0; p < panels.size(); ++p) {
       write_panel(script, panels[p], dir.path(), static_cast<int>(p));
     }
     if (rows * cols > 1) script << "unset multiplot\n";
     script << "set output\n";
+    write_file(script_path, script.str());
   }
   const auto log = dir.path() / "gnuplot.log";
   const std::string command = "gnuplot " + quote(script_path.string()) + " > " +
                               quote(log.string()) + " 2>&1";
   const int status = std::system(command.c_str());
   if (status != 0) {
-    std::ifstream in(log);
-    std::stringstream text;
-    text << in.rdbuf();
-    throw Error("gnuplot failed drawing " + png.string() + ": " + text.str());
+    throw Error("gnuplot failed drawing " + png.string() + ": " + read_bytes(log));
   }
-  out.commit();
+  const std::string bytes = read_bytes(drawn);
+  if (!complete_png(bytes)) {
+    // gnuplot does not report a failed PNG write: the file is missing or cut short.
+    throw WriteError("cannot draw " + png.string() + ": gnuplot wrote " + std::to_string(bytes.size()) +
+                         " bytes of an incomplete PNG to " + drawn.string() +
+                         " (is the file system of the temporary directory full, or a file-size limit set?) " +
+                         read_bytes(log) + "; " + png.string() + " is unchanged",
+                     png.string(), 0);
+  }
+  write_text_atomically(png, bytes);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <string_view>
 
 namespace suspension {
@@ -31,7 +32,19 @@ class AtomicFile {
   bool committed_ = false;
 };
 
-// Write `content` to `path` atomically (temporary file + rename).
+// Write `content` to `path` atomically (temporary file + rename). Throws WriteError.
 void write_text_atomically(const std::filesystem::path& path, std::string_view content);
+
+// The one checked writer of bytes: create/truncate `path`, write all of `bytes`, fsync,
+// close. Any failing call (no space, permission, quota, file-size limit, I/O error)
+// removes the partial file and throws WriteError naming the file and strerror(errno).
+void write_file(const std::filesystem::path& path, std::string_view bytes);
+
+// Throw the WriteError of a failed `call` ("write", "create", ...) on `path` with errno
+// `error`. A temporary path of AtomicFile is named with its final path, and the message
+// says the final path is unchanged.
+[[noreturn]] void throw_write_error(const std::filesystem::path& path, int error, const std::string& call);
+// `path`, or "final (as temporary)" for a temporary path of AtomicFile.
+std::string describe_output(const std::filesystem::path& path);
 
 }  // namespace suspension

@@ -4,11 +4,15 @@
 // suspension::InputError    bad input: names the file, the key, the bad value and the
 //                           allowed range, e.g.
 //   scene.yaml: key 'concentration': value 0.8 is out of range; allowed: [0, 0.7]
+// suspension::WriteError    an output could not be written (no space, permission, quota,
+//                           file-size limit): names the file and the system's cause, e.g.
+//   cannot write out/r.h5 (as out/r.h5.tmp.812): No space left on device; out/r.h5 is unchanged
 // Programmer errors are assertions, not exceptions.
 #pragma once
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace suspension {
 
@@ -38,6 +42,19 @@ class InputError : public Error {
 
  private:
   std::string file_, key_, value_, allowed_;
+};
+
+class WriteError : public Error {
+ public:
+  // `file`: the file that could not be written; `error`: the errno of the failing call.
+  WriteError(std::string message, std::string file, int error)
+      : Error(std::move(message)), file_(std::move(file)), errno_(error) {}
+  const std::string& file() const { return file_; }
+  int error_number() const { return errno_; }
+
+ private:
+  std::string file_;
+  int errno_ = 0;
 };
 
 }  // namespace suspension
