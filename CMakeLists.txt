@@ -19,6 +19,7 @@ option(SUSPENSION_BUILD_TESTS "Build the test suite" ${SUSPENSION_IS_TOP_LEVEL})
 option(SUSPENSION_INSTALL "Generate the install rules" ${SUSPENSION_IS_TOP_LEVEL})
 option(SUSPENSION_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SUSPENSION_NATIVE "Tune for this CPU (-march=native); off for portable binaries" OFF)
+option(SUSPENSION_FUZZ "Build the libFuzzer targets of tests/fuzz with ASan + UBSan (clang only; own build folder)" OFF)
 
 include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
@@ -29,6 +30,17 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(SuspensionWarnings)
+if(SUSPENSION_FUZZ)
+  # Every in-tree target is instrumented for coverage (fuzzer-no-link) and the sanitizers;
+  # the fuzz executables link libFuzzer itself (tests/fuzz/CMakeLists.txt).
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT CMAKE_C_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SUSPENSION_FUZZ needs clang (libFuzzer): configure a separate build folder with "
+                        "-DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ (Debian: clang, libfuzzer-14-dev)")
+  endif()
+  target_compile_options(suspension_warnings INTERFACE
+    -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -g)
+  target_link_options(suspension_warnings INTERFACE -fsanitize=address,undefined)
+endif()
 
 # Dependencies: all from Debian's packages (.ci/packages), never downloaded.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -49,6 +61,9 @@ if(SUSPENSION_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+elseif(SUSPENSION_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(SUSPENSION_INSTALL)

@@ -206,7 +206,7 @@ Handle memory_access(std::size_t increment) {
   return fapl;
 }
 
-constexpr std::size_t memory_increment = std::size_t{1} << 20;  // grow by 1 MiB
+constexpr std::size_t memory_increment = std::size_t{64} << 10;  // grow by 64 KiB
 
 }  // namespace
 
@@ -230,7 +230,7 @@ File File::open_copy(const std::filesystem::path& source, const std::filesystem:
   if (!std::filesystem::exists(source)) throw Error("no such file: " + source.string());
   std::error_code ec;
   const auto size = std::filesystem::file_size(source, ec);
-  // Read the whole file into memory; grow by a sixteenth of it (at least 1 MiB).
+  // Read the whole file into memory; grow by a sixteenth of it (at least 64 KiB).
   auto fapl = memory_access(std::max<std::size_t>(memory_increment, ec ? 0 : size / 16));
   const hid_t id = H5Fopen(source.c_str(), H5F_ACC_RDWR, fapl.get());
   if (id < 0) throw Error("HDF5: cannot open " + source.string() + " (not an HDF5 file?)");

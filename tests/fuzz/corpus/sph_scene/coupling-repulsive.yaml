@@ -1,0 +1,12 @@
+# SPH disc-fluid coupling experiment (libsuspension/src/sph/README.md "Disc-fluid coupling"): the production's SPH c = 0.3 realization 1 (seed 30001)
+# with (6) between ring and fluid particles truncated at r = a (repulsive branch only).
+method: sph
+fluid_particles: 10000
+concentration: 0.3
+steps: 75000
+seed: 30001
+threads: 1
+checkpoint_interval: 120
+wall_clearance: 0.5
+disc_fluid: {cutoff: 1}
+# Run: suspension run tables/scenes/sph-coupling-repulsive-c0.3.yaml -o OUT.h5
