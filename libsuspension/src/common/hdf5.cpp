@@ -132,9 +132,31 @@ void write_units(hid_t object, const std::string& units, const std::filesystem::
   write_string_attribute(object, "units", units, file, path);
 }
 
+// A damaged file can claim any size for a dataset or string (found by fuzzing: 10^17
+// doubles): refuse what the file cannot plausibly hold before allocating it. The bound
+// allows compressed data up to 1024 : 1 and never less than 16 MiB.
+void check_plausible_size(hid_t file, double bytes, const std::filesystem::path& file_path,
+                          const std::string& path) {
+  hsize_t file_size = 0;
+  if (H5Fget_filesize(file, &file_size) < 0) file_size = 0;
+  const double limit = std::max(16.0 * 1024 * 1024, 1024.0 * static_cast<double>(file_size));
+  if (bytes > limit) {
+    throw Error("HDF5: '" + path + "' in " + file_path.string() + " claims " + std::to_string(bytes) +
+                " bytes, more than the file of " + std::to_string(file_size) +
+                " bytes can hold (the file is damaged)");
+  }
+}
+
 std::string read_fixed_or_variable_string(hid_t object, hid_t type, bool is_attribute,
                                           const std::filesystem::path& file,
                                           const std::string& path) {
+  // One string: a string array would be read past the one value's buffer.
+  {
+    Handle space(is_attribute ? H5Aget_space(object) : H5Dget_space(object), H5Sclose);
+    if (!space.valid() || H5Sget_simple_extent_npoints(space.get()) != 1) {
+      fail("not a single string:", file, path);
+    }
+  }
   // The memory type is a copy of the stored one: HDF5 cannot convert between the
   // ASCII and UTF-8 character sets, so both must carry the same one.
   if (H5Tis_variable_str(type) > 0) {
@@ -149,6 +171,10 @@ std::string read_fixed_or_variable_string(hid_t object, hid_t type, bool is_attr
     return value;
   }
   const std::size_t size = H5Tget_size(type);
+  {
+    Handle owner(H5Iget_file_id(object), H5Fclose);  // a new reference to the file
+    check_plausible_size(owner.get(), static_cast<double>(size), file, path);
+  }
   std::string value(size, '\0');
   Handle mem(H5Tcopy(type), H5Tclose);
   H5Tset_strpad(mem.get(), H5T_STR_NULLPAD);
@@ -183,6 +209,7 @@ std::vector<T> read_numeric(hid_t file, const std::filesystem::path& file_path,
   Handle space(H5Dget_space(dataset.get()), H5Sclose);
   const hssize_t count = H5Sget_simple_extent_npoints(space.get());
   if (count < 0) fail("cannot size dataset", file_path, path);
+  check_plausible_size(file, static_cast<double>(count) * sizeof(T), file_path, path);
   std::vector<T> values(static_cast<std::size_t>(count));
   if (count > 0) {
     check_status(H5Dread(dataset.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
