@@ -31,5 +31,7 @@ foreach(name IN LISTS fuzz_targets)
     list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
   endif()
   add_test(NAME fuzz_replay_${name} COMMAND fuzz_${name}_replay ${inputs})
-  set_tests_properties(fuzz_replay_${name} PROPERTIES LABELS fuzz TIMEOUT 120)
+  # libhdf5's own leaks on malformed files are not ours (lsan.supp; the sanitizer build)
+  set_tests_properties(fuzz_replay_${name} PROPERTIES LABELS fuzz TIMEOUT 120
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
 endforeach()
