@@ -84,3 +84,12 @@ TEST(YamlReader, RepeatedKeysAreErrorsAtAnyDepth) {
                      {"runs[1].c", "'0.3'"});
   EXPECT_NO_THROW((void)Reader::load_string("a: {x: 1}\nb: {x: 2}\n", "s.yaml"));  // same key, different maps
 }
+
+TEST(YamlReader, AListOrMapAsAKeyIsAnErrorNamingIt) {
+  // "times:,[30, 100]" in a flow map makes the list [30, 100] a key (fuzz_frac1d_scene found
+  // it); every later key lookup would have thrown yaml-cpp's "bad conversion" instead.
+  expect_input_error([] { (void)Reader::load_string("output: {times:,[30, 100]}\n", "s.yaml"); },
+                     {"s.yaml", "output.<a list>", "a plain key", "is not a plain key"});
+  expect_input_error([] { (void)Reader::load_string("? {a: 1}\n: 2\n", "s.yaml"); },
+                     {"s.yaml", "<a map>", "is not a plain key"});
+}

@@ -31,7 +31,11 @@ foreach(name IN LISTS fuzz_targets)
     list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
   endif()
   add_test(NAME fuzz_replay_${name} COMMAND fuzz_${name}_replay ${inputs})
-  # libhdf5's own leaks on malformed files are not ours (lsan.supp; the sanitizer build)
+  # libhdf5's own leaks on malformed files are not ours (lsan.supp; the sanitizer build).
+  # allocator_may_return_null: libhdf5 mallocs sizes read from a damaged file's metadata
+  # (H5C_protect); outside ASan malloc returns NULL and libhdf5 reports an error, which is
+  # what a user gets, so the sanitizer must let it (our own code's implausible sizes are
+  # refused before allocating; a std::bad_alloc escaping still fails the target).
   set_tests_properties(fuzz_replay_${name} PROPERTIES LABELS fuzz TIMEOUT 120
-    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0;ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:allocator_may_return_null=1")
 endforeach()

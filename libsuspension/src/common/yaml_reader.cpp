@@ -40,6 +40,13 @@ void reject_repeated_keys(const YAML::Node& node, const std::string& file, const
   for (const auto& item : node) {
     const std::string key = item.first.IsScalar() ? item.first.Scalar() : describe(item.first);
     const std::string full = path.empty() ? key : path + "." + key;
+    // A key must be a plain word: a list or map used as a key ("{[30, 100]: 1}", or
+    // "times:,[30, 100]" in flow style) would make every later key lookup throw a
+    // yaml-cpp conversion error instead of a clear message (found by fuzz_frac1d_scene).
+    if (!item.first.IsScalar()) {
+      throw InputError(file, full, describe(item.first), "a plain key (a word)",
+                       "is not a plain key");
+    }
     if (!seen.insert(key).second) {
       const auto mark = item.first.Mark();
       throw InputError(file, full, describe(item.second), "each key at most once per map",
