@@ -1,6 +1,7 @@
 // The PD scene keys (read at the edge into pd::Parameters) and the factory registered as
 // "pd" with the channel driver. Every key, its default and its units are in README.md.
 #include <suspension/common/error.hpp>
+#include <suspension/rigid/disc_shape.hpp>
 #include <suspension/pd/particle_dynamics.hpp>
 #include <suspension/pd/register.hpp>
 
@@ -60,17 +61,10 @@ Parameters parameters_from_scene(yaml::Reader& scene, const channel::CommonOptio
     throw InputError(scene.file(), scene.key_of("thermostat") + ".strip_width", std::to_string(p.strip_width),
                      allowed.str(), "is wider than the channel");
   }
-  if (d.discs > 0 && !(d.radius > 2.0 * d.distance)) {
-    throw InputError(scene.file(), scene.key_of("radius_over_length"), std::to_string(p.radius_over_length),
-                     "R/L > 2a/L = " + std::to_string(2.0 * d.distance / d.length),
-                     "gives discs too small for two rings of particles");
-  }
-  if (d.discs > 0 && !(d.ring_radius > 2.0 * d.distance)) {
-    std::ostringstream allowed;
-    allowed << "(" << 2.0 - d.radius / d.distance << ", 2] (the outer ring R + ring_offset a must exceed 2a; R = "
-            << d.radius / d.distance << " a at this resolution)";
-    throw InputError(scene.file(), scene.key_of("ring_offset"), std::to_string(p.ring_offset), allowed.str(),
-                     "leaves no room for the inner ring");
+  if (d.discs > 0) {
+    rigid::check_disc_geometry(scene.file(), scene.key_of("radius_over_length"), p.radius_over_length,
+                               scene.key_of("ring_offset"), p.ring_offset, d.radius, d.ring_radius, d.distance,
+                               d.length);
   }
   return p;
 }

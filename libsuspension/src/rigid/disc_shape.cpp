@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <sstream>
 #include <string>
 
 namespace suspension::rigid {
@@ -37,6 +38,23 @@ DiscShape make_disc_shape(double radius, double spacing, double density, double 
     shape.offset_y.push_back(0.0);
   }
   return shape;
+}
+
+void check_disc_geometry(const std::string& file, const std::string& radius_key, double radius_over_length,
+                         const std::string& ring_offset_key, double ring_offset, double radius,
+                         double ring_radius, double spacing, double length) {
+  if (!(radius > 2.0 * spacing)) {
+    throw InputError(file, radius_key, std::to_string(radius_over_length),
+                     "R/L > 2a/L = " + std::to_string(2.0 * spacing / length),
+                     "gives discs too small for two rings of particles");
+  }
+  if (!(ring_radius > 2.0 * spacing)) {
+    std::ostringstream allowed;
+    allowed << "(" << 2.0 - radius / spacing << ", 2] (the outer ring R + ring_offset a must exceed 2a; R = "
+            << radius / spacing << " a at this resolution)";
+    throw InputError(file, ring_offset_key, std::to_string(ring_offset), allowed.str(),
+                     "leaves no room for the inner ring");
+  }
 }
 
 }  // namespace suspension::rigid

@@ -1,6 +1,7 @@
 // The SPH scene keys (read at the edge into sph::Parameters) and the factory registered as
 // "sph" with the channel driver. Every key, its default and its units: README.md.
 #include <suspension/common/error.hpp>
+#include <suspension/rigid/disc_shape.hpp>
 #include <suspension/sph/register.hpp>
 #include <suspension/sph/sph_simulation.hpp>
 
@@ -93,17 +94,10 @@ Parameters parameters_from_scene(yaml::Reader& scene, const channel::CommonOptio
     throw InputError(scene.file(), scene.key_of("fluid_particles"), std::to_string(p.fluid_particles),
                      allowed.str(), "gives a channel narrower than 3 interaction ranges");
   }
-  if (d.discs > 0 && !(d.radius > 2.0 * d.distance)) {
-    throw InputError(scene.file(), scene.key_of("radius_over_length"), std::to_string(p.radius_over_length),
-                     "R/L > 2a/L = " + std::to_string(2.0 * d.distance / d.length),
-                     "gives discs too small for two rings of particles");
-  }
-  if (d.discs > 0 && !(d.ring_radius > 2.0 * d.distance)) {
-    std::ostringstream allowed;
-    allowed << "(" << 2.0 - d.radius / d.distance << ", 2] (the outer ring R + ring_offset a must exceed 2a; R = "
-            << d.radius / d.distance << " a at this resolution)";
-    throw InputError(scene.file(), scene.key_of("ring_offset"), std::to_string(p.ring_offset), allowed.str(),
-                     "leaves no room for the inner ring");
+  if (d.discs > 0) {
+    rigid::check_disc_geometry(scene.file(), scene.key_of("radius_over_length"), p.radius_over_length,
+                               scene.key_of("ring_offset"), p.ring_offset, d.radius, d.ring_radius, d.distance,
+                               d.length);
   }
   return p;
 }

@@ -11,6 +11,7 @@
 // symmetric, so the centre of the rings is the centre of mass).
 #pragma once
 
+#include <string>
 #include <vector>
 
 namespace suspension::rigid {
@@ -29,5 +30,13 @@ struct DiscShape {
 // particles), a > 0, density > 0. Throws suspension::Error otherwise. `ring_offset` is a
 // length (model units), not a multiple of a.
 DiscShape make_disc_shape(double radius, double spacing, double density, double ring_offset = 0.0);
+
+// The scene-level form of the same conditions, for the PD and SPH scene readers: with
+// discs, R > 2a (key `radius_key`, value R/L) and R_r = R + ring_offset a > 2a (key
+// `ring_offset_key`); throws InputError naming `file`, the key, the value and the allowed
+// range. `radius`, `ring_radius`, `spacing` and `length` are lengths (model units).
+void check_disc_geometry(const std::string& file, const std::string& radius_key, double radius_over_length,
+                         const std::string& ring_offset_key, double ring_offset, double radius,
+                         double ring_radius, double spacing, double length);
 
 }  // namespace suspension::rigid
