@@ -1,0 +1,19 @@
+# Placements at high c (issue 12): the paper's square lattice at c = 0.45-0.6, to compare with the
+# production's packed placements there (same N, steps, seeds). Lattice placements differ only in
+# the velocities' seed: five runs of one configuration.
+#   nice -n 19 suspension campaign tables/scenes/production-lattice.yaml
+name: production-lattice
+methods: [pd]
+fluid_particles: 10000
+concentrations: [0.45, 0.5, 0.55, 0.6]
+realizations: 5
+steps: 150000
+max_steps: 450000
+threads_per_run: 1
+checkpoint_interval: 300
+base:
+  placement: lattice
+output_directory: ..
+fit:
+  bootstrap_samples: 200
+  closure_from: pd

@@ -1,0 +1,20 @@
+# Shear rate (issue 12): the production's PD runs at c = 0.3 and 0.45 with the body force x 0.5
+# (body_force = 1.29e-05, the default 2.58e-5 x 0.5; the wall shear rate scales with it). A Newtonian
+# suspension gives the same mu_r; a shear-thinning or -thickening one does not.
+#   nice -n 19 suspension campaign tables/scenes/production-shear-x0.5.yaml
+name: production-shear-x0.5
+methods: [pd]
+fluid_particles: 10000
+concentrations: [0.3, 0.45]
+realizations: 3
+steps: 150000
+max_steps: 450000
+threads_per_run: 1
+checkpoint_interval: 300
+base:
+  placement: packed
+  body_force: 1.29e-05
+output_directory: ..
+fit:
+  bootstrap_samples: 200
+  closure_from: pd
