@@ -27,3 +27,12 @@ fit:
   bootstrap_samples: 1000
   closure_from: pd
   scale_errors: true
+  concentration_axis: effective
+  # Each measured once, at a few c, by a campaign of its own (tables/scenes/production-*.yaml);
+  # the difference from this table is carried into syst_total and the parameters' systematic.
+  systematics:
+    resolution: [production-N40000]
+    shear_rate: [production-shear-x0.5, production-shear-x2]
+    concentration_definition: [production-ring-offset, production-N40000-ring-offset]
+  comparisons:
+    lattice: [production-lattice]

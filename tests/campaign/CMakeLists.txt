@@ -6,7 +6,7 @@ target_link_libraries(campaign_runner PRIVATE suspension_campaign suspension_cha
 suspension_target_defaults(campaign_runner)
 
 suspension_add_test(campaign_unit_tests
-  SOURCES test_scene.cpp test_table.cpp test_error_vs_cost.cpp
+  SOURCES test_scene.cpp test_table.cpp test_budget.cpp test_error_vs_cost.cpp
   LIBRARIES suspension_campaign suspension_common yaml-cpp
   LABELS campaign
   TIMEOUT 120)

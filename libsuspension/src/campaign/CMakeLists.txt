@@ -8,6 +8,7 @@ add_library(suspension_campaign STATIC
   lock.cpp
   record.cpp
   table.cpp
+  budget.cpp
   products.cpp
   error_vs_cost.cpp
   pool.cpp

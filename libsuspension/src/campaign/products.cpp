@@ -7,6 +7,7 @@
 #include <suspension/common/plot.hpp>
 #include <suspension/version.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -266,7 +267,7 @@ void write_method_table(h5::File& f, const MethodTable& mt) {
   f.write(t + "/syst_window", column(mt, [](const auto& r) { return r.syst_window; }),
           "1 (mu_r |half_difference| / 2: drift left in the windows)");
   f.write(t + "/syst_total", column(mt, [](const auto& r) { return r.syst_total; }),
-          "1 (quadrature sum of the measured systematics; resolution and shear rate not yet measured)");
+          "1 (quadrature sum of every systematic of the row: definition, window and fit.systematics)");
   f.set_attribute("/methods/" + mt.method, "mu0", mt.mu0);
   f.set_attribute("/methods/" + mt.method, "mu0_stderr", mt.mu0_stderr);
   f.set_attribute("/methods/" + mt.method, "mu0_units", viscosity_units);
@@ -301,6 +302,7 @@ void write_fits(h5::File& f, const FitSet& set) {
       const auto& n = s.parameter_names[j];
       f.set_attribute(m, n, s.parameter_values[j]);
       f.set_attribute(m, n + "_stderr", s.parameter_stderr[j]);
+      if (j < s.parameter_systematic.size()) f.set_attribute(m, n + "_systematic", s.parameter_systematic[j]);
       if (j < s.ci_low.size()) {
         f.set_attribute(m, n + "_ci_low", s.ci_low[j]);
         f.set_attribute(m, n + "_ci_high", s.ci_high[j]);
@@ -368,8 +370,10 @@ void write_campaign_file(const CampaignScene& scene, const std::vector<RunRecord
       f.write("/table/mu_r", mu, "1 (mu_s / mu0)");
       f.write("/table/mu_r_stderr", sigma, "1");
       f.set_attribute("/table", "fit_set", best->name);
+      f.set_attribute("/table", "concentration_axis", table.concentration_axis);
     }
     for (const auto& set : table.fit_sets) write_fits(f, set);
+    write_budget(f, scene, table);
     f.close();
   }
   out.commit();
@@ -387,19 +391,29 @@ std::string table_csv(const CampaignScene& scene, const CampaignTable& table) {
   out << "c,method,count,mu_s,mu_s_std,mu_s_stderr,mu_s_within_run_error,mu_s_placement_spread,"
          "heterogeneity_p,mu_r,mu_r_std,mu_r_stderr,mu_r_within_run_error,mu_r_placement_error,"
          "mu_s_profile,mu_s_profile_stderr,reynolds,temperature,c_eff,c_eff_stderr,accepted,finished,"
-         "half_difference,half_difference_stderr,syst_definition,syst_window,syst_total\n";
+         "half_difference,half_difference_stderr,syst_definition,syst_window,";
+  const auto kinds = systematic_kinds(scene);
+  for (std::size_t k = 2; k < kinds.size(); ++k) out << "syst_" << kinds[k] << ",";
+  out << "syst_total,c_fit,c_fit_stderr\n";
   for (const auto& mt : table.methods) {
     for (const auto& r : mt.rows) {
       char line[1024];
       std::snprintf(line, sizeof line,
                     "%.4g,%s,%zu,%.10g,%.6g,%.6g,%.6g,%.6g,%.4g,%.10g,%.6g,%.6g,%.6g,%.6g,%.8g,%.6g,%.6g,%.6g,"
-                    "%.6g,%.4g,%zu,%zu,%.4g,%.4g,%.4g,%.4g,%.4g\n",
+                    "%.6g,%.4g,%zu,%zu,%.4g,%.4g,%.4g,%.4g,",
                     r.concentration, mt.method.c_str(), r.mu_s.count, r.mu_s.mean, r.mu_s.standard_deviation,
                     r.mu_s.standard_error, r.mu_s.within_run_error, r.mu_s.placement_spread,
                     r.mu_s.heterogeneity_p_value, r.mu_r, r.mu_r_std, r.mu_r_stderr, r.mu_r_within_run,
                     r.mu_r_placement, r.mu_s_profile, r.mu_s_profile_stderr, r.reynolds, r.temperature,
                     r.effective_concentration, r.effective_concentration_stderr, r.accepted, r.finished,
-                    r.half_difference, r.half_difference_stderr, r.syst_definition, r.syst_window, r.syst_total);
+                    r.half_difference, r.half_difference_stderr, r.syst_definition, r.syst_window);
+      out << line;
+      for (std::size_t k = 2; k < kinds.size(); ++k) {
+        const double shift = r.concentration > 0 ? std::abs(r.systematic(kinds[k])) : 0.0;
+        std::snprintf(line, sizeof line, "%.4g,", shift);
+        out << line;
+      }
+      std::snprintf(line, sizeof line, "%.4g,%.6g,%.4g\n", r.syst_total, r.axis_c, r.axis_c_stderr);
       out << line;
     }
   }
@@ -432,6 +446,12 @@ void write_closure_file(const CampaignScene& scene, const CampaignTable& table, 
   file.mu0_units = "model mass/time (" + mt->method + ", 2D, N = " + std::to_string(scene.fluid_particles) +
                    "; a fracture code uses its own fluid's mu0 with this mu_r)";
   file.dimension = closure::Dimension::two;
+  file.concentration_axis = table.concentration_axis == "effective" ? closure::ConcentrationAxis::effective
+                                                                     : closure::ConcentrationAxis::nominal;
+  if (!set->data.c.empty()) {
+    file.valid_range = closure::ValidRange{*std::min_element(set->data.c.begin(), set->data.c.end()),
+                                           *std::max_element(set->data.c.begin(), set->data.c.end())};
+  }
   file.fit = best.statistics;
   file.provenance.table = scene.name + ".h5:/table (fit set '" + set->name + "')";
   file.provenance.commit = suspension::git_commit;
@@ -566,7 +586,17 @@ std::string table_report(const CampaignScene& scene, const CampaignTable& table)
       out << closure::fit_report(set.fits, set.data, o);
     }
     if (!set.problem.empty()) out << "  note: " << set.problem << "\n";
+    for (const auto& fit : set.fits) {
+      const auto& st = fit.statistics;
+      out << "  " << fit.model() << " systematic:";
+      for (std::size_t j = 0; j < st.parameter_names.size() && j < st.parameter_systematic.size(); ++j) {
+        out << " " << st.parameter_names[j] << " " << g(st.parameter_values[j], 4) << " +- "
+            << g(st.parameter_stderr[j], 2) << " (stat) +- " << g(st.parameter_systematic[j], 2) << " (syst)";
+      }
+      out << "\n";
+    }
   }
+  out << budget_report(table);
   return out.str();
 }
 

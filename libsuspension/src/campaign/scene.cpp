@@ -68,6 +68,42 @@ std::string concentration_tag(double c) {
 
 }  // namespace
 
+// fit.systematics / fit.comparisons: {kind: [campaign, ...]} (a single name may stand for a list).
+std::vector<std::pair<std::string, std::vector<std::string>>> campaign_lists(yaml::Reader& fit,
+                                                                             const std::string& key) {
+  std::vector<std::pair<std::string, std::vector<std::string>>> out;
+  if (!fit.has(key)) return out;
+  const YAML::Node node = fit.node()[key];
+  fit.accept(key);
+  if (!node.IsMap()) fit.fail(key, "<not a map>", "{kind: [campaign, ...]}", "is not a map");
+  for (const auto& item : node) {
+    const std::string kind = item.first.Scalar();
+    const std::string where = key + "." + kind;
+    if (kind.empty() || kind.find_first_not_of("abcdefghijklmnopqrstuvwxyz_0123456789") != std::string::npos ||
+        kind == "definition" || kind == "window" || kind == "total") {
+      fit.fail(key, kind, "a name of lower-case letters, digits and '_', not definition, window or total",
+               "is not a systematic's name");
+    }
+    std::vector<std::string> names;
+    const auto add = [&](const YAML::Node& n) {
+      const std::string name = n.IsScalar() ? n.Scalar() : std::string();
+      if (name.empty() || name.find('/') != std::string::npos) {
+        fit.fail(where, n.IsScalar() ? name : "<not a name>", "a campaign name (its NAME.h5 in the output directory)",
+                 "is not a campaign name");
+      }
+      names.push_back(name);
+    };
+    if (item.second.IsSequence()) {
+      for (const auto& n : item.second) add(n);
+    } else {
+      add(item.second);
+    }
+    if (names.empty()) fit.fail(where, "[]", "at least one campaign", "is empty");
+    out.emplace_back(kind, names);
+  }
+  return out;
+}
+
 const std::vector<std::string>& campaign_owned_run_keys() {
   static const std::vector<std::string> keys = {"method",       "fluid_particles", "concentration",
                                                 "seed",         "steps",           "target_error",
@@ -229,6 +265,9 @@ CampaignScene read_campaign_scene(const std::string& text, const std::string& fi
       for (const auto& m : s.methods) sets.push_back(m);
       s.fit.closure_from = fit.choice("closure_from", "all", sets);
     }
+    s.fit.concentration_axis = fit.choice("concentration_axis", s.fit.concentration_axis, {"effective", "nominal"});
+    s.fit.systematics = campaign_lists(fit, "systematics");
+    s.fit.comparisons = campaign_lists(fit, "comparisons");
     fit.finish();
   }
   root.finish();

@@ -114,15 +114,6 @@ void normalise(ConcentrationRow& row, const ConcentrationRow* zero) {
   row.mu_r_placement = row.mu_r * row.mu_s.placement_error / row.mu_s.mean;
 }
 
-closure::FitOptions fit_options(const FitSettings& s) {
-  closure::FitOptions o;
-  o.dimension = closure::Dimension::two;  // the channel is 2D: A = 2 (eq. 1)
-  o.bootstrap_samples = s.bootstrap_samples;
-  o.scale_errors = s.scale_errors;
-  o.seed = s.seed;
-  o.criterion = closure::criterion_from_string(s.criterion);
-  return o;
-}
 
 FitSet fit_set(const std::string& name, closure::FitData data, const FitSettings& settings) {
   FitSet set;
@@ -168,15 +159,30 @@ FitSet fit_set(const std::string& name, closure::FitData data, const FitSettings
 
 }  // namespace
 
-closure::FitData MethodTable::fit_data(double max_concentration) const {
+closure::FitOptions fit_options(const FitSettings& s) {
+  closure::FitOptions o;
+  o.dimension = closure::Dimension::two;  // the channel is 2D: A = 2 (eq. 1)
+  o.bootstrap_samples = s.bootstrap_samples;
+  o.scale_errors = s.scale_errors;
+  o.seed = s.seed;
+  o.criterion = closure::criterion_from_string(s.criterion);
+  return o;
+}
+
+closure::FitData MethodTable::fit_data(double max_concentration, const std::string& shifted_by) const {
   closure::FitData d;
   d.source = method;
   for (const auto& row : rows) {
     if (row.concentration <= 0 || row.concentration > max_concentration) continue;
     if (!std::isfinite(row.mu_r) || !std::isfinite(row.mu_r_stderr) || !(row.mu_r_stderr > 0)) continue;
-    d.c.push_back(row.concentration);
-    d.mu_r.push_back(row.mu_r);
-    d.sigma.push_back(row.mu_r_stderr);
+    if (!std::isfinite(row.axis_c) || !(row.axis_c > 0)) continue;
+    const double x_error = std::isfinite(row.mu_r_slope) && std::isfinite(row.axis_c_stderr)
+                               ? row.mu_r_slope * row.axis_c_stderr
+                               : 0.0;
+    d.c.push_back(row.axis_c);
+    const double shift = shifted_by.empty() ? 0.0 : row.systematic(shifted_by);
+    d.mu_r.push_back(row.mu_r + (std::isfinite(shift) ? shift : 0.0));
+    d.sigma.push_back(std::hypot(row.mu_r_stderr, x_error));
   }
   return d;
 }
@@ -234,6 +240,9 @@ CampaignTable build_table(const CampaignScene& scene, const std::vector<RunRecor
     mt.mu0_stderr = zero ? zero->mu_s.standard_error : nan;
     table.methods.push_back(std::move(mt));
   }
+  table.concentration_axis = scene.fit.concentration_axis;
+  fill_axis_and_internal_systematics(scene, table);
+  apply_comparisons(scene, table);
   if (table.methods.size() > 1) {
     closure::FitData all;
     all.source = scene.name + " (all methods)";
@@ -250,6 +259,7 @@ CampaignTable build_table(const CampaignScene& scene, const std::vector<RunRecor
     d.source = scene.name + " (" + mt.method + ")";
     table.fit_sets.push_back(fit_set(mt.method, std::move(d), scene.fit));
   }
+  fit_parameter_systematics(scene, table);
   return table;
 }
 

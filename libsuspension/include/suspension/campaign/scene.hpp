@@ -37,6 +37,12 @@ struct FitSettings {
   // the only set of a one-method campaign) or one method ("pd", "sph"). Every set's fits are
   // in NAME.h5 and NAME-fits.txt either way.
   std::string closure_from = "all";
+  // The fits' concentration: "effective" (c_eff from the measured hydrodynamic radius, issue 12)
+  // or "nominal" (N_p pi R^2 / L^2, the paper's); campaign/budget.hpp.
+  std::string concentration_axis = "effective";
+  // Other campaigns of the same system (names; their NAME.h5 in this output directory) to compare
+  // with, per kind: `systematics` enter the error budget, `comparisons` only the report.
+  std::vector<std::pair<std::string, std::vector<std::string>>> systematics, comparisons;
 };
 
 struct CampaignScene {

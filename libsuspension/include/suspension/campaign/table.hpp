@@ -15,10 +15,12 @@
 #pragma once
 
 #include <suspension/analysis/ensemble.hpp>
+#include <suspension/campaign/budget.hpp>
 #include <suspension/campaign/record.hpp>
 #include <suspension/campaign/scene.hpp>
 #include <suspension/fit.hpp>
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -48,6 +50,19 @@ struct ConcentrationRow {
   //               window mean by about half the first-to-second-half difference);
   //   total:      the two in quadrature (resolution and shear rate need their own campaigns).
   double syst_definition = 0, syst_window = 0, syst_total = 0;
+  // The fit axis (budget.hpp): c_eff (measured, or scaled from a lower row: axis_note) or c.
+  double axis_c = 0, axis_c_stderr = 0;
+  std::string axis_note;
+  double mu_r_slope = 0;                  // d mu_r / d axis_c from the neighbouring rows
+  // Every systematic of this row's mu_r, signed shifts (definition, window, then the kinds of
+  // fit.systematics); syst_total is their quadrature sum.
+  std::vector<Systematic> systematics;
+  double systematic(const std::string& kind) const {
+    for (const auto& s : systematics) {
+      if (s.kind == kind) return s.shift;
+    }
+    return std::numeric_limits<double>::quiet_NaN();
+  }
 };
 
 struct MethodTable {
@@ -56,7 +71,9 @@ struct MethodTable {
   double mu0 = 0, mu0_stderr = 0;         // mean mu_s at c = 0 (NaN when not yet measured)
   // The (c, mu_r, stderr) points for the fits: c > 0 rows with a finite mu_r and stderr > 0.
   // The fit input: c > 0 with a measured mu_r and error, c <= max_concentration.
-  closure::FitData fit_data(double max_concentration = 1.0) const;
+  // c is the row's fit axis (axis_c); sigma includes the axis error through the slope.
+  // shifted_by: a systematic's kind, added to every mu_r (the refits of budget.hpp).
+  closure::FitData fit_data(double max_concentration = 1.0, const std::string& shifted_by = "") const;
 };
 
 struct FitSet {
@@ -72,6 +89,9 @@ struct CampaignTable {
   std::size_t runs_planned = 0, runs_finished = 0, runs_failed = 0;
   double cpu_seconds = 0;                 // of every finished run
   std::string closure_from = "all";       // FitSettings::closure_from
+  std::string concentration_axis = "effective";  // of the fits (FitSettings; nominal when unmeasured)
+  std::string axis_note;                  // why the fits' axis is not the scene's
+  std::vector<Comparison> comparisons;    // with other campaigns (budget.hpp)
   // Per method, the concentrations with finished runs of which none was accepted: (c, count).
   std::vector<std::pair<std::string, std::vector<std::pair<double, std::size_t>>>> rejected;
   std::vector<std::pair<double, std::size_t>> rejected_only(const std::string& method) const {
@@ -84,6 +104,9 @@ struct CampaignTable {
   // only set of a one-method campaign); nullptr when it has no fits.
   const FitSet* best_set() const;
 };
+
+// The fit options of a campaign's fit settings (2D: A = 2).
+closure::FitOptions fit_options(const FitSettings& settings);
 
 // Statistics of the finished records (status "finished" with a finite viscosity), fits
 // with the scene's settings. Records of failed runs count in runs_failed only.
