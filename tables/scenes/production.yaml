@@ -33,6 +33,7 @@ fit:
   systematics:
     resolution: [production-N40000]
     shear_rate: [production-shear-x0.5, production-shear-x2]
-    concentration_definition: [production-ring-offset, production-N40000-ring-offset]
+    concentration_definition: [production-ring-offset]
   comparisons:
     lattice: [production-lattice]
+    resolution_ring_offset: [production-N40000-ring-offset]
