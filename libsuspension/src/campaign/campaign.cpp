@@ -122,15 +122,7 @@ struct Scan {
 };
 
 RunRecord failed_record(const RunSpec& spec, const std::string& message) {
-  RunRecord r;
-  r.index = spec.index;
-  r.group = spec.group;
-  r.method = spec.method;
-  r.file = spec.file;
-  r.label = spec.label;
-  r.concentration = spec.concentration;
-  r.realization = spec.realization;
-  r.seed = spec.seed;
+  RunRecord r = record_of(spec);
   r.status = "failed";
   r.message = message;
   return r;

@@ -33,7 +33,7 @@ std::size_t steady_start_index(const std::vector<double>& time, double start_tim
 
 }  // namespace
 
-RunRecord read_run_record(const std::filesystem::path& result, const RunSpec& spec) {
+RunRecord record_of(const RunSpec& spec) {
   RunRecord r;
   r.index = spec.index;
   r.group = spec.group;
@@ -43,6 +43,11 @@ RunRecord read_run_record(const std::filesystem::path& result, const RunSpec& sp
   r.concentration = spec.concentration;
   r.realization = spec.realization;
   r.seed = spec.seed;
+  return r;
+}
+
+RunRecord read_run_record(const std::filesystem::path& result, const RunSpec& spec) {
+  RunRecord r = record_of(spec);
 
   const auto f = h5::File::open_read(result);
   check_format(f, result);

@@ -68,6 +68,8 @@ inline std::int64_t continuation_steps(const RunRecord& r, const RunSpec& spec) 
 // Read the record of a run from its result file. Throws suspension::Error when the file
 // is not a result file of `suspension run`.
 RunRecord read_run_record(const std::filesystem::path& result, const RunSpec& spec);
+// A record holding only the run's identity (index, method, file, label, c, realization, seed).
+RunRecord record_of(const RunSpec& spec);
 
 // The steady part of a run's v_av series and the cost of each sample, for the analysis of
 // error against run time (error_vs_cost.hpp).
