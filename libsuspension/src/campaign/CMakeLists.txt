@@ -10,10 +10,12 @@ add_library(suspension_campaign STATIC
   table.cpp
   budget.cpp
   products.cpp
+  figure3.cpp
   error_vs_cost.cpp
   pool.cpp
   mpi_transport.cpp
   campaign.cpp
+  worker_rank.cpp
   extremes.cpp
   demo.cpp)
 add_library(suspension::campaign ALIAS suspension_campaign)

@@ -449,75 +449,6 @@ void write_products(const CampaignScene& scene, const std::vector<RunRecord>& re
   }
 }
 
-// ---- a worker rank of an MPI campaign ------------------------------------------------
-
-CampaignOutcome run_worker_rank(const CampaignScene& scene, const std::vector<RunSpec>& runs,
-                                const CampaignControl& control, detail::Transport& transport, int slots) {
-  std::atomic<bool> stop{false};
-  bool stopping = false, no_more = false, outstanding = false;
-  std::size_t ran = 0;
-  auto last_progress = Clock::now();
-  {
-    detail::LocalPool pool(runs, runs_directory(scene), slots, [&stop] { return stop.load(); }, scene.file);
-    while (true) {
-      if (!stopping && control.stop_requested && control.stop_requested()) {
-        stopping = true;
-        stop = true;
-      }
-      for (const auto& e : pool.reap()) {
-        if (e.end == detail::RunEnd::finished) ++ran;
-        transport.send(0, detail::tag_done, {static_cast<double>(e.index), static_cast<double>(static_cast<int>(e.end))});
-      }
-      if (!stopping && !no_more && !outstanding && pool.free_slots() > 0) {
-        transport.send(0, detail::tag_request, {static_cast<double>(pool.free_slots())});
-        outstanding = true;
-      }
-      detail::Message m;
-      while (transport.poll(m)) {
-        if (m.tag == detail::tag_assign) {
-          outstanding = false;
-          if (m.data.empty()) no_more = true;
-          for (double d : m.data) {
-            const auto i = static_cast<std::size_t>(d);
-            if (stopping) {
-              transport.send(0, detail::tag_done, {d, static_cast<double>(static_cast<int>(detail::RunEnd::stopped))});
-            } else {
-              pool.start(i);
-            }
-          }
-        } else if (m.tag == detail::tag_stop) {
-          stopping = true;
-          stop = true;
-        }
-      }
-      if (seconds_since(last_progress) > 2.0) {
-        last_progress = Clock::now();
-        std::vector<double> p;
-        for (const auto& r : pool.running()) {
-          p.push_back(static_cast<double>(r.index));
-          p.push_back(r.fraction);
-        }
-        if (!p.empty()) transport.send(0, detail::tag_progress, p);
-      }
-      if ((no_more || stopping) && pool.idle() && !outstanding) {
-        transport.send(0, detail::tag_bye, {});
-        break;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-  }
-  CampaignOutcome out;
-  out.writer = false;
-  out.rank = transport.rank();
-  out.stopped = stopping;
-  out.ran_now = ran;
-  out.runs = runs.size();
-  out.ranks = transport.size();
-  out.workers = slots;
-  out.threads_per_run = scene.threads_per_run;
-  return out;
-}
-
 std::string duration_text(double seconds) {
   if (!(seconds >= 0)) return "?";
   char b[64];
@@ -579,7 +510,7 @@ CampaignOutcome run_campaign(const CampaignScene& scene, const CampaignControl& 
   }
   problem = transport->broadcast(transport->rank() == 0 ? problem : std::string());
   if (!problem.empty()) throw Error(problem);
-  if (transport->rank() != 0) return run_worker_rank(scene, runs, control, *transport, slots);
+  if (transport->rank() != 0) return detail::run_worker_rank(scene, runs, control, *transport, slots);
   try {
     auto out = coordinator->run(slots);
     write_products(scene, [&] {

@@ -12,6 +12,8 @@
 //   worker -> 0  bye      {}                   the worker has ended
 #pragma once
 
+#include <suspension/campaign/campaign.hpp>
+
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -48,5 +50,9 @@ class Transport {
 std::unique_ptr<Transport> make_mpi_transport();
 bool launched_by_mpirun();
 bool built_with_mpi();
+
+// A worker rank's whole campaign (worker_rank.cpp): `slots` runs at a time, as rank 0 assigns.
+CampaignOutcome run_worker_rank(const CampaignScene& scene, const std::vector<RunSpec>& runs,
+                                const CampaignControl& control, Transport& transport, int slots);
 
 }  // namespace suspension::campaign::detail
