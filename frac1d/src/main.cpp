@@ -151,6 +151,11 @@ int run_command(const std::string& scene_path, std::string output, const std::st
     if (!quiet) std::printf("  %s\n", statistics_text(result.statistics).c_str());
     for (const auto& s : result.screenouts)
       if (!quiet) std::printf("  screen-out: %s at t = %.6g s, x = %.6g m\n", s.kind.c_str(), s.time, s.position);
+    if (!quiet && result.max_fraction_above_valid_range > 0.0)
+      std::printf("  closure valid range: up to %.3g %% of the proppant lay above c = %.4g, where the "
+                  "closure is extrapolated (t = %.6g s)\n",
+                  100.0 * result.max_fraction_above_valid_range, result.closure_valid_max,
+                  result.time_of_max_fraction_above_valid_range);
     if (result.status != Status::completed) {
       std::fprintf(stderr, "frac1d: %s: %s (what was computed up to there is saved)\n",
                    scene.name.c_str(), result.message.c_str());

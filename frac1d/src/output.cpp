@@ -71,6 +71,13 @@ void write_run(h5::File& file, const std::string& group, const SceneRun& run) {
   file.write(hist + "injected_proppant", h.injected_proppant, "m^3");
   file.write(hist + "fracture_proppant", h.fracture_proppant, "m^3");
   file.write(hist + "max_concentration", h.max_concentration, "1");
+  // Issue 12: how much of the proppant lay where the closure is extrapolated.
+  file.write(hist + "proppant_above_valid_range", h.proppant_above_valid_range, "m^3");
+  file.set_attribute(hist + "proppant_above_valid_range", "meaning",
+                     "proppant volume in the fracture at concentrations above the closure's "
+                     "valid range (c > closure_valid_max), where mu_r is extrapolated");
+  file.set_attribute(hist + "proppant_above_valid_range", "closure_valid_max", r.closure_valid_max);
+  file.set_attribute(hist + "proppant_above_valid_range", "closure_valid_max.units", "1");
   for (std::size_t k = 0; k < r.profiles.size(); ++k) {
     const Profile& pr = r.profiles[k];
     const std::string g = join(group, "/profiles/" + std::to_string(k));
@@ -127,6 +134,19 @@ void write_run(h5::File& file, const std::string& group, const SceneRun& run) {
   file.set_attribute(sv, "min_width", r.min_width);
   file.set_attribute(sv, "min_concentration", r.min_concentration);
   file.set_attribute(sv, "max_concentration", r.max_concentration);
+  file.set_attribute(sv, "closure_valid_max", r.closure_valid_max);
+  file.set_attribute(sv, "closure_valid_max.units", "1 (proppant volume fraction)");
+  file.set_attribute(sv, "closure_valid_max.meaning",
+                     "upper end of the closure's valid range (its file's valid_range, else the "
+                     "law's domain end c*; inf: no bound known)");
+  file.set_attribute(sv, "max_fraction_above_valid_range", r.max_fraction_above_valid_range);
+  file.set_attribute(sv, "max_fraction_above_valid_range.units", "1 (of the proppant in the fracture)");
+  file.set_attribute(sv, "max_fraction_above_valid_range.meaning",
+                     "largest fraction, over the history, of the proppant in the fracture that "
+                     "lay at c > closure_valid_max");
+  file.set_attribute(sv, "time_of_max_fraction_above_valid_range",
+                     r.time_of_max_fraction_above_valid_range);
+  file.set_attribute(sv, "time_of_max_fraction_above_valid_range.units", "s");
   file.set_attribute(sv, "method", "CVODE BDF (orders 1-5), Newton with banded LU + rank-2 "
                                    "Woodbury (bordered band), coloured finite-difference Jacobian");
 
@@ -226,9 +246,10 @@ std::vector<std::filesystem::path> plot_runs(const std::vector<SceneRun>& runs,
 std::string summary_table(const std::vector<SceneRun>& runs) {
   std::ostringstream out;
   char line[512];
-  std::snprintf(line, sizeof line, "%-22s %-12s %9s %9s %9s %9s %9s %6s %-26s %8s %8s %6s %7s\n",
+  std::snprintf(line, sizeof line, "%-22s %-12s %9s %9s %9s %9s %9s %6s %-26s %8s %8s %6s %7s %9s\n",
                 "run", "status", "t [s]", "l [m]", "w0 [mm]", "p0 [MPa]", "front [m]", "max c",
-                "screen-out (t s, x m)", "vol.bal", "prop.bal", "steps", "wall s");
+                "screen-out (t s, x m)", "vol.bal", "prop.bal", "steps", "wall s",
+                "c>valid %");
   out << line;
   for (const SceneRun& run : runs) {
     const Result& r = run.result;
@@ -241,12 +262,12 @@ std::string summary_table(const std::vector<SceneRun>& runs) {
       so = buf;
     }
     std::snprintf(line, sizeof line,
-                  "%-22s %-12s %9.4g %9.4g %9.4g %9.4g %9.4g %6.3f %-26s %8.1e %8.1e %6ld %7.3f\n",
+                  "%-22s %-12s %9.4g %9.4g %9.4g %9.4g %9.4g %6.3f %-26s %8.1e %8.1e %6ld %7.3f %9.3g\n",
                   run.scene.name.c_str(), status_name(r.status), h.time.back(), h.length.back(),
                   1e3 * h.inlet_width.back(), 1e-6 * h.inlet_net_pressure.back(),
                   h.proppant_front.back(), h.max_concentration.back(), so.c_str(),
                   r.volume_balance_error, r.proppant_balance_error, r.statistics.steps,
-                  r.statistics.wall_seconds);
+                  r.statistics.wall_seconds, 100.0 * r.max_fraction_above_valid_range);
     out << line;
   }
   return out.str();

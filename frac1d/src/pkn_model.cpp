@@ -114,8 +114,26 @@ std::vector<std::size_t> PknModel::speed_dependencies(int b) const {
 
 void PknModel::add_inlet_zone(int cells, const Stage& stage, double dt, std::vector<double>& y) {
   assert(cells >= 1 && !arrested_);
-  const std::vector<double> old = y;
+  std::vector<double> old = y;
   const PknModel before = *this;  // the old layout, to read the old state
+  if (leakoff_) {
+    // The fluid already in the fracture leaks off during the birth step too: skipping it
+    // left the fracture too full by the whole leak-off rate times dt, a lasting volume
+    // error (measured on pad-slurry-carter: 2e-5 relative in l at dt = 1e-3 t, linear in
+    // dt). Each cell loses its leak-off rate at the old state over dt, as the exact
+    // solution of a linear sink (never below empty); the rest of the fracture is frozen
+    // during dt as before (without leak-off that error is ~3e-10).
+    std::vector<double> rate(before.size());
+    before.rhs(0.0, old.data(), rate.data());
+    double lost = 0.0;
+    for (int i = 0; i < before.cells(); ++i) {
+      const double v = old[before.volume_index(i)], sink = before.leak_[static_cast<std::size_t>(i)];
+      const double dv = v > 0.0 && sink > 0.0 ? v * -std::expm1(-dt * sink / v) : 0.0;
+      old[before.volume_index(i)] = v - dv;
+      lost += dv;
+    }
+    old[before.leaked_index()] += lost;
+  }
   // The old fluid at the inlet is pushed to x = e by the new slurry, which carries the flux
   // q0 with its own viscosity: w^4 = w_e^4 + k (e - x), k = 512 mu_new q0/(pi E'), with w_e the
   // inlet width before the birth and e from the volume injected in the birth step.
@@ -506,7 +524,8 @@ void PknModel::rhs_from_fields(double /*t*/, const double* y, double* ydot,
         // Front tracking without leak-off: c is uniform inside a zone, so no limiter (van
         // Leer's has a kink at a = b = 0, i.e. in every uniform zone, which stalls Newton).
         // With leak-off c varies along the zone and the limiter stays (unlimited values went
-        // negative on the graded tip cells at 800 cells). The kappa = 1/3
+        // negative on the graded tip cells at 800 cells; unlimited in the other zones only
+        // moved the Carter case's order in l from 1.79/1.73 to 1.82/1.79, issue 17). The kappa = 1/3
         // upwind-biased reconstruction, third order on the uniform cells of a zone; next to
         // an interface the slope comes from the zone's own side (linear, second order).
         c_face = upwind_across ? centre + 0.5 * b : centre + a / 6.0 + b / 3.0;
@@ -612,6 +631,15 @@ double PknModel::max_concentration(const double* y) const {
   double c = 0.0;
   for (int i = 0; i < cells_; ++i) c = std::max(c, concentration(y, i));
   return c;
+}
+
+double PknModel::proppant_above(const double* y, double c_hi) const {
+  if (!proppant_) return 0.0;
+  geometry(y);
+  double m = 0.0;
+  for (int i = 0; i < cells_; ++i)
+    if (concentration(y, i) > c_hi) m += std::max(y[proppant_index(i)], 0.0);
+  return m;
 }
 
 double PknModel::proppant_front(const double* y) const {

@@ -125,6 +125,8 @@ class PknModel {
   double fracture_volume(const double* y) const;
   double fracture_proppant(const double* y) const;
   double max_concentration(const double* y) const;
+  // Proppant volume in the cells with c > c_hi [m^3 of solid] (the closure's valid range).
+  double proppant_above(const double* y, double c_hi) const;
   // The raw (unclamped) extremes, to show positivity honestly: min over cells of V/(A dx)
   // [m], and of M/V [-].
   double min_signed_width(const double* y) const;

@@ -24,6 +24,7 @@ struct ClosureChoice {
   std::unique_ptr<closure::Closure> law;
   std::string description;
   std::string key;  // where it was given, for errors
+  closure::ValidRange range;  // where it holds: the file's valid_range, else the law's domain
 };
 
 ClosureChoice read_closure(yaml::Reader& fluid, const std::filesystem::path& base) {
@@ -38,6 +39,7 @@ ClosureChoice read_closure(yaml::Reader& fluid, const std::filesystem::path& bas
     if (!std::filesystem::exists(path))
       node.fail("file", file, "an existing closure file (relative to the scene)", "does not exist");
     closure::ClosureFile loaded = closure::load(path);
+    out.range = closure::valid_range(loaded);
     out.law = std::move(loaded.closure);
     out.description = "file " + path.string();
     return out;
@@ -59,6 +61,7 @@ ClosureChoice read_closure(yaml::Reader& fluid, const std::filesystem::path& bas
   node.accept("c_star");
   node.finish();
   out.law = closure::make(model, given, closure::model_dimension(model));
+  out.range = closure::valid_range(*out.law);
   out.description = "model " + model;
   for (const closure::Parameter& p : given) {
     out.description += " " + (p.name == "c_star" ? std::string("c*") : p.name) + "=" + number_text(p.value);
@@ -157,6 +160,7 @@ Scene read_scene_text(const std::string& text, const std::string& source,
                      "is too high");
   }
   p.closure = prepare_closure(*law.law, p.max_concentration);
+  p.closure_valid_range = law.range;
 
   yaml::Reader output = root.child("output");
   p.output_times = output.numbers("times", {}, {0.0, p.end_time(), true, false});

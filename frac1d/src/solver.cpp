@@ -405,8 +405,11 @@ std::vector<Segment> plan_zones(const Params& p) {
 
 // A zone is born after a step of this fraction of t (its first slurry, injected in one
 // forward-Euler step, README "Proppant scheme"); the error it makes is ~3e-7 x fraction
-// relative in l (measured: fractions 1e-1 .. 1e-4 at 100 cells, rtol 1e-10). A far smaller
-// fraction makes the new zone's cells so small that round-off swamps their fluxes.
+// relative in l without leak-off (measured: fractions 1e-1 .. 1e-4 at 100 cells, rtol
+// 1e-10), ~3.4e-3 x fraction with Carter leak-off (pad-slurry-carter, 1e-2 .. 1e-6, issue
+// 17; 2e-2 x fraction before the birth step leaked off). A far smaller fraction (1e-8)
+// makes the new zone's cells so small that round-off swamps their fluxes; 1e-4 already let
+// the raw c of the stiff schedules overshoot by 1e-5 (the tests' bound 10 rtol).
 constexpr double birth_step_fraction = 1e-3;
 
 SolverStatistics add(SolverStatistics a, const SolverStatistics& b) {
@@ -453,6 +456,8 @@ Result run(const Params& params) {
                         : 1e-3 * params.schedule.front().until;
   Result result;
   result.start_time = t0;
+  result.closure_valid_max = params.closure_valid_range ? params.closure_valid_range->hi
+                                                        : closure::valid_range(*params.closure).hi;
   std::vector<double> y0;
   model.initial_state(t0, y0);
   auto integrator = std::make_unique<Integrator>(model, params, t0, y0);
@@ -490,6 +495,12 @@ Result run(const Params& params) {
     h.fracture_proppant.push_back(in_fracture);
     h.max_concentration.push_back(model.max_concentration(y));
     h.leaked_volume_closed_form.push_back(model.leaked_volume_from_exposure(y));
+    const double above = model.proppant_above(y, result.closure_valid_max);
+    h.proppant_above_valid_range.push_back(above);
+    if (in_fracture > 0.0 && above / in_fracture > result.max_fraction_above_valid_range) {
+      result.max_fraction_above_valid_range = above / in_fracture;
+      result.time_of_max_fraction_above_valid_range = t;
+    }
     const double w_min = model.min_signed_width(y);
     const auto [c_lo, c_hi] = model.signed_concentration_range(y);
     if (h.time.size() == 1) {

@@ -238,3 +238,58 @@ TEST(Frac1dScene, SeveralRuns) {
   EXPECT_NE(table.find("einstein"), std::string::npos);
   EXPECT_NE(table.find("maron-pierce"), std::string::npos);
 }
+
+// Issue 12: the run records how much of its proppant lay above the closure's valid range.
+// A closure file stating valid_range [0, 0.45] under the issue's scene (slurry at c = 0.5, no
+// leak-off, so every zone keeps its c exactly): from the slurry's birth on all the proppant in
+// the fracture is above 0.45 (fraction 1, to round-off), in the result, the HDF5 file (dataset
+// with units, attributes with the bound) and the summary table. With valid_range [0, 0.6] none
+// is (exactly 0). A law by name holds on [0, c*): the bound is c* = 0.77.
+TEST(Frac1dScene, ProppantAboveTheClosuresValidRange) {
+  TempDir dir;
+  const auto scene_with_range = [&](const std::string& range) {
+    std::ofstream(dir / "mp-closure.yaml")
+        << "model: maron-pierce\nparameters: {c_star: 0.77}\ndimension: 2D\n"
+           "valid_range: " << range << "\nmu0: {value: 1.0, units: Pa s}\n";
+    std::ofstream(dir / "scene.yaml")
+        << replace(issue_scene, "closure: {model: maron-pierce, c_star: 0.77}",
+                   "closure: {file: mp-closure.yaml}");
+    return read_scene_file(dir / "scene.yaml");
+  };
+  SceneRun above{scene_with_range("[0.0, 0.45]"), {}};
+  above.result = run(above.scene.params);
+  const Result& r = above.result;
+  ASSERT_EQ(r.status, Status::completed) << r.message;
+  EXPECT_EQ(r.closure_valid_max, 0.45);
+  EXPECT_NEAR(r.max_fraction_above_valid_range, 1.0, 1e-12);
+  EXPECT_GT(r.time_of_max_fraction_above_valid_range, 50.0);  // the slurry is born at 50 s
+  EXPECT_LT(r.time_of_max_fraction_above_valid_range, 50.1);
+  const History& h = r.history;
+  ASSERT_EQ(h.proppant_above_valid_range.size(), h.time.size());
+  EXPECT_GT(h.fracture_proppant.back(), 0.0);
+  EXPECT_NEAR(h.proppant_above_valid_range.back(), h.fracture_proppant.back(),
+              1e-12 * h.fracture_proppant.back());
+  const fs::path out = dir / "above.h5";
+  write_result_file(out, {above});
+  auto f = suspension::h5::File::open_read(out);
+  const std::string path = "/history/proppant_above_valid_range";
+  ASSERT_TRUE(f.exists(path));
+  EXPECT_EQ(f.read_doubles(path).back(), h.proppant_above_valid_range.back());
+  EXPECT_EQ(f.attribute_string(path, "units"), "m^3");
+  EXPECT_EQ(f.attribute_double(path, "closure_valid_max"), 0.45);
+  EXPECT_TRUE(f.has_attribute(path, "meaning"));
+  EXPECT_EQ(f.attribute_double("/solver", "max_fraction_above_valid_range"),
+            r.max_fraction_above_valid_range);
+  EXPECT_EQ(f.attribute_string("/solver", "time_of_max_fraction_above_valid_range.units"), "s");
+  EXPECT_NE(summary_table({above}).find("c>valid %"), std::string::npos);
+
+  const Result inside = run(scene_with_range("[0.0, 0.6]").params);
+  ASSERT_EQ(inside.status, Status::completed) << inside.message;
+  EXPECT_EQ(inside.closure_valid_max, 0.6);
+  EXPECT_EQ(inside.max_fraction_above_valid_range, 0.0);
+  for (double m : inside.history.proppant_above_valid_range) EXPECT_EQ(m, 0.0);
+
+  const Scene by_name = read_scene_text(issue_scene, "issue.yaml");
+  ASSERT_TRUE(by_name.params.closure_valid_range.has_value());
+  EXPECT_EQ(by_name.params.closure_valid_range->hi, 0.77);
+}

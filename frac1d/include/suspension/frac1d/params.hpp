@@ -6,6 +6,7 @@
 
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,11 @@ struct Params {
   double viscosity = 0.1;  // mu0 of the carrier fluid [Pa s]
   std::shared_ptr<const closure::Closure> closure;  // relative viscosity law mu_r(c)
   std::string closure_label = "einstein";           // for reports
+  // Where the closure holds (closure::valid_range: a closure file's `valid_range`, the span of
+  // the data it was fitted to, or else the law's domain [0, c*)). Proppant at c above its
+  // upper end is reported, not refused (History::proppant_above_valid_range). Unset: the
+  // closure's own, closure::valid_range(*closure).
+  std::optional<closure::ValidRange> closure_valid_range;
   // proppant
   double proppant_diameter = 6.0e-4;  // d_p [m]
   double bridging_factor = 3.0;       // k: bridging where width < k d_p [-]; 0: no bridging

@@ -32,6 +32,10 @@ struct History {
   // int_0^l 4 h C_L sqrt(t - tau(x)) dx from the tracked exposure time: the leaked volume in
   // closed form, a check on the integrated leaked_volume [m^3] (0 without leak-off).
   std::vector<double> leaked_volume_closed_form;
+  // Proppant in cells whose c lies above the upper end of the closure's valid range
+  // (Result::closure_valid_max): where mu_r is the closure's extrapolation, not its data
+  // [m^3 of solid] (issue 12).
+  std::vector<double> proppant_above_valid_range;
 };
 
 // A snapshot at one requested output time (cell centres, cell means).
@@ -88,6 +92,13 @@ struct Result {
   // scheme, not imposed, so these are reported rather than assumed.
   double min_width = 0;
   double min_concentration = 0, max_concentration = 0;
+  // The closure's valid range over the run (issue 12): its upper end c_hi [-] (Params::
+  // closure_valid_range, or the closure's own), and the largest fraction of the proppant in
+  // the fracture that lay at c > c_hi (History::proppant_above_valid_range / fracture_proppant)
+  // over all history entries [-], with the first time it was reached [s] (0 when never above).
+  double closure_valid_max = 0;
+  double max_fraction_above_valid_range = 0;
+  double time_of_max_fraction_above_valid_range = 0;
 };
 
 Result run(const Params& params);
