@@ -12,10 +12,20 @@ suspension_add_test(frac1d_tests
 target_include_directories(frac1d_tests PRIVATE ${PROJECT_SOURCE_DIR}/frac1d/src)
 
 suspension_add_test(frac1d_extreme_tests
-  SOURCES test_leakoff.cpp test_extreme.cpp test_front.cpp
-  LIBRARIES suspension::frac1d_io
+  SOURCES test_leakoff.cpp test_extreme.cpp test_front.cpp volume_reference.cpp
+  LIBRARIES suspension::frac1d_io SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
+            SUNDIALS::sunmatrixband_shared SUNDIALS::sunlinsolband_shared
   LABELS frac1d
   TIMEOUT 300)
+
+# The independent reference of the pad-slurry case (issue 17): the fluid-volume coordinate
+# solver's convergence study, which made frac1d/results/pad_slurry_volume_reference.txt
+# (~15 s): frac1d_volume_reference frac1d/results/pad_slurry_volume_reference.txt
+add_executable(frac1d_volume_reference volume_reference_main.cpp volume_reference.cpp)
+target_link_libraries(frac1d_volume_reference PRIVATE suspension::frac1d_io SUNDIALS::cvode_shared
+                      SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixband_shared
+                      SUNDIALS::sunlinsolband_shared)
+suspension_target_defaults(frac1d_volume_reference)
 
 # The command: the default scene (every closure, plots), a scene file, bad input.
 add_test(NAME frac1d_command

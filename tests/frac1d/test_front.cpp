@@ -8,8 +8,10 @@
 #include <suspension/frac1d/convergence.hpp>
 
 #include <cmath>
+#include <cstdio>
 
 #include "cases.hpp"
+#include "volume_reference.hpp"
 
 using namespace frac1d_test;
 
@@ -100,6 +102,49 @@ TEST(Frac1dFront, AgreesWithTheExtrapolatedMusclReference) {
   EXPECT_LT(relative(v.w0, ref.w0), 1e-5);
   EXPECT_LT(relative(v.p0, ref.p0), 1e-5);
   EXPECT_LT(relative(v.front, ref.front), 1e-4);
+}
+
+// The independent reference for the case, computed another way: the fluid-volume
+// (Lagrangian) coordinate solver of volume_reference.hpp, in which the pad-slurry interface is
+// the fixed point m = q0 t_pad (separate code: node positions on an m-grid, no front to track,
+// started at the end of the pad from Nordgren's similarity solution). Its own study
+// (frac1d/results/pad_slurry_volume_reference.txt, `frac1d_volume_reference`): order
+// 1.97-2.00 on 100..3200 cells, Richardson of 1600/3200 with an uncertainty <= 5.1e-10
+// (l), 6.2e-12 (w0, p0), 1.7e-10 (front); rtol and birth step change it by <= 4.3e-11.
+// Checked here: (a) the stored numbers come from this code: its 200/400-cell Richardson
+// (1.2 s) is within 1e-7 of them (measured 3.3e-8 in l, the largest); (b) the new solver at
+// 200 cells, rtol 1e-9 agrees to <= 1e-5 in l, w0, p0 and the front (the bound;
+// measured 2.0e-6, 7.0e-8, 7.0e-8, 1.8e-6), and its 100/200 Richardson to <= 1e-6 (measured
+// 5.5e-8, 2.6e-9, 2.6e-9, 1.8e-9).
+TEST(Frac1dFront, AgreesWithTheVolumeCoordinateReference) {
+  const Values ref{116.89450373, 0.0080616308005, 5038519.25031, 90.7024394184};
+  const FrontCase c = named("pad-slurry");
+  const VolumeReferenceCase vc = volume_reference_case(c.params);
+  const VolumeReferenceResult a = volume_reference(vc, 50, 150, 1e-10);
+  const VolumeReferenceResult b = volume_reference(vc, 100, 300, 1e-10);
+  const auto rich = [](double coarse, double fine) { return fine + (fine - coarse) / 3.0; };
+  EXPECT_LT(relative(rich(a.length, b.length), ref.l), 1e-7);
+  EXPECT_LT(relative(rich(a.inlet_width, b.inlet_width), ref.w0), 1e-7);
+  EXPECT_LT(relative(rich(a.inlet_pressure, b.inlet_pressure), ref.p0), 1e-7);
+  EXPECT_LT(relative(rich(a.front, b.front), ref.front), 1e-7);
+
+  const Values coarse = at_end(front_case_params(c, 100, 1e-9, ProppantScheme::front_tracking));
+  const Values v = at_end(front_case_params(c, 200, 1e-9, ProppantScheme::front_tracking));
+  EXPECT_LT(relative(v.l, ref.l), 1e-5);
+  EXPECT_LT(relative(v.w0, ref.w0), 1e-5);
+  EXPECT_LT(relative(v.p0, ref.p0), 1e-5);
+  EXPECT_LT(relative(v.front, ref.front), 1e-5);
+  EXPECT_LT(relative(rich(coarse.l, v.l), ref.l), 1e-6);
+  EXPECT_LT(relative(rich(coarse.w0, v.w0), ref.w0), 1e-6);
+  EXPECT_LT(relative(rich(coarse.p0, v.p0), ref.p0), 1e-6);
+  EXPECT_LT(relative(rich(coarse.front, v.front), ref.front), 1e-6);
+  std::printf("volume reference: new solver at 200 cells off by %.2e %.2e %.2e %.2e; 100/200 "
+              "Richardson by %.2e %.2e %.2e %.2e; reference 200/400 Richardson by %.2e %.2e\n",
+              relative(v.l, ref.l), relative(v.w0, ref.w0), relative(v.p0, ref.p0),
+              relative(v.front, ref.front), relative(rich(coarse.l, v.l), ref.l),
+              relative(rich(coarse.w0, v.w0), ref.w0), relative(rich(coarse.p0, v.p0), ref.p0),
+              relative(rich(coarse.front, v.front), ref.front),
+              relative(rich(a.length, b.length), ref.l), relative(rich(a.front, b.front), ref.front));
 }
 
 // At the default resolution and tolerances (200 cells, rtol 1e-6, atol 1e-10) the three cases
