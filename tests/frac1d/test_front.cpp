@@ -68,7 +68,9 @@ TEST(Frac1dFront, SecondOrderWithTwoSlurries) { expect_second_order("pad-two-slu
 
 // Carter leak-off (C_L = 1e-5): with the two-term leak-off tip and the graded tip zone
 // (README "Tip condition") measured 1.79 / 1.88 / 1.88 / 1.94 (l, w0, p0, front) on 50-100-200
-// and 1.75 / 1.97 / 1.97 / 2.04 on 100-200-400 (2.15 in l on 200-400-800). Asserted: >= 1.7 in
+// and 1.75 / 1.97 / 1.97 / 2.04 on 100-200-400 (2.15 in l on 200-400-800; unchanged by the
+// birth step's leak-off, issue 17's second session). The shortfall in l is a small low-order
+// error at the leak-off tip (README "The pad-then-slurry cases"). Asserted: >= 1.7 in
 // l (the issue's 1.8 is met from 200 cells on, not on 50-100-200), >= 1.8 in w0, p0 and the
 // front; and the front-tracking error at 50 cells is >= 5x (l) and 10x (front) below the
 // muscl scheme's (measured ~100x and ~160x).
@@ -150,14 +152,16 @@ TEST(Frac1dFront, AgreesWithTheVolumeCoordinateReference) {
 // At the default resolution and tolerances (200 cells, rtol 1e-6, atol 1e-10) the three cases
 // are within 1e-4 (l, w0, p0) and 1e-3 (front) of their converged values (the Richardson limits
 // in frac1d/results/work_precision.txt). Measured: 1.3e-6 / 4.8e-7 / 1.3e-6 (pad-slurry),
-// 6.0e-6 / 4.8e-7 / 8.1e-6 (Carter), 1.6e-6 / 3.7e-7 / 3.6e-7 (two slurries).
+// 5.3e-6 / 3.8e-7 / 9.3e-6 (Carter; its reference moved by 1.7e-5 when the birth step got
+// its leak-off), 1.6e-6 / 3.7e-7 / 3.6e-7 (two slurries). The pad-slurry reference agrees
+// with the volume-coordinate reference to 1.3e-8.
 TEST(Frac1dFront, DefaultResolutionIsAccurate) {
   struct Case {
     const char* name;
     Values reference;
   };
   for (const Case& k : {Case{"pad-slurry", {116.8945052, 0.008061630807, 5038519.254, 90.70243871}},
-                        Case{"pad-slurry-carter", {103.0860931, 0.007285226982, 4553266.864, 92.45441178}},
+                        Case{"pad-slurry-carter", {103.0843212, 0.007285224038, 4553265.023, 92.45438367}},
                         Case{"pad-two-slurries", {128.0137315, 0.007616547803, 4760342.377, 102.3952409}}}) {
     FrontCase c = named(k.name);
     const Values v = at_end(c.params);  // the defaults: front tracking, 200 cells, rtol 1e-6
