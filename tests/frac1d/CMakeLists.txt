@@ -20,7 +20,7 @@ suspension_add_test(frac1d_extreme_tests
 
 # The independent reference of the pad-slurry case (issue 17): the fluid-volume coordinate
 # solver's convergence study, which made frac1d/results/pad_slurry_volume_reference.txt
-# (~15 s): frac1d_volume_reference frac1d/results/pad_slurry_volume_reference.txt
+# (~8 s): frac1d_volume_reference frac1d/results/pad_slurry_volume_reference.txt
 add_executable(frac1d_volume_reference volume_reference_main.cpp volume_reference.cpp)
 target_link_libraries(frac1d_volume_reference PRIVATE suspension::frac1d_io SUNDIALS::cvode_shared
                       SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixband_shared
