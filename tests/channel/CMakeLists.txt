@@ -24,3 +24,14 @@ if(TARGET suspension_pd AND TARGET suspension)
   target_compile_definitions(channel_pd_tests PRIVATE SUSPENSION_EXECUTABLE="$<TARGET_FILE:suspension>")
   add_dependencies(channel_pd_tests suspension)
 endif()
+
+# Bit-identity of the PD and SPH engines with the values recorded from commit 46380e3
+# (issue 13): short runs through the library, checksums of series, profile and state.
+if(TARGET suspension_pd AND TARGET suspension_sph)
+  suspension_add_test(channel_engine_identity_tests
+    SOURCES test_engine_identity.cpp
+    LIBRARIES suspension_pd suspension_sph suspension_common
+    LABELS channel
+    TIMEOUT 300)
+  target_link_libraries(channel_engine_identity_tests PRIVATE hdf5::hdf5)
+endif()

@@ -1,0 +1,204 @@
+// Bit-identity of the channel engine (issue 13, "Behaviour does not change"): short PD and
+// SPH runs (c = 0 and c = 0.3, 1 and 2 threads) through the library, exactly as the run
+// driver sees them (channel::Simulation: advance, sample, add_to_profile, snapshot,
+// constants, checkpoint), reduced to one 64-bit checksum each and compared with the values
+// recorded from commit 46380e3 (main before the engine was rebuilt). Equal means equal
+// bits: every double of the series, of the profile sums and of the final state (positions,
+// velocities, forces, disc bodies) enters the checksum as its 8 bytes.
+//
+// Portability: the build has no -march=native (SUSPENSION_NATIVE is OFF by default) and no
+// -ffast-math, and GCC on x86-64 does not contract a*b+c into an FMA without -mfma, so
+// the bits are those of IEEE double arithmetic in the source's order plus the libm calls
+// (sin, cos, pow, sqrt, exp) of the build machine's glibc; the ASan+UBSan build gives the
+// same bits (checked; the sanitizers do not change floating-point code). On another
+// architecture (aarch64 contracts to FMA by default) or another libm the values differ:
+// the comparison runs on x86-64 only and is skipped elsewhere, saying why.
+//
+// To record new values after a deliberate change of the physics:
+//   SUSPENSION_PRINT_CHECKSUMS=1 ./channel_engine_identity_tests
+#include <suspension/channel/simulation.hpp>
+#include <suspension/common/hdf5.hpp>
+#include <suspension/common/yaml_reader.hpp>
+#include <suspension/pd/particle_dynamics.hpp>
+#include <suspension/pd/register.hpp>
+#include <suspension/sph/register.hpp>
+#include <suspension/sph/sph_simulation.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cinttypes>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <unistd.h>
+
+using namespace suspension;
+
+namespace {
+
+// FNV-1a over the bytes of the values, in order.
+struct Checksum {
+  std::uint64_t value = 1469598103934665603ull;
+  void bytes(const void* data, std::size_t size) {
+    const auto* b = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < size; ++k) {
+      value ^= b[k];
+      value *= 1099511628211ull;
+    }
+  }
+  void add(double x) { bytes(&x, sizeof x); }
+  void add(std::int64_t x) { bytes(&x, sizeof x); }
+  void add(const std::vector<double>& v) {
+    add(static_cast<std::int64_t>(v.size()));
+    for (double x : v) add(x);
+  }
+};
+
+void add_sample(Checksum& sum, const channel::Sample& s) {
+  for (double x : {s.time, s.v_av, s.kinetic_energy, s.potential_energy, s.temperature, s.momentum_x, s.momentum_y}) {
+    sum.add(x);
+  }
+}
+
+void add_state(Checksum& sum, const particles::ParticleArrays& p, const rigid::RigidDiscs* discs) {
+  for (const auto* v : {&p.x, &p.y, &p.vx, &p.vy, &p.fx, &p.fy}) sum.add(*v);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    sum.add(static_cast<std::int64_t>(p.kind[i]));
+    sum.add(static_cast<std::int64_t>(p.tag[i]));
+  }
+  if (discs) {
+    for (const auto* v : {&discs->x, &discs->y, &discs->angle, &discs->vx, &discs->vy, &discs->omega, &discs->fx,
+                          &discs->fy, &discs->torque}) {
+      sum.add(*v);
+    }
+  }
+}
+
+// The scenes: small N and R = L/10 so that c = 0.3 has ~10 discs; random placement.
+std::string scene_text(const std::string& method, double concentration, int threads) {
+  (void)threads;
+  std::string text = "fluid_particles: 1600\nconcentration: " + std::to_string(concentration) +
+                     "\nradius_over_length: 0.1\n";
+  if (method == "sph") text += "wall_clearance: 0.5\n";
+  return text;
+}
+
+std::unique_ptr<channel::Simulation> build(const std::string& method, double concentration, int threads) {
+  auto scene = yaml::Reader::load_string(scene_text(method, concentration, threads), "<engine-identity>");
+  channel::CommonOptions options;
+  options.seed = 7;
+  options.threads = threads;
+  if (method == "pd") return std::make_unique<pd::ParticleDynamics>(pd::parameters_from_scene(scene, options));
+  return std::make_unique<sph::SphSimulation>(sph::parameters_from_scene(scene, options));
+}
+
+const particles::ParticleArrays& arrays(const channel::Simulation& sim) {
+  if (const auto* p = dynamic_cast<const pd::ParticleDynamics*>(&sim)) return p->particles();
+  return dynamic_cast<const sph::SphSimulation&>(sim).particles();
+}
+const rigid::RigidDiscs* discs(const channel::Simulation& sim) {
+  if (const auto* p = dynamic_cast<const pd::ParticleDynamics*>(&sim)) return p->discs();
+  return dynamic_cast<const sph::SphSimulation&>(sim).discs();
+}
+
+// Steps of the runs: PD at dt = 0.01 t*, SPH at its own dt; a few list rebuilds each.
+constexpr std::int64_t segment = 10, segments = 200;  // 2000 steps, a sample every 10
+
+// The run: 2000 steps, sampled every 10 (series and profile), a checkpoint at step 1000
+// read into a fresh simulation that finishes the run; the checksum covers the series, the
+// profile sums, the constants, the final state and a snapshot.
+std::uint64_t run_checksum(const std::string& method, double concentration, int threads) {
+  Checksum sum;
+  auto sim = build(method, concentration, threads);
+  channel::ProfileBins bins;
+  bins.length = sim->constants().length;
+  bins.bins = 20;
+  bins.count.assign(20, 0.0);
+  bins.sum_vx = bins.sum_vx2 = bins.sum_thermal = bins.count;
+  add_sample(sum, sim->sample());
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("suspension-engine-identity-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto file_name = dir / (method + "-" + std::to_string(threads) + ".h5");
+  for (std::int64_t s = 0; s < segments; ++s) {
+    if (s == segments / 2) {
+      {
+        auto file = h5::File::create(file_name);
+        sim->write_checkpoint(file, "/checkpoint");
+      }
+      auto fresh = build(method, concentration, threads);
+      const auto file = h5::File::open_read(file_name);
+      fresh->read_checkpoint(file, "/checkpoint");
+      sim = std::move(fresh);
+    }
+    sim->advance(segment);
+    sim->check_health();
+    add_sample(sum, sim->sample());
+    sim->add_to_profile(bins);
+  }
+  std::filesystem::remove_all(dir);
+  for (const auto* v : {&bins.count, &bins.sum_vx, &bins.sum_vx2, &bins.sum_thermal}) sum.add(*v);
+  const auto c = sim->constants();
+  for (double x : {c.length, c.body_force, c.density, c.fluid_mass, c.sound_speed, c.time_unit,
+                   c.reference_viscosity, c.particle_distance, c.disc_radius, c.disc_ring_radius}) {
+    sum.add(x);
+  }
+  if (concentration > 0) {
+    EXPECT_GE(c.discs, 8) << "the c = 0.3 scene should build about 10 discs";
+  }
+  sum.add(c.fluid_particles);
+  sum.add(c.discs);
+  sum.add(sim->step_count());
+  sum.add(sim->time());
+  add_state(sum, arrays(*sim), discs(*sim));
+  const auto snap = sim->snapshot();
+  sum.add(snap.x);
+  sum.add(snap.y);
+  sum.add(snap.disc_angle);
+  for (auto id : snap.id) sum.add(static_cast<std::int64_t>(id));
+  return sum.value;
+}
+
+struct Case {
+  const char* method;
+  double concentration;
+  int threads;
+  std::uint64_t expected;  // recorded from commit 46380e3
+};
+
+class EngineIdentity : public ::testing::TestWithParam<Case> {};
+
+TEST_P(EngineIdentity, SameBitsAsBeforeTheEngine) {
+  const Case& c = GetParam();
+  const std::uint64_t got = run_checksum(c.method, c.concentration, c.threads);
+  if (std::getenv("SUSPENSION_PRINT_CHECKSUMS")) {
+    std::printf("  {\"%s\", %.1f, %d, 0x%016" PRIx64 "ull},\n", c.method, c.concentration, c.threads, got);
+  }
+#if !defined(__x86_64__)
+  GTEST_SKIP() << "the recorded checksums are x86-64 bits (see the file comment); got " << got;
+#endif
+  EXPECT_EQ(got, c.expected) << c.method << " c = " << c.concentration << ", " << c.threads
+                             << " threads: the state differs from commit 46380e3 (a change of the physics or "
+                                "of the order of a sum); if deliberate, record new values (file comment)";
+}
+
+// Two equal runs agree (the precondition of the comparison above; it would fail, e.g.,
+// with an uninitialised buffer).
+TEST(EngineIdentity, RepeatedRunIsIdentical) {
+  EXPECT_EQ(run_checksum("pd", 0.3, 2), run_checksum("pd", 0.3, 2));
+}
+
+INSTANTIATE_TEST_SUITE_P(Runs, EngineIdentity,
+                         ::testing::Values(Case{"pd", 0.0, 1, 0x8137b9661eb6e71eull}, Case{"pd", 0.0, 2, 0x4aa3f17a7d9528afull},
+                                           Case{"pd", 0.3, 1, 0x7c5be5bebd16800full}, Case{"pd", 0.3, 2, 0xea28c7ce8281eb65ull},
+                                           Case{"sph", 0.0, 1, 0x6f0035ad983bffd4ull}, Case{"sph", 0.0, 2, 0xa4ddb9acd310dc0aull},
+                                           Case{"sph", 0.3, 1, 0x828c0f6ec44a67ffull}, Case{"sph", 0.3, 2, 0x9414d10ef0e06a37ull}),
+                         [](const ::testing::TestParamInfo<Case>& param_info) {
+                           return std::string(param_info.param.method) + (param_info.param.concentration > 0 ? "_c03" : "_c0") +
+                                  "_" + std::to_string(param_info.param.threads) + "threads";
+                         });
+
+}  // namespace
