@@ -7,6 +7,7 @@ add_library(suspension_particles STATIC
   verlet_list.cpp
   pair_forces.cpp
   channel_lattice.cpp
+  thermal_motion.cpp
   checkpoint.cpp)
 add_library(suspension::particles ALIAS suspension_particles)
 target_include_directories(suspension_particles PUBLIC

@@ -13,7 +13,7 @@ target_include_directories(suspension_pd PUBLIC
 # channel::register_method and ProfileBins live in suspension_channel (src/channel);
 # suspension_common (YAML, HDF5, errors) is internal: build tree only.
 target_link_libraries(suspension_pd
-  PUBLIC suspension_particles suspension_rigid
+  PUBLIC suspension_particles suspension_rigid suspension_engine
   PRIVATE $<BUILD_INTERFACE:suspension_common>
           $<BUILD_INTERFACE:$<TARGET_NAME_IF_EXISTS:suspension_channel>>)
 suspension_target_defaults(suspension_pd)

@@ -22,7 +22,7 @@ target_include_directories(suspension_sph PUBLIC
 # suspension_channel comes after sph in libsuspension/CMakeLists.txt: named by generator
 # expression (as src/pd does); suspension_common is internal (build tree only).
 target_link_libraries(suspension_sph
-  PUBLIC suspension_particles suspension_rigid suspension_pd OpenMP::OpenMP_CXX
+  PUBLIC suspension_particles suspension_rigid suspension_engine suspension_pd OpenMP::OpenMP_CXX
   PRIVATE $<BUILD_INTERFACE:suspension_common>
           $<BUILD_INTERFACE:$<TARGET_NAME_IF_EXISTS:suspension_channel>>)
 suspension_target_defaults(suspension_sph)

@@ -1,7 +1,7 @@
 // The SPH scene keys (read at the edge into sph::Parameters) and the factory registered as
 // "sph" with the channel driver. Every key, its default and its units: README.md.
 #include <suspension/common/error.hpp>
-#include <suspension/rigid/disc_shape.hpp>
+#include <suspension/engine/scene_keys.hpp>
 #include <suspension/sph/register.hpp>
 #include <suspension/sph/sph_simulation.hpp>
 
@@ -11,15 +11,8 @@
 namespace suspension::sph {
 
 Parameters parameters_from_scene(yaml::Reader& scene, const channel::CommonOptions& options) {
-  using yaml::Range;
   Parameters p;
-  p.seed = options.seed;
-  p.threads = options.threads;
-  p.fluid_particles = scene.integer("fluid_particles", p.fluid_particles, 100, 100'000'000);
-  p.concentration = scene.number("concentration", p.concentration, yaml::closed(0.0, 0.7));
-  p.radius_over_length = scene.number("radius_over_length", p.radius_over_length, {0.0, 0.25, true, false});
-  p.density_ratio = scene.number("density_ratio", p.density_ratio, yaml::positive());
-  p.placement = rigid::placement_from_name(scene.choice("placement", "auto", {"random", "lattice", "auto", "packed"}));
+  engine::read_channel_keys(scene, options, p);  // the keys PD and SPH share
   p.time_step = scene.number("time_step", p.time_step, {0.0, 0.5, true, false});
   p.cutoff_ratio = scene.number("cutoff", p.cutoff_ratio, {1.5, 5.0, false, false});
   {
@@ -32,31 +25,15 @@ Parameters parameters_from_scene(yaml::Reader& scene, const channel::CommonOptio
     }
     coupling.finish();
   }
-  p.lattice_ratio = scene.number("lattice_spacing", p.lattice_ratio, {0.8, 1.2, false, false});
-  p.random_velocity = scene.number("random_velocity", p.random_velocity, yaml::non_negative());
-  p.body_force = scene.number("body_force", p.body_force, yaml::non_negative());
   p.alpha = scene.number("alpha", p.alpha, {0.0, 10.0, true, false});
   p.beta = scene.number("beta", p.beta, yaml::closed(0.0, 10.0));
   p.epsilon = scene.number("epsilon", p.epsilon, {0.0, 1.0, false, false});
   p.stiffness = scene.number("stiffness", p.stiffness, {0.0, 10.0, true, false});
   p.gamma = static_cast<int>(scene.integer("gamma", p.gamma, 1, 15));
-  p.initial_flow = scene.choice("initial_flow", "poiseuille", {"poiseuille", "rest"}) == "poiseuille";
   p.extrapolate_velocity =
       scene.choice("viscous_velocity", "half_step", {"half_step", "extrapolated"}) == "extrapolated";
-  p.skin = scene.number("skin", p.skin, {0.0, 2.0, true, false});
-  p.disc_gap = scene.number("disc_gap", p.disc_gap, yaml::non_negative());
-  p.wall_clearance = scene.number("wall_clearance", p.wall_clearance, yaml::non_negative());
-  p.ring_offset = scene.number("ring_offset", p.ring_offset, yaml::closed(-1e3, 2.0));
   p.fluid_exclusion = scene.number("fluid_exclusion", p.fluid_exclusion, {0.5, 3.0, false, false});
   p.fill_voids = scene.boolean("fill_voids", p.fill_voids);
-  {
-    auto ref = scene.child("reference");
-    p.reference_particles = static_cast<double>(ref.integer("particles", 40000, 100, 100'000'000));
-    p.mass = ref.number("mass", p.mass, yaml::positive());
-    p.distance = ref.number("distance", p.distance, yaml::positive());
-    p.force = ref.number("force", p.force, yaml::positive());
-    ref.finish();
-  }
   {
     auto core = scene.child("core");
     p.core_force = core.number("force", p.core_force, yaml::non_negative());
@@ -81,41 +58,19 @@ Parameters parameters_from_scene(yaml::Reader& scene, const channel::CommonOptio
     eq.finish();
   }
   // Checks that need several keys: name the key that is best changed.
-  Derived d;
-  try {
-    d = derive(p);
-  } catch (const Error& e) {
-    throw InputError(scene.file(), scene.key_of("fluid_particles"), std::to_string(p.fluid_particles),
-                     ">= 9 (3 x 3 lattice)", e.what());
-  }
+  const Derived d = engine::derive_from_scene(scene, p, [](const Parameters& q) { return derive(q); });
   if (d.length < 3.0 * (d.cutoff + p.skin * d.distance)) {
     std::ostringstream allowed;
     allowed << ">= " << static_cast<long>(std::ceil(3.0 * (p.cutoff_ratio + p.skin) / p.lattice_ratio)) << "^2";
     throw InputError(scene.file(), scene.key_of("fluid_particles"), std::to_string(p.fluid_particles),
                      allowed.str(), "gives a channel narrower than 3 interaction ranges");
   }
-  if (d.discs > 0) {
-    rigid::check_disc_geometry(scene.file(), scene.key_of("radius_over_length"), p.radius_over_length,
-                               scene.key_of("ring_offset"), p.ring_offset, d.radius, d.ring_radius, d.distance,
-                               d.length);
-  }
+  engine::check_disc_keys(scene, p, d);
   return p;
 }
 
 void register_method() {
-  channel::register_method("sph", [](yaml::Reader& scene, const channel::CommonOptions& options)
-                                       -> std::unique_ptr<channel::Simulation> {
-    const Parameters p = parameters_from_scene(scene, options);
-    try {
-      return std::make_unique<SphSimulation>(p);
-    } catch (const InputError&) {
-      throw;
-    } catch (const Error& e) {
-      // The only construction failure that depends on the scene alone: disc placement.
-      throw InputError(scene.file(), scene.key_of("concentration"), std::to_string(p.concentration),
-                       "a concentration whose discs can be placed (see the message)", e.what());
-    }
-  });
+  engine::register_channel_method<SphSimulation>("sph", parameters_from_scene);
 }
 
 }  // namespace suspension::sph

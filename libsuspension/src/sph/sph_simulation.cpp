@@ -2,7 +2,9 @@
 // equilibration of §2.2, the step, measurements, health checks and checkpoints.
 #include <suspension/common/error.hpp>
 #include <suspension/particles/channel_lattice.hpp>
-#include <suspension/pd/strip_thermostat.hpp>
+#include <suspension/engine/health.hpp>
+#include <suspension/engine/leapfrog.hpp>
+#include <suspension/engine/measurements.hpp>
 #include <suspension/rigid/placement.hpp>
 #include <suspension/sph/fluid_filling.hpp>
 #include <suspension/sph/sph_simulation.hpp>
@@ -28,11 +30,13 @@ enum PairClass : int { fluid_fluid = 0, fluid_wall = 1, with_member = 2, member_
 SphSimulation::SphSimulation(const Parameters& params)
     : params_(params),
       derived_(derive(params)),
+      system_(params.seed),
       disc_law_(pd::SplinePair::make(derived_.distance, derived_.force,
                                      params.disc_fluid_cutoff > 1.0 ? params.disc_fluid_cutoff : params.cutoff_ratio)),
       disc_law_repulsive_(params.disc_fluid_cutoff == 1.0),
-      contact_law_(pd::RepulsivePair::make(derived_.distance, derived_.force)),
-      random_(params.seed) {
+      contact_law_(pd::RepulsivePair::make(derived_.distance, derived_.force)) {
+  system_.scale = derived_;
+  system_.threads = thread_count(params_);
   const Derived& d = derived_;
   law_.kernel = SmoothingKernel(d.cutoff);
   law_.viscosity =
@@ -44,14 +48,14 @@ SphSimulation::SphSimulation(const Parameters& params)
 }
 
 std::string SphSimulation::step_text() const {
-  return report_.done ? "step " + std::to_string(step_) : "equilibration step " + std::to_string(report_.steps);
+  return report_.done ? "step " + std::to_string(system_.step) : "equilibration step " + std::to_string(report_.steps);
 }
 
 void SphSimulation::build_initial_state() {
   const Derived& d = derived_;
   const double a = d.distance;
   const auto lattice = particles::make_channel_lattice(d.columns, d.spacing, params_.wall_rows);
-  box_ = lattice.box;
+  system_.box = lattice.box;
   walls_.length = d.length;
   walls_.mirror = params_.wall_velocity == WallVelocity::mirror;
   walls_.mirror_limit = params_.mirror_limit;
@@ -59,55 +63,39 @@ void SphSimulation::build_initial_state() {
 
   // Discs first: the fluid lattice sites they cover are removed (the voids this leaves
   // are what the equilibration closes).
-  std::vector<rigid::DiscCentre> centres;
-  if (d.discs > 0) {
-    rigid::PlacementRule rule;
-    rule.radius = d.ring_radius;  // gaps and clearances between the member rings
-    rule.gap = params_.disc_gap * a;
-    rule.wall_clearance = params_.wall_clearance * a;
-    const auto count = static_cast<std::size_t>(d.discs);
-    centres = rigid::place_discs(params_.placement, params_.concentration, box_, count, rule, random_);
-  }
+  const auto centres = engine::place_disc_centres(
+      system_, {params_.placement, params_.concentration, params_.disc_gap, params_.wall_clearance * a});
   // The free space holds the fluid at rho0 (fluid_filling.hpp).
   FluidLattice fluid{d.columns, {}};
   if (params_.fill_voids) {
-    fluid = fluid_at_rest_density(box_, d.columns, d.spacing, d.ring_radius, centres);
+    fluid = fluid_at_rest_density(system_.box, d.columns, d.spacing, d.ring_radius, centres);
   } else {
-    fluid.sites = free_lattice_sites(box_, lattice.fluid, d.ring_radius + params_.fluid_exclusion * a, centres);
+    fluid.sites = free_lattice_sites(system_.box, lattice.fluid, d.ring_radius + params_.fluid_exclusion * a, centres);
   }
   fluid_columns_ = fluid.columns;
   const auto& kept = fluid.sites;
   std::int32_t tag = 0;
-  for (const auto& site : kept) particles_.add(site.x, site.y, Kind::fluid, -1, tag++);
-  for (const auto& site : lattice.walls) particles_.add(site.x, site.y, Kind::wall, -1, tag++);
-  const auto fluid_count = static_cast<double>(particles_.count(Kind::fluid));
+  for (const auto& site : kept) system_.particles.add(site.x, site.y, Kind::fluid, -1, tag++);
+  for (const auto& site : lattice.walls) system_.particles.add(site.x, site.y, Kind::wall, -1, tag++);
 
-  double disc_mass = 0.0;
-  if (!centres.empty()) {
-    discs_.emplace(rigid::make_disc_shape(d.radius, a, params_.density_ratio * d.fluid_density,
-                                          d.ring_radius - d.radius));
-    for (const auto& c : centres) discs_->add(c.x, c.y, random_.uniform(0.0, 2 * std::numbers::pi), 0, 0, 0);
-    disc_mass = discs_->shape().mass * static_cast<double>(discs_->count());
-    discs_->add_members(particles_);
-  }
+  engine::add_discs(system_, centres, params_.density_ratio);
   // Eq. (5): rho_s; the body force is renormalised so that rho_s g = rho0 g0 (§2).
-  density_s_ = (d.mass * fluid_count + disc_mass) / (d.length * d.length);
-  body_force_ = d.reference_body_force * d.fluid_density / density_s_;
+  engine::set_density_and_body_force(system_);
 
   // One list for all classes: the kernel support and the cut-off of (6) are both a_cut.
-  list_ = particles::VerletList(std::max(d.cutoff, std::sqrt(disc_law_.cutoff2())), params_.skin * a, 4);
-  list_.setup(box_);  // these two throw if the box is narrower than 3 interaction ranges
-  sort_grid_.setup(box_, list_.cutoff() + list_.skin());
+  system_.list = particles::VerletList(std::max(d.cutoff, std::sqrt(disc_law_.cutoff2())), params_.skin * a, 4);
+  system_.list.setup(system_.box);  // these two throw if the box is narrower than 3 interaction ranges
+  system_.sort_grid.setup(system_.box, system_.list.cutoff() + system_.list.skin());
   rebuild_list(true);
-  ux_ = particles_.vx;
-  uy_ = particles_.vy;
+  ux_ = system_.particles.vx;
+  uy_ = system_.particles.vy;
   if (!params_.equilibrate) {
     // No equilibration: rho_ref such that the perfect lattice is at the target pressure.
     eos_.set_reference_density(d.fluid_density);
     compute_fields();
     double mean = 0.0, n = 0.0;
-    for (std::size_t i = 0; i < particles_.size(); ++i) {
-      if (particles_.kind[i] == Kind::fluid) {
+    for (std::size_t i = 0; i < system_.particles.size(); ++i) {
+      if (system_.particles.kind[i] == Kind::fluid) {
         mean += density_[i];
         n += 1.0;
       }
@@ -116,8 +104,8 @@ void SphSimulation::build_initial_state() {
     const double target = params_.target_pressure * eos_.bulk_modulus();
     eos_.set_reference_density(mean / std::pow(1.0 + target / eos_.coefficient(), 1.0 / params_.gamma));
     if (params_.initial_flow) set_poiseuille_velocities();
-    ux_ = particles_.vx;
-    uy_ = particles_.vy;
+    ux_ = system_.particles.vx;
+    uy_ = system_.particles.vy;
     compute_forces();
     report_.done = true;
     report_.reference_density = eos_.reference_density() / d.fluid_density;
@@ -147,7 +135,7 @@ void SphSimulation::in_team(F&& f) {
 
 void SphSimulation::ensure_buffers() {
   const int chunks = thread_count(params_);
-  const std::size_t n = particles_.size();
+  const std::size_t n = system_.particles.size();
   if (forces_.chunks() != chunks || forces_.size() != n) forces_.reset(n, chunks);
   if (density_acc_.chunks() != chunks || density_acc_.size() != n) density_acc_.reset(n, 1, chunks);
   if (wall_acc_.chunks() != chunks || wall_acc_.size() != n) wall_acc_.reset(n, 2, chunks);
@@ -156,7 +144,7 @@ void SphSimulation::ensure_buffers() {
   pressure_term_.resize(n);
   ux_.resize(n);
   uy_.resize(n);
-  if (moved_.size() != static_cast<std::size_t>(chunks)) moved_.assign(static_cast<std::size_t>(chunks), {});
+  engine::ensure_buffers(system_);
 }
 
 void SphSimulation::rebuild_list(bool sort) {
@@ -164,30 +152,12 @@ void SphSimulation::rebuild_list(bool sort) {
 }
 
 // Called by every thread of the team; ends with a barrier. The re-sort is the stable
-// counting sort of sort_grid_ (the order spatial_order() gives), the list is built from
+// counting sort of system_.sort_grid (the order spatial_order() gives), the list is built from
 // its cells.
 void SphSimulation::rebuild_team(bool sort) {
-  auto& p = particles_;
+  auto& p = system_.particles;
   const int chunks = thread_count(params_);
-  if (sort) {
-    particles::for_own_chunks(chunks, [&](int c) {
-      const auto [first, last] = particles::chunk_range(p.size(), c, chunks);
-      for (std::size_t i = first; i < last; ++i) {
-        if (p.kind[i] == Kind::fluid) p.x[i] = box_.wrap(p.x[i]);
-      }
-    });
-    if (discs_) {
-      particles::team_single([&] {
-        discs_->wrap(box_);
-        discs_->place_members(p);
-      });
-    } else {
-      particles::team_barrier();
-    }
-    sort_grid_.bin_team(p.x, p.y, chunks);
-    p.permute_team(sort_grid_.sorted(), scratch_, chunks);
-    if (discs_) particles::team_single([&] { discs_->index_members(p); });
-  }
+  if (sort) engine::sort_team(system_);
   const auto* kind = p.kind.data();  // after the permutation (it swaps the arrays)
   const auto* body = p.body.data();
   auto classify = [kind, body](std::size_t i, std::size_t j) -> int {
@@ -199,12 +169,8 @@ void SphSimulation::rebuild_team(bool sort) {
     if (ki == Kind::wall && kj == Kind::wall) return -1;
     return ki == Kind::fluid && kj == Kind::fluid ? fluid_fluid : fluid_wall;
   };
-  list_.build_team(box_, p.x, p.y, classify, chunks, sort ? &sort_grid_ : nullptr);
-  particles::team_single([&] {
-    ++stats_.rebuilds;
-    stats_.pairs = 0;
-    for (int c = 0; c < list_.classes(); ++c) stats_.pairs += list_.pairs(c).pair_count();
-  });
+  system_.list.build_team(system_.box, p.x, p.y, classify, chunks, sort ? &system_.sort_grid : nullptr);
+  engine::count_pairs_team(system_);
 }
 
 void SphSimulation::compute_fields() {
@@ -216,10 +182,10 @@ void SphSimulation::compute_fields() {
 // thread), the per-particle loops take the particles in the fixed chunks of chunk_range;
 // all sums in chunk order (the same arithmetic as one buffer per chunk reduced 0, 1, ...).
 void SphSimulation::fields_team() {
-  auto& p = particles_;
+  auto& p = system_.particles;
   const std::size_t n = p.size();
   const int chunks = thread_count(params_);
-  const ChannelImage image{box_};
+  const ChannelImage image{system_.box};
   const double m = derived_.mass;
   const double* x = p.x.data();
   const double* y = p.y.data();
@@ -231,10 +197,10 @@ void SphSimulation::fields_team() {
   });
   // 1. Density by summation (self term included): fluid-fluid both ends; fluid-wall and
   //    fluid-member: the fluid end (walls get theirs in 3; members have none).
-  add_density_team<DensitySides::both>(list_.pairs(fluid_fluid), image, x, y, kind, law_.kernel, m, density_acc_, 0);
-  add_density_team<DensitySides::fluid_only>(list_.pairs(fluid_wall), image, x, y, kind, law_.kernel, m,
+  add_density_team<DensitySides::both>(system_.list.pairs(fluid_fluid), image, x, y, kind, law_.kernel, m, density_acc_, 0);
+  add_density_team<DensitySides::fluid_only>(system_.list.pairs(fluid_wall), image, x, y, kind, law_.kernel, m,
                                              density_acc_, 0);
-  add_density_team<DensitySides::fluid_only>(list_.pairs(with_member), image, x, y, kind, law_.kernel, m,
+  add_density_team<DensitySides::fluid_only>(system_.list.pairs(with_member), image, x, y, kind, law_.kernel, m,
                                              density_acc_, 0);
   particles::team_barrier();
   // 2. Equation of state (fluid).
@@ -258,7 +224,7 @@ void SphSimulation::fields_team() {
   particles::team_barrier();
   // 3. Wall particles: pressure extrapolated from the fluid (Shepard average), density
   //    from the inverse EOS.
-  add_wall_sums_team(list_.pairs(fluid_wall), image, x, y, kind, pressure_.data(), law_.kernel, wall_acc_);
+  add_wall_sums_team(system_.list.pairs(fluid_wall), image, x, y, kind, pressure_.data(), law_.kernel, wall_acc_);
   particles::team_barrier();
   particles::for_own_chunks(chunks, [&](int c) {
     const auto [first, last] = particles::chunk_range(n, c, chunks);
@@ -281,30 +247,30 @@ void SphSimulation::fields_team() {
 // Phase 4 into buffer t of forces_ (chunk t of every pass on the same thread, the passes
 // in the order fluid, wall, disc, contact). The caller places the barrier.
 void SphSimulation::pair_forces_team() {
-  auto& p = particles_;
+  auto& p = system_.particles;
   const std::size_t n = p.size();
   const int chunks = thread_count(params_);
-  const ChannelImage image{box_};
+  const ChannelImage image{system_.box};
   particles::for_own_chunks(chunks, [&](int t) {
     std::fill_n(forces_.fx(t), n, 0.0);
     std::fill_n(forces_.fy(t), n, 0.0);
   });
   const FluidView view{p.x.data(), p.y.data(), ux_.data(), uy_.data(), density_.data(), pressure_term_.data()};
-  add_fluid_forces_team(list_.pairs(fluid_fluid), image, view, law_, forces_);
-  add_wall_forces_team(list_.pairs(fluid_wall), image, view, p.kind.data(), walls_, law_, forces_);
-  if (discs_) {
-    const auto& members = list_.pairs(with_member);
-    const auto& contacts = list_.pairs(member_member);
+  add_fluid_forces_team(system_.list.pairs(fluid_fluid), image, view, law_, forces_);
+  add_wall_forces_team(system_.list.pairs(fluid_wall), image, view, p.kind.data(), walls_, law_, forces_);
+  if (system_.discs) {
+    const auto& members = system_.list.pairs(with_member);
+    const auto& contacts = system_.list.pairs(member_member);
     particles::for_own_chunks(chunks, [&](int t) {
       if (members.pair_count() > 0 && disc_law_repulsive_) {
-        particles::add_chunk_forces(members, t, chunks, box_, p.x.data(), p.y.data(), contact_law_, forces_.fx(t),
+        particles::add_chunk_forces(members, t, chunks, system_.box, p.x.data(), p.y.data(), contact_law_, forces_.fx(t),
                                     forces_.fy(t));
       } else if (members.pair_count() > 0) {
-        particles::add_chunk_forces(members, t, chunks, box_, p.x.data(), p.y.data(), disc_law_, forces_.fx(t),
+        particles::add_chunk_forces(members, t, chunks, system_.box, p.x.data(), p.y.data(), disc_law_, forces_.fx(t),
                                     forces_.fy(t));
       }
       if (contacts.pair_count() > 0) {
-        particles::add_chunk_forces(contacts, t, chunks, box_, p.x.data(), p.y.data(), contact_law_, forces_.fx(t),
+        particles::add_chunk_forces(contacts, t, chunks, system_.box, p.x.data(), p.y.data(), contact_law_, forces_.fx(t),
                                     forces_.fy(t));
       }
     });
@@ -312,7 +278,7 @@ void SphSimulation::pair_forces_team() {
 }
 
 void SphSimulation::compute_forces() {
-  auto& p = particles_;
+  auto& p = system_.particles;
   ensure_buffers();
   const int threads = thread_count(params_);
   in_team([&] {
@@ -328,102 +294,51 @@ void SphSimulation::compute_forces() {
       }
     });
   });
-  if (discs_) discs_->gather_forces(p);
+  if (system_.discs) system_.discs->gather_forces(p);
 }
 
-// One kick-drift-kick step, called by every thread of the team. The per-particle loops
-// cut the particles into the same fixed chunks (chunk_range), the pair passes their rows
-// (PairList::chunk); discs (at most a few hundred bodies) are integrated by one thread.
+// The SPH force model of the leap-frog step (engine/leapfrog.hpp): the velocity of S_ij,
+// phases 1-3 (density, EOS, wall extrapolation), phase 4 (pair forces); frozen walls take
+// no force (their reaction goes into the walls, as in PD).
+struct SphForceModel {
+  SphSimulation& sph;
+  static constexpr bool packs_positions = false;
+  double* packed() { return nullptr; }
+  void rebuild_team(bool sort) { sph.rebuild_team(sort); }
+  void forces_team(double g) {
+    // v(t + dt) ~ v(t + dt/2) + (F/m + g) dt/2 for S_ij, or the half-step velocity itself
+    // (README); walls: 0; members: the rigid-body velocity (unused by eq. 6).
+    auto& p = sph.system_.particles;
+    const int chunks = sph.system_.threads;
+    const double inv_m = 1.0 / sph.derived_.mass;
+    const double w = sph.params_.extrapolate_velocity ? 0.5 * sph.derived_.time_step : 0.0;
+    particles::for_own_chunks(chunks, [&](int c) {
+      const auto [first, last] = particles::chunk_range(p.size(), c, chunks);
+      for (std::size_t i = first; i < last; ++i) {
+        if (p.kind[i] == Kind::fluid) {
+          sph.ux_[i] = p.vx[i] + (p.fx[i] * inv_m + g) * w;
+          sph.uy_[i] = p.vy[i] + p.fy[i] * inv_m * w;
+        } else {
+          sph.ux_[i] = p.vx[i];
+          sph.uy_[i] = p.vy[i];
+        }
+      }
+    });
+    sph.fields_team();  // its barriers also publish ux_, uy_ to the force pass
+    sph.pair_forces_team();
+  }
+  void reduce(std::size_t i, double& fx, double& fy) {
+    sph.forces_.reduce_one(i, fx, fy);
+    if (sph.system_.particles.kind[i] == Kind::wall) fx = fy = 0.0;  // frozen walls take no force
+  }
+  void after_kick(int) {}
+  bool barrier_after_kick() const { return false; }
+  void end_team(double) {}
+};
+
 void SphSimulation::step_team(double g) {
-  auto& p = particles_;
-  const double dt = derived_.time_step, half = 0.5 * dt;
-  const double inv_m = 1.0 / derived_.mass;
-  const int chunks = thread_count(params_);
-  const std::size_t n = p.size();
-
-  // First half kick and drift (discs first: their members enter the displacement check).
-  if (discs_) {
-    particles::team_single([&] {
-      discs_->kick(half, g, 0.0);
-      discs_->place_members(p);
-      discs_->drift(dt);
-      discs_->place_members(p);
-    });
-  }
-  particles::for_own_chunks(chunks, [&](int c) {
-    const auto [first, last] = particles::chunk_range(n, c, chunks);
-    double* x = p.x.data();
-    double* y = p.y.data();
-    double* vx = p.vx.data();
-    double* vy = p.vy.data();
-    const double* fx = p.fx.data();
-    const double* fy = p.fy.data();
-    const Kind* kind = p.kind.data();
-    const double* x0 = list_.build_x().data();
-    const double* y0 = list_.build_y().data();
-    double moved2 = 0.0;
-    for (std::size_t i = first; i < last; ++i) {
-      if (kind[i] == Kind::fluid) {
-        vx[i] += (fx[i] * inv_m + g) * half;
-        vy[i] += fy[i] * inv_m * half;
-        x[i] += vx[i] * dt;
-        y[i] += vy[i] * dt;
-      }
-      const double dx = x[i] - x0[i], dy = y[i] - y0[i];
-      moved2 = std::max(moved2, dx * dx + dy * dy);
-    }
-    moved_[static_cast<std::size_t>(c)].value = moved2;
-  });
-  particles::team_barrier();
-  double moved2 = 0.0;  // max is exact and order-independent: every thread gets the same
-  for (const auto& m : moved_) moved2 = std::max(moved2, m.value);
-  if (moved2 > 0.25 * list_.skin() * list_.skin()) rebuild_team(true);
-
-  // v(t + dt) ~ v(t + dt/2) + (F/m + g) dt/2 for S_ij, or the half-step velocity itself
-  // (README); walls: 0; members: the rigid-body velocity (unused by eq. 6).
-  const double w = params_.extrapolate_velocity ? half : 0.0;
-  particles::for_own_chunks(chunks, [&](int c) {
-    const auto [first, last] = particles::chunk_range(n, c, chunks);
-    for (std::size_t i = first; i < last; ++i) {
-      if (p.kind[i] == Kind::fluid) {
-        ux_[i] = p.vx[i] + (p.fx[i] * inv_m + g) * w;
-        uy_[i] = p.vy[i] + p.fy[i] * inv_m * w;
-      } else {
-        ux_[i] = p.vx[i];
-        uy_[i] = p.vy[i];
-      }
-    }
-  });
-  fields_team();  // its barriers also publish ux_, uy_ to the force pass
-  pair_forces_team();
-  particles::team_barrier();
-
-  // The reduction fused with the second half kick.
-  particles::for_own_chunks(chunks, [&](int c) {
-    const auto [first, last] = particles::chunk_range(n, c, chunks);
-    double* vx = p.vx.data();
-    double* vy = p.vy.data();
-    double* fx = p.fx.data();
-    double* fy = p.fy.data();
-    const Kind* kind = p.kind.data();
-    for (std::size_t i = first; i < last; ++i) {
-      forces_.reduce_one(i, fx[i], fy[i]);
-      if (kind[i] == Kind::fluid) {
-        vx[i] += (fx[i] * inv_m + g) * half;
-        vy[i] += fy[i] * inv_m * half;
-      } else if (kind[i] == Kind::wall) {
-        fx[i] = fy[i] = 0.0;  // frozen walls take no force
-      }
-    }
-  });
-  if (discs_) {
-    particles::team_barrier();
-    particles::team_single([&] {
-      discs_->gather_forces(p);
-      discs_->kick(half, g, 0.0);
-      discs_->place_members(p);
-    });
-  }
+  SphForceModel model{*this};
+  engine::leapfrog_step_team(system_, model, g);
 }
 
 void SphSimulation::step(double g) {
@@ -436,16 +351,16 @@ void SphSimulation::advance(std::int64_t steps) {
   if (steps <= 0) return;
   ensure_buffers();
   in_team([&] {
-    for (std::int64_t s = 0; s < steps; ++s) step_team(body_force_);
+    for (std::int64_t s = 0; s < steps; ++s) step_team(system_.body_force);
   });
-  step_ += steps;
+  system_.step += steps;
 }
 
 void SphSimulation::refresh() {
-  if (discs_) discs_->place_members(particles_);
+  if (system_.discs) system_.discs->place_members(system_.particles);
   rebuild_list(true);
-  ux_ = particles_.vx;
-  uy_ = particles_.vy;
+  ux_ = system_.particles.vx;
+  uy_ = system_.particles.vy;
   compute_forces();
 }
 
@@ -463,14 +378,14 @@ void SphSimulation::prepare() {
 void SphSimulation::equilibrate() {
   const auto start = std::chrono::steady_clock::now();
   const Derived& d = derived_;
-  auto& p = particles_;
+  auto& p = system_.particles;
   // Random velocities of amplitude v0 in random directions (fluid), zero net momentum:
   // they break the symmetry of the lattice while the voids close.
   const double v0 = params_.random_velocity * d.sound_speed;
   double mx = 0.0, my = 0.0, count = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != Kind::fluid) continue;
-    const double theta = random_.uniform(0.0, 2 * std::numbers::pi);
+    const double theta = system_.random.uniform(0.0, 2 * std::numbers::pi);
     p.vx[i] = v0 * std::cos(theta);
     p.vy[i] = v0 * std::sin(theta);
     mx += p.vx[i];
@@ -575,22 +490,22 @@ void SphSimulation::equilibrate() {
     for (std::size_t i = 0; i < p.size(); ++i) {
       if (p.kind[i] == Kind::fluid) p.vx[i] = p.vy[i] = 0.0;
     }
-    if (discs_) {
-      std::fill(discs_->vx.begin(), discs_->vx.end(), 0.0);
-      std::fill(discs_->vy.begin(), discs_->vy.end(), 0.0);
-      std::fill(discs_->omega.begin(), discs_->omega.end(), 0.0);
-      discs_->place_members(p);
+    if (system_.discs) {
+      std::fill(system_.discs->vx.begin(), system_.discs->vx.end(), 0.0);
+      std::fill(system_.discs->vy.begin(), system_.discs->vy.end(), 0.0);
+      std::fill(system_.discs->omega.begin(), system_.discs->omega.end(), 0.0);
+      system_.discs->place_members(p);
     }
   }
   ux_ = p.vx;
   uy_ = p.vy;
   compute_forces();
-  step_ = 0;
+  system_.step = 0;
 }
 
 void SphSimulation::set_poiseuille_velocities() {
   const Derived& d = derived_;
-  auto& p = particles_;
+  auto& p = system_.particles;
   // u(y) = g0 y (L - y) / (2 nu): the pure fluid under the same rho_s g = rho0 g0.
   const double curvature = d.reference_body_force / (2.0 * d.kinematic_viscosity);
   auto profile = [&](double yy) { return curvature * yy * (d.length - yy); };
@@ -599,21 +514,21 @@ void SphSimulation::set_poiseuille_velocities() {
     p.vx[i] = profile(p.y[i]);
     p.vy[i] = 0.0;
   }
-  if (discs_) {
-    for (std::size_t n = 0; n < discs_->count(); ++n) {
-      discs_->vx[n] = profile(discs_->y[n]);
-      discs_->vy[n] = 0.0;
-      discs_->omega[n] = -0.5 * curvature * (d.length - 2.0 * discs_->y[n]);  // half the vorticity
+  if (system_.discs) {
+    for (std::size_t n = 0; n < system_.discs->count(); ++n) {
+      system_.discs->vx[n] = profile(system_.discs->y[n]);
+      system_.discs->vy[n] = 0.0;
+      system_.discs->omega[n] = -0.5 * curvature * (d.length - 2.0 * system_.discs->y[n]);  // half the vorticity
     }
-    discs_->place_members(p);
+    system_.discs->place_members(p);
   }
 }
 
 // ---------------------------------------------------------------------------- measurements
 double SphSimulation::mean_fluid_pressure() const {
   double sum = 0.0, n = 0.0;
-  for (std::size_t i = 0; i < particles_.size(); ++i) {
-    if (particles_.kind[i] != Kind::fluid) continue;
+  for (std::size_t i = 0; i < system_.particles.size(); ++i) {
+    if (system_.particles.kind[i] != Kind::fluid) continue;
     sum += pressure_[i];
     n += 1.0;
   }
@@ -622,10 +537,10 @@ double SphSimulation::mean_fluid_pressure() const {
 
 double SphSimulation::minimum_fluid_distance() const {
   double best = std::numeric_limits<double>::infinity();
-  const ChannelImage image{box_};
-  const auto& p = particles_;
+  const ChannelImage image{system_.box};
+  const auto& p = system_.particles;
   for (int c : {static_cast<int>(fluid_fluid), static_cast<int>(fluid_wall)}) {
-    const auto& list = list_.pairs(c);
+    const auto& list = system_.list.pairs(c);
     for (std::size_t i = 0; i + 1 < list.offsets.size(); ++i) {
       for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
         const auto j = static_cast<std::size_t>(list.neighbours[k]);
@@ -637,22 +552,13 @@ double SphSimulation::minimum_fluid_distance() const {
   return std::sqrt(best);
 }
 
-double SphSimulation::kinetic_energy() const {
-  const auto& p = particles_;
-  double e = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.kind[i] == Kind::fluid) e += p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i];
-  }
-  e *= 0.5 * derived_.mass;
-  if (discs_) e += discs_->kinetic_energy();
-  return e;
-}
+double SphSimulation::kinetic_energy() const { return engine::kinetic_energy(system_); }
 
 double SphSimulation::potential_energy() const {
   // Internal energy of the barotropic fluid, u(rho) = int_rho_ref^rho p/rho'^2 drho'
   //   = B [ (rho^(g-1) - rho_ref^(g-1)) / ((g-1) rho_ref^g) + 1/rho - 1/rho_ref ],
   // summed as m u(rho_i); plus the core and eq. (6) pair energies.
-  const auto& p = particles_;
+  const auto& p = system_.particles;
   const double b = eos_.coefficient(), rr = eos_.reference_density();
   const double g = params_.gamma;
   double e = 0.0;
@@ -663,165 +569,50 @@ double SphSimulation::potential_energy() const {
   }
   e *= derived_.mass;
   const int threads = thread_count(params_);
-  e += particles::pair_energy(list_, fluid_fluid, box_, p.x, p.y, law_.core, threads);
-  e += particles::pair_energy(list_, fluid_wall, box_, p.x, p.y, law_.core, threads);
-  if (discs_) {
-    e += disc_law_repulsive_ ? particles::pair_energy(list_, with_member, box_, p.x, p.y, contact_law_, threads)
-                             : particles::pair_energy(list_, with_member, box_, p.x, p.y, disc_law_, threads);
-    e += particles::pair_energy(list_, member_member, box_, p.x, p.y, contact_law_, threads);
+  e += particles::pair_energy(system_.list, fluid_fluid, system_.box, p.x, p.y, law_.core, threads);
+  e += particles::pair_energy(system_.list, fluid_wall, system_.box, p.x, p.y, law_.core, threads);
+  if (system_.discs) {
+    e += disc_law_repulsive_ ? particles::pair_energy(system_.list, with_member, system_.box, p.x, p.y, contact_law_, threads)
+                             : particles::pair_energy(system_.list, with_member, system_.box, p.x, p.y, disc_law_, threads);
+    e += particles::pair_energy(system_.list, member_member, system_.box, p.x, p.y, contact_law_, threads);
   }
   return e;
 }
 
+// T with bins of 5 a across the channel (README: "Temperature bins").
 channel::Sample SphSimulation::sample() const {
   ensure_ready();
-  const auto& p = particles_;
-  channel::Sample s;
-  s.time = time();
-  double px = 0.0, py = 0.0, fluid = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.kind[i] != Kind::fluid) continue;
-    px += p.vx[i];
-    py += p.vy[i];
-    fluid += 1.0;
-  }
-  px *= derived_.mass;
-  py *= derived_.mass;
-  double mass = derived_.mass * fluid;
-  if (discs_) {
-    px += discs_->momentum_x();
-    py += discs_->momentum_y();
-    mass += discs_->shape().mass * static_cast<double>(discs_->count());
-  }
-  s.momentum_x = px;
-  s.momentum_y = py;
-  s.v_av = mass > 0 ? px / mass : 0.0;
-  s.kinetic_energy = kinetic_energy();
-  s.potential_energy = potential_energy();
-  const int bins = std::max(1, static_cast<int>(std::lround(derived_.length / (5.0 * derived_.distance))));
-  s.temperature = pd::thermal_temperature(p, box_, box_.length, bins, derived_.length, derived_.mass);
-  return s;
+  return engine::measure_sample(system_, potential_energy(), 5.0 * derived_.distance);
 }
 
 void SphSimulation::add_to_profile(channel::ProfileBins& bins) const {
   ensure_ready();
-  const auto& p = particles_;
-  const int nb = std::max(1, bins.bins);
-  const double length = derived_.length;
-  std::vector<double> count(static_cast<std::size_t>(nb), 0.0), mean_x(count), mean_y(count);
-  auto bin_of = [&](double yy) {
-    return static_cast<std::size_t>(std::clamp(static_cast<int>(std::floor(yy / length * nb)), 0, nb - 1));
-  };
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.kind[i] != Kind::fluid) continue;
-    const auto b = bin_of(p.y[i]);
-    count[b] += 1.0;
-    mean_x[b] += p.vx[i];
-    mean_y[b] += p.vy[i];
-  }
-  for (std::size_t b = 0; b < count.size(); ++b) {
-    if (count[b] > 0) {
-      mean_x[b] /= count[b];
-      mean_y[b] /= count[b];
-    }
-  }
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.kind[i] != Kind::fluid) continue;
-    const auto b = bin_of(p.y[i]);
-    const double ex = p.vx[i] - mean_x[b], ey = p.vy[i] - mean_y[b];
-    const double unbias = count[b] > 1 ? count[b] / (count[b] - 1.0) : 0.0;  // the bin mean took one sample
-    bins.add(p.y[i], p.vx[i], 0.5 * derived_.mass * (ex * ex + ey * ey) * unbias);
-  }
+  engine::add_to_profile(system_, bins);
 }
 
 channel::ChannelConstants SphSimulation::constants() const {
-  channel::ChannelConstants c;
-  c.length = derived_.length;
-  c.body_force = body_force_;
-  c.density = density_s_;
-  c.fluid_mass = derived_.mass;
-  c.sound_speed = derived_.sound_speed;
-  c.time_unit = derived_.time_unit;
-  c.reference_viscosity = model_viscosity();
-  c.fluid_particles = static_cast<std::int64_t>(particles_.count(Kind::fluid));
-  c.discs = discs_ ? static_cast<std::int64_t>(discs_->count()) : 0;
-  c.particle_distance = derived_.distance;
-  c.disc_radius = discs_ ? derived_.radius : 0.0;
-  c.disc_ring_radius = discs_ ? discs_->shape().ring_radius : 0.0;
-  return c;
+  return engine::channel_constants(system_, model_viscosity());
 }
 
 channel::Snapshot SphSimulation::snapshot() const {
   ensure_ready();
-  const auto& p = particles_;
-  channel::Snapshot s;
-  s.length = derived_.length;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    s.x.push_back(box_.wrap(p.x[i]));
-    s.y.push_back(p.y[i]);
-    s.kind.push_back(static_cast<int>(p.kind[i]));
-  }
-  s.id = p.stable_ids(discs_ ? discs_->shape().members() : 0);
-  if (discs_) {
-    for (std::size_t n = 0; n < discs_->count(); ++n) {
-      s.disc_x.push_back(box_.wrap(discs_->x[n]));
-      s.disc_y.push_back(discs_->y[n]);
-      s.disc_angle.push_back(discs_->angle[n]);
-      s.disc_radius.push_back(discs_->shape().ring_radius);
-    }
-  }
-  return s;
+  return engine::snapshot(system_);
 }
 
 void SphSimulation::check_health() const {
-  const auto& p = particles_;
-  const double vs = derived_.sound_speed, vmax = 5.0 * vs;
+  const std::string at = "SPH blow-up at " + step_text();
   // Density limits relative to rho0 (rho_ref moves by up to 20% during the equilibration).
-  const double margin = derived_.distance, rho0 = derived_.fluid_density;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.kind[i] != Kind::fluid) continue;
-    const std::string who = "SPH blow-up at " + step_text() + ": fluid particle " + std::to_string(p.tag[i]);
-    const double v2 = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i];
-    if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i]) || !std::isfinite(v2) || !std::isfinite(density_[i])) {
-      throw Error(who + " has a non-finite position, velocity or density");
-    }
-    if (v2 > vmax * vmax) {
-      throw Error(who + " moves at " + std::to_string(std::sqrt(v2) / vs) +
-                  " v_s (limit 5 v_s); the time step is too large or the state is broken");
-    }
-    // 1.8 rho0 is a pressure of 60 K: far beyond any squeeze of a particle between discs.
-    if (!(density_[i] > 0.5 * rho0 && density_[i] < 1.8 * rho0)) {
-      throw Error(who + " has density " + std::to_string(density_[i] / rho0) +
-                  " rho0 (allowed (0.5, 1.8)): the fluid is tearing apart or collapsing");
-    }
-    if (p.y[i] < box_.y_min - margin || p.y[i] > box_.y_max + margin) {
-      throw Error(who + " left the channel through a wall (y = " + std::to_string(p.y[i]) + ")");
-    }
-  }
-  if (discs_) {
-    const auto& d = *discs_;
-    const double radius = d.shape().ring_radius;  // the member rings must not overlap
-    for (std::size_t n = 0; n < d.count(); ++n) {
-      if (!std::isfinite(d.x[n]) || !std::isfinite(d.y[n]) || !std::isfinite(d.vx[n]) ||
-          !std::isfinite(d.vy[n]) || !std::isfinite(d.omega[n])) {
-        throw Error("SPH blow-up at " + step_text() + ": disc " + std::to_string(n) + " has a non-finite state");
-      }
-      if (d.y[n] < 0.0 || d.y[n] > derived_.length) {
-        throw Error("SPH blow-up at " + step_text() + ": disc " + std::to_string(n) +
-                    " entered a wall (centre y = " + std::to_string(d.y[n]) + ")");
-      }
-    }
-    for (std::size_t m = 0; m < d.count(); ++m) {
-      for (std::size_t n = m + 1; n < d.count(); ++n) {
-        const double dx = box_.minimum_image(d.x[m] - d.x[n]), dy = d.y[m] - d.y[n];
-        if (dx * dx + dy * dy < 4.0 * radius * radius) {
-          throw Error("SPH blow-up at " + step_text() + ": discs " + std::to_string(m) + " and " +
-                      std::to_string(n) + " overlap (centre distance " +
-                      std::to_string(std::sqrt(dx * dx + dy * dy) / radius) + " R < 2R)");
+  const double rho0 = derived_.fluid_density;
+  engine::check_fluid(
+      system_, at, "position, velocity or density", [&](std::size_t i) { return std::isfinite(density_[i]); },
+      [&](std::size_t i, const std::string& who) {
+        // 1.8 rho0 is a pressure of 60 K: far beyond any squeeze of a particle between discs.
+        if (!(density_[i] > 0.5 * rho0 && density_[i] < 1.8 * rho0)) {
+          throw Error(who + " has density " + std::to_string(density_[i] / rho0) +
+                      " rho0 (allowed (0.5, 1.8)): the fluid is tearing apart or collapsing");
         }
-      }
-    }
-  }
+      });
+  engine::check_discs(system_, at);
 }
 
 }  // namespace suspension::sph

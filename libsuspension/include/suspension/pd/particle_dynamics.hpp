@@ -14,6 +14,7 @@
 #pragma once
 
 #include <suspension/channel/simulation.hpp>
+#include <suspension/engine/channel_system.hpp>
 #include <suspension/particles/cell_grid.hpp>
 #include <suspension/particles/channel_box.hpp>
 #include <suspension/particles/pair_forces.hpp>
@@ -39,11 +40,7 @@ struct Relaxation {
   std::size_t removed = 0;     // sites still trapped closer than 0.75 a to a ring, removed
 };
 
-// Neighbour-list counters (diagnostics, benchmark).
-struct ListStats {
-  std::int64_t rebuilds = 0;   // list builds since construction (or resume)
-  std::size_t pairs = 0;       // listed pairs at the last build (all classes)
-};
+using ListStats = engine::ListStats;  // neighbour-list counters (diagnostics, benchmark)
 
 class ParticleDynamics final : public channel::Simulation {
  public:
@@ -54,8 +51,8 @@ class ParticleDynamics final : public channel::Simulation {
   // channel::Simulation
   std::string method() const override { return "pd"; }
   void advance(std::int64_t steps) override;
-  std::int64_t step_count() const override { return step_; }
-  double time() const override { return static_cast<double>(step_) * derived_.time_step; }
+  std::int64_t step_count() const override { return system_.step; }
+  double time() const override { return system_.time(); }
   double time_step() const override { return derived_.time_step; }
   channel::Sample sample() const override;
   void add_to_profile(channel::ProfileBins& bins) const override;
@@ -69,16 +66,16 @@ class ParticleDynamics final : public channel::Simulation {
   // For tests and diagnostics.
   const Parameters& params() const { return params_; }
   const Derived& derived() const { return derived_; }
-  const particles::ChannelBox& box() const { return box_; }
-  const particles::ParticleArrays& particles() const { return particles_; }
-  particles::ParticleArrays& mutable_particles() { return particles_; }
-  const rigid::RigidDiscs* discs() const { return discs_ ? &*discs_ : nullptr; }
-  rigid::RigidDiscs* mutable_discs() { return discs_ ? &*discs_ : nullptr; }
+  const particles::ChannelBox& box() const { return system_.box; }
+  const particles::ParticleArrays& particles() const { return system_.particles; }
+  particles::ParticleArrays& mutable_particles() { return system_.particles; }
+  const rigid::RigidDiscs* discs() const { return system_.discs ? &*system_.discs : nullptr; }
+  rigid::RigidDiscs* mutable_discs() { return system_.discs ? &*system_.discs : nullptr; }
   const StripThermostat* thermostat() const { return thermostat_ ? &*thermostat_ : nullptr; }
-  const ListStats& list_stats() const { return stats_; }
+  const ListStats& list_stats() const { return system_.stats; }
   const Relaxation& relaxation() const { return relaxation_; }
-  double body_force() const { return body_force_; }          // g (acceleration along x)
-  double suspension_density() const { return density_; }     // rho_s, eq. (5)
+  double body_force() const { return system_.body_force; }          // g (acceleration along x)
+  double suspension_density() const { return system_.density; }     // rho_s, eq. (5)
   double potential_energy() const;
   double kinetic_energy() const;
   // After editing positions/velocities by hand (tests): rebuild the list and forces.
@@ -98,27 +95,18 @@ class ParticleDynamics final : public channel::Simulation {
   void compute_forces();              // pair forces into particles.fx/fy, disc forces
   void pack_positions(std::size_t first, std::size_t last);  // xy_ from x, y
   void step_team();
+  // The PD force model inside engine::leapfrog_step_team (leapfrog.hpp: the Model contract).
+  friend struct PdForceModel;
 
   Parameters params_;
   Derived derived_;
-  particles::ChannelBox box_;
-  particles::ParticleArrays particles_;
-  std::optional<rigid::RigidDiscs> discs_;  // absent for c = 0 (no rigid-body arrays)
+  engine::ChannelSystem system_;  // box, particles, discs, RNG, list, sort, step, rho_s, g
   std::optional<StripThermostat> thermostat_;
   SplinePair fluid_law_;
   RepulsivePair contact_law_;
-  particles::VerletList list_;
   std::vector<double> xy_;             // positions interleaved for the pair loop (x0, y0, x1, ...)
   particles::PackedForces forces_;     // per-chunk interleaved force buffers
-  particles::CellGrid sort_grid_;      // the spatial sort's bins, reused by the list build
-  particles::ParticleArrays scratch_;  // permutation target (swapped in)
-  std::vector<particles::PaddedDouble> moved_;
-  std::optional<particles::TeamBarrier> barrier_;  // the barrier of advance()'s team  // per chunk: largest squared displacement
-  particles::Random random_;
-  double body_force_ = 0;  // g(c) = g0 rho_f / rho_s
-  double density_ = 0;     // rho_s
-  std::int64_t step_ = 0;
-  ListStats stats_;
+  std::optional<particles::TeamBarrier> barrier_;  // the barrier of advance()'s team
   Relaxation relaxation_;
 };
 

@@ -18,6 +18,7 @@
 
 #include <suspension/particles/channel_box.hpp>
 #include <suspension/particles/particle_arrays.hpp>
+#include <suspension/particles/thermal_motion.hpp>
 
 #include <vector>
 
@@ -78,11 +79,7 @@ class StripThermostat {
   bool selected_ = false;
 };
 
-// Thermal kinetic energy per fluid particle of the fluid with wrapped x in [0, x_width),
-// with the instantaneous flow of `bins` equal bins across y in [0, length] removed
-// (unbiased: 2(n_b - 1) degrees of freedom per bin). The thermostat measures its strip
-// with it; the simulation measures the whole channel (x_width = L).
-double thermal_temperature(const particles::ParticleArrays& particles, const particles::ChannelBox& box,
-                           double x_width, int bins, double length, double mass);
+// The measurement the thermostat uses (particles/thermal_motion.hpp), also as pd::.
+using particles::thermal_temperature;
 
 }  // namespace suspension::pd

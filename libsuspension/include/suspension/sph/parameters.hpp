@@ -9,6 +9,7 @@
 // the simulated resolution N.
 #pragma once
 
+#include <suspension/engine/channel_scale.hpp>
 #include <suspension/rigid/placement.hpp>
 
 #include <cstdint>
@@ -91,25 +92,11 @@ struct Parameters {
 };
 
 // Quantities at the resolution N (eq. 8) and of the constructed system.
-struct Derived {
-  int columns = 0;                  // n: fluid lattice n x n
-  std::int64_t lattice_sites = 0;   // n^2 (= N in eq. 8)
-  double scale = 1;                 // N0 / N
-  double distance = 0, mass = 0, force = 0;  // a, m, f at N (eq. 8)
-  double spacing = 0;               // a0
-  double length = 0;                // L = n a0
-  double sound_speed = 0;           // v_s = sqrt(6 f a / m) (independent of N)
-  double time_unit = 0;             // t* = 2 pi sqrt(m a / 6 f)
-  double time_step = 0;             // dt
-  double cutoff = 0;                // a_cut (kernel support h)
-  double fluid_density = 0;         // rho0 = m / a0^2 (nominal)
+// The channel at N (eq. 8, engine/channel_scale.hpp) and the SPH quantities.
+struct Derived : engine::ChannelScale {
   double eos_coefficient = 0;       // B
   double bulk_modulus = 0;          // K = gamma B = rho0 v_s^2
   double kinematic_viscosity = 0;   // nu = (alpha / 8 + beta) a_cut v_s (continuum limit, README)
-  double reference_body_force = 0;  // g0 at c = 0: (N0/N) (mg/f)_0 f0 / m0
-  double radius = 0;                // R (nominal: c, mass)
-  double ring_radius = 0;           // R_r = R + ring_offset a: the outer ring of members
-  std::int64_t discs = 0;           // N_p = round(c L^2 / (pi R^2))
   double core_force = 0, core_cutoff = 0;  // f_core, a_core
   double acoustic_time = 0;         // L / v_s
 };

@@ -26,6 +26,7 @@
 #pragma once
 
 #include <suspension/channel/simulation.hpp>
+#include <suspension/engine/channel_system.hpp>
 #include <suspension/particles/channel_box.hpp>
 #include <suspension/particles/pair_forces.hpp>
 #include <suspension/particles/particle_arrays.hpp>
@@ -55,11 +56,7 @@ struct EquilibrationReport {
   double minimum_pair_distance = 0;  // smallest fluid-fluid distance / a
 };
 
-// Neighbour-list counters (diagnostics, benchmark).
-struct ListStats {
-  std::int64_t rebuilds = 0;
-  std::size_t pairs = 0;  // listed pairs at the last build (all classes)
-};
+using ListStats = engine::ListStats;  // neighbour-list counters (diagnostics, benchmark)
 
 class SphSimulation final : public channel::Simulation {
  public:
@@ -70,8 +67,8 @@ class SphSimulation final : public channel::Simulation {
   // channel::Simulation
   std::string method() const override { return "sph"; }
   void advance(std::int64_t steps) override;
-  std::int64_t step_count() const override { return step_; }
-  double time() const override { return static_cast<double>(step_) * derived_.time_step; }
+  std::int64_t step_count() const override { return system_.step; }
+  double time() const override { return system_.time(); }
   double time_step() const override { return derived_.time_step; }
   channel::Sample sample() const override;
   void add_to_profile(channel::ProfileBins& bins) const override;
@@ -88,18 +85,18 @@ class SphSimulation final : public channel::Simulation {
   // For tests, tools and diagnostics.
   const Parameters& params() const { return params_; }
   const Derived& derived() const { return derived_; }
-  const particles::ChannelBox& box() const { return box_; }
-  const particles::ParticleArrays& particles() const { return particles_; }
-  particles::ParticleArrays& mutable_particles() { return particles_; }
-  const rigid::RigidDiscs* discs() const { return discs_ ? &*discs_ : nullptr; }
+  const particles::ChannelBox& box() const { return system_.box; }
+  const particles::ParticleArrays& particles() const { return system_.particles; }
+  particles::ParticleArrays& mutable_particles() { return system_.particles; }
+  const rigid::RigidDiscs* discs() const { return system_.discs ? &*system_.discs : nullptr; }
   const std::vector<double>& density() const { return density_; }     // per particle (fluid, wall)
   const std::vector<double>& pressure() const { return pressure_; }
   const TaitEquationOfState& equation_of_state() const { return eos_; }
   const SphPairLaw& law() const { return law_; }
   const EquilibrationReport& equilibration() const { return report_; }
-  const ListStats& list_stats() const { return stats_; }
-  double body_force() const { return body_force_; }          // g(c) = g0 rho0 / rho_s
-  double suspension_density() const { return density_s_; }   // rho_s, eq. (5)
+  const ListStats& list_stats() const { return system_.stats; }
+  double body_force() const { return system_.body_force; }          // g(c) = g0 rho0 / rho_s
+  double suspension_density() const { return system_.density; }   // rho_s, eq. (5)
   // The dynamic viscosity of the model fluid, nu rho0 (the "known SPH viscosity").
   double model_viscosity() const { return derived_.kinematic_viscosity * derived_.fluid_density; }
   double kinetic_energy() const;
@@ -127,6 +124,8 @@ class SphSimulation final : public channel::Simulation {
   void pair_forces_team();                  // phase 4 into the per-chunk buffers (no barrier)
   void step_team(double g);                 // one kick-drift-kick step
   void step(double g);
+  // The SPH force model inside engine::leapfrog_step_team (leapfrog.hpp: the Model contract).
+  friend struct SphForceModel;
   template <class F>
   void in_team(F&& f);                      // f() on every thread of one region (TeamBarrier)
   void ensure_ready() const;  // lazily equilibrate (see the class comment)
@@ -134,31 +133,20 @@ class SphSimulation final : public channel::Simulation {
 
   Parameters params_;
   Derived derived_;
-  particles::ChannelBox box_;
-  particles::ParticleArrays particles_;
-  std::optional<rigid::RigidDiscs> discs_;  // absent for c = 0
+  engine::ChannelSystem system_;  // box, particles, discs, RNG, list, sort, step, rho_s, g
   SphPairLaw law_;
   TaitEquationOfState eos_;
   WallPlanes walls_;
   pd::SplinePair disc_law_;        // eq. (6), fluid/wall - member
   bool disc_law_repulsive_ = false;  // disc_fluid_cutoff = 1: contact_law_ for fluid/wall - member too
   pd::RepulsivePair contact_law_;  // eq. (6) truncated at r = a, member - member
-  particles::VerletList list_;
   particles::ForceAccumulator forces_;
   ScalarAccumulator density_acc_, wall_acc_;
   std::vector<double> density_, pressure_, pressure_term_, ux_, uy_;
-  particles::CellGrid sort_grid_;          // the cell order of the re-sort at a rebuild
-  particles::ParticleArrays scratch_;      // the re-sort's target arrays (swapped in)
-  std::vector<particles::PaddedDouble> moved_;  // per chunk: largest squared displacement
   std::optional<particles::TeamBarrier> barrier_;  // the barriers of every region (in_team)
   int barrier_size_ = 0;
-  particles::Random random_;
   int fluid_columns_ = 0;  // columns of the fluid lattice laid (n, or up to 10% more)
-  double body_force_ = 0;  // g(c)
-  double density_s_ = 0;   // rho_s
-  std::int64_t step_ = 0;
   EquilibrationReport report_;
-  ListStats stats_;
 };
 
 }  // namespace suspension::sph

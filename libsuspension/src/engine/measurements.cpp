@@ -1,0 +1,128 @@
+// Measurements and snapshots of the channel system (measurements.hpp). The loops and the
+// order of every sum are those of the methods' former copies: the same bits.
+#include <suspension/engine/measurements.hpp>
+#include <suspension/particles/thermal_motion.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace suspension::engine {
+
+using particles::Kind;
+
+double kinetic_energy(const ChannelSystem& s) {
+  const auto& p = s.particles;
+  double e = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] == Kind::fluid) e += p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i];
+  }
+  e *= 0.5 * s.scale.mass;
+  if (s.discs) e += s.discs->kinetic_energy();
+  return e;
+}
+
+double channel_temperature(const ChannelSystem& s, double bin_width) {
+  const int bins = std::max(1, static_cast<int>(std::lround(s.scale.length / bin_width)));
+  return particles::thermal_temperature(s.particles, s.box, s.box.length, bins, s.scale.length, s.scale.mass);
+}
+
+channel::Sample measure_sample(const ChannelSystem& s, double potential_energy, double bin_width) {
+  const auto& p = s.particles;
+  const double m = s.scale.mass;
+  channel::Sample out;
+  out.time = s.time();
+  double px = 0.0, py = 0.0, fluid = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::fluid) continue;
+    px += p.vx[i];
+    py += p.vy[i];
+    fluid += 1.0;
+  }
+  px *= m;
+  py *= m;
+  double mass = m * fluid;
+  if (s.discs) {
+    px += s.discs->momentum_x();
+    py += s.discs->momentum_y();
+    mass += s.disc_mass();
+  }
+  out.momentum_x = px;
+  out.momentum_y = py;
+  out.v_av = mass > 0 ? px / mass : 0.0;
+  out.kinetic_energy = kinetic_energy(s);
+  out.potential_energy = potential_energy;
+  out.temperature = channel_temperature(s, bin_width);
+  return out;
+}
+
+void add_to_profile(const ChannelSystem& s, channel::ProfileBins& bins) {
+  const auto& p = s.particles;
+  const int nb = std::max(1, bins.bins);
+  const double length = s.scale.length;
+  std::vector<double> count(static_cast<std::size_t>(nb), 0.0), mean_x(count), mean_y(count);
+  auto bin_of = [&](double yy) {
+    return static_cast<std::size_t>(std::clamp(static_cast<int>(std::floor(yy / length * nb)), 0, nb - 1));
+  };
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::fluid) continue;
+    const auto b = bin_of(p.y[i]);
+    count[b] += 1.0;
+    mean_x[b] += p.vx[i];
+    mean_y[b] += p.vy[i];
+  }
+  for (std::size_t b = 0; b < count.size(); ++b) {
+    if (count[b] > 0) {
+      mean_x[b] /= count[b];
+      mean_y[b] /= count[b];
+    }
+  }
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::fluid) continue;
+    const auto b = bin_of(p.y[i]);
+    const double ex = p.vx[i] - mean_x[b], ey = p.vy[i] - mean_y[b];
+    // n/(n-1): the bin mean removed one velocity sample's worth of fluctuation.
+    const double unbias = count[b] > 1 ? count[b] / (count[b] - 1.0) : 0.0;
+    bins.add(p.y[i], p.vx[i], 0.5 * s.scale.mass * (ex * ex + ey * ey) * unbias);
+  }
+}
+
+channel::ChannelConstants channel_constants(const ChannelSystem& s, double reference_viscosity) {
+  channel::ChannelConstants c;
+  c.length = s.scale.length;
+  c.body_force = s.body_force;
+  c.density = s.density;
+  c.fluid_mass = s.scale.mass;
+  c.sound_speed = s.scale.sound_speed;
+  c.time_unit = s.scale.time_unit;
+  c.reference_viscosity = reference_viscosity;
+  c.fluid_particles = static_cast<std::int64_t>(s.particles.count(Kind::fluid));
+  c.discs = s.discs ? static_cast<std::int64_t>(s.discs->count()) : 0;
+  c.particle_distance = s.scale.distance;
+  c.disc_radius = s.discs ? s.scale.radius : 0.0;
+  c.disc_ring_radius = s.discs ? s.discs->shape().ring_radius : 0.0;
+  return c;
+}
+
+channel::Snapshot snapshot(const ChannelSystem& s) {
+  const auto& p = s.particles;
+  channel::Snapshot out;
+  out.length = s.scale.length;
+  out.x.reserve(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    out.x.push_back(s.box.wrap(p.x[i]));
+    out.y.push_back(p.y[i]);
+    out.kind.push_back(static_cast<int>(p.kind[i]));
+  }
+  out.id = p.stable_ids(s.discs ? s.discs->shape().members() : 0);
+  if (s.discs) {
+    for (std::size_t n = 0; n < s.discs->count(); ++n) {
+      out.disc_x.push_back(s.box.wrap(s.discs->x[n]));
+      out.disc_y.push_back(s.discs->y[n]);
+      out.disc_angle.push_back(s.discs->angle[n]);
+      out.disc_radius.push_back(s.discs->shape().ring_radius);
+    }
+  }
+  return out;
+}
+
+}  // namespace suspension::engine
