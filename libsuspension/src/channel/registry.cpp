@@ -3,6 +3,7 @@
 // run, never through static initialisers (a static library's unused objects are dropped
 // by the linker, and with them such registrations).
 #include <suspension/channel/simulation.hpp>
+#include <suspension/common/yaml_reader.hpp>
 #include <suspension/common/error.hpp>
 
 #include <map>

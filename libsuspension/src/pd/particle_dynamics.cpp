@@ -50,9 +50,9 @@ void put_pd_scene_parameters(const engine::AttributeWriter& w, const Parameters&
 }  // namespace
 
 ParticleDynamics::ParticleDynamics(const Parameters& params)
-    : params_(params),
+    : ChannelMethod(params.seed),
+      params_(params),
       derived_(derive(params)),
-      system_(params.seed),
       fluid_law_(SplinePair::make(derived_.distance, derived_.force, params.cutoff_ratio)),
       contact_law_(RepulsivePair::make(derived_.distance, derived_.force)) {
   system_.scale = derived_;

@@ -13,6 +13,7 @@ add_library(suspension_sph STATIC
   picture.cpp
   parameters.cpp
   sph_simulation.cpp
+  equilibration.cpp
   sph_checkpoint.cpp
   scene.cpp)
 add_library(suspension::sph ALIAS suspension_sph)

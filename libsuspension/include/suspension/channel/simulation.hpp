@@ -8,14 +8,21 @@
 // of t*; all quantities as the paper states them (m = 0.09, a = 0.3, f = 0.3 at N0 = 4e4).
 #pragma once
 
-#include <suspension/common/hdf5.hpp>
-#include <suspension/common/yaml_reader.hpp>
-
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
+
+// The interface names the HDF5 file of the checkpoints and the YAML reader of the
+// factories without including them (common/hdf5.hpp, common/yaml_reader.hpp): the
+// physics headers stay free of I/O headers.
+namespace suspension::h5 {
+class File;
+}
+namespace suspension::yaml {
+class Reader;
+}
 
 namespace suspension::channel {
 

@@ -14,7 +14,7 @@
 #pragma once
 
 #include <suspension/channel/simulation.hpp>
-#include <suspension/engine/channel_system.hpp>
+#include <suspension/engine/channel_method.hpp>
 #include <suspension/particles/cell_grid.hpp>
 #include <suspension/particles/channel_box.hpp>
 #include <suspension/particles/pair_forces.hpp>
@@ -42,7 +42,7 @@ struct Relaxation {
 
 using ListStats = engine::ListStats;  // neighbour-list counters (diagnostics, benchmark)
 
-class ParticleDynamics final : public channel::Simulation {
+class ParticleDynamics final : public engine::ChannelMethod {
  public:
   // Builds the initial state (lattice, discs, velocities) from the parameters.
   // Throws suspension::Error if the discs cannot be placed.
@@ -51,9 +51,6 @@ class ParticleDynamics final : public channel::Simulation {
   // channel::Simulation
   std::string method() const override { return "pd"; }
   void advance(std::int64_t steps) override;
-  std::int64_t step_count() const override { return system_.step; }
-  double time() const override { return system_.time(); }
-  double time_step() const override { return derived_.time_step; }
   channel::Sample sample() const override;
   void add_to_profile(channel::ProfileBins& bins) const override;
   channel::ChannelConstants constants() const override;
@@ -63,19 +60,12 @@ class ParticleDynamics final : public channel::Simulation {
   void read_checkpoint(const h5::File& file, const std::string& group) override;
   void write_parameters(h5::File& file, const std::string& object) const override;
 
-  // For tests and diagnostics.
+  // For tests and diagnostics (box, particles, discs, list_stats, body_force,
+  // suspension_density: engine::ChannelMethod).
   const Parameters& params() const { return params_; }
   const Derived& derived() const { return derived_; }
-  const particles::ChannelBox& box() const { return system_.box; }
-  const particles::ParticleArrays& particles() const { return system_.particles; }
-  particles::ParticleArrays& mutable_particles() { return system_.particles; }
-  const rigid::RigidDiscs* discs() const { return system_.discs ? &*system_.discs : nullptr; }
-  rigid::RigidDiscs* mutable_discs() { return system_.discs ? &*system_.discs : nullptr; }
   const StripThermostat* thermostat() const { return thermostat_ ? &*thermostat_ : nullptr; }
-  const ListStats& list_stats() const { return system_.stats; }
   const Relaxation& relaxation() const { return relaxation_; }
-  double body_force() const { return system_.body_force; }          // g (acceleration along x)
-  double suspension_density() const { return system_.density; }     // rho_s, eq. (5)
   double potential_energy() const;
   double kinetic_energy() const;
   // After editing positions/velocities by hand (tests): rebuild the list and forces.
@@ -100,7 +90,6 @@ class ParticleDynamics final : public channel::Simulation {
 
   Parameters params_;
   Derived derived_;
-  engine::ChannelSystem system_;  // box, particles, discs, RNG, list, sort, step, rho_s, g
   std::optional<StripThermostat> thermostat_;
   SplinePair fluid_law_;
   RepulsivePair contact_law_;

@@ -26,7 +26,7 @@
 #pragma once
 
 #include <suspension/channel/simulation.hpp>
-#include <suspension/engine/channel_system.hpp>
+#include <suspension/engine/channel_method.hpp>
 #include <suspension/particles/channel_box.hpp>
 #include <suspension/particles/pair_forces.hpp>
 #include <suspension/particles/particle_arrays.hpp>
@@ -39,6 +39,7 @@
 #include <suspension/sph/parameters.hpp>
 #include <suspension/sph/tait_equation_of_state.hpp>
 
+#include <functional>
 #include <optional>
 
 namespace suspension::sph {
@@ -56,9 +57,12 @@ struct EquilibrationReport {
   double minimum_pair_distance = 0;  // smallest fluid-fluid distance / a
 };
 
+// The pair classes of the Verlet list (the class comment above).
+enum PairClass : int { fluid_fluid = 0, fluid_wall = 1, with_member = 2, member_member = 3 };
+
 using ListStats = engine::ListStats;  // neighbour-list counters (diagnostics, benchmark)
 
-class SphSimulation final : public channel::Simulation {
+class SphSimulation final : public engine::ChannelMethod {
  public:
   // Builds the initial state (lattice, walls, discs); throws suspension::Error if the
   // discs cannot be placed.
@@ -67,9 +71,6 @@ class SphSimulation final : public channel::Simulation {
   // channel::Simulation
   std::string method() const override { return "sph"; }
   void advance(std::int64_t steps) override;
-  std::int64_t step_count() const override { return system_.step; }
-  double time() const override { return system_.time(); }
-  double time_step() const override { return derived_.time_step; }
   channel::Sample sample() const override;
   void add_to_profile(channel::ProfileBins& bins) const override;
   channel::ChannelConstants constants() const override;
@@ -82,21 +83,15 @@ class SphSimulation final : public channel::Simulation {
   // Run the equilibration now if it has not run (a no-op after read_checkpoint).
   void prepare();
 
-  // For tests, tools and diagnostics.
+  // For tests, tools and diagnostics (box, particles, discs, list_stats, body_force,
+  // suspension_density: engine::ChannelMethod).
   const Parameters& params() const { return params_; }
   const Derived& derived() const { return derived_; }
-  const particles::ChannelBox& box() const { return system_.box; }
-  const particles::ParticleArrays& particles() const { return system_.particles; }
-  particles::ParticleArrays& mutable_particles() { return system_.particles; }
-  const rigid::RigidDiscs* discs() const { return system_.discs ? &*system_.discs : nullptr; }
   const std::vector<double>& density() const { return density_; }     // per particle (fluid, wall)
   const std::vector<double>& pressure() const { return pressure_; }
   const TaitEquationOfState& equation_of_state() const { return eos_; }
   const SphPairLaw& law() const { return law_; }
   const EquilibrationReport& equilibration() const { return report_; }
-  const ListStats& list_stats() const { return system_.stats; }
-  double body_force() const { return system_.body_force; }          // g(c) = g0 rho0 / rho_s
-  double suspension_density() const { return system_.density; }   // rho_s, eq. (5)
   // The dynamic viscosity of the model fluid, nu rho0 (the "known SPH viscosity").
   double model_viscosity() const { return derived_.kinematic_viscosity * derived_.fluid_density; }
   double kinetic_energy() const;
@@ -126,14 +121,12 @@ class SphSimulation final : public channel::Simulation {
   void step(double g);
   // The SPH force model inside engine::leapfrog_step_team (leapfrog.hpp: the Model contract).
   friend struct SphForceModel;
-  template <class F>
-  void in_team(F&& f);                      // f() on every thread of one region (TeamBarrier)
+  void in_team(const std::function<void()>& f);  // f() on every thread of one region (TeamBarrier)
   void ensure_ready() const;  // lazily equilibrate (see the class comment)
   std::string step_text() const;
 
   Parameters params_;
   Derived derived_;
-  engine::ChannelSystem system_;  // box, particles, discs, RNG, list, sort, step, rho_s, g
   SphPairLaw law_;
   TaitEquationOfState eos_;
   WallPlanes walls_;
