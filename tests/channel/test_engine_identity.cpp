@@ -17,6 +17,7 @@
 // To record new values after a deliberate change of the physics:
 //   SUSPENSION_PRINT_CHECKSUMS=1 ./channel_engine_identity_tests
 #include <suspension/channel/simulation.hpp>
+#include <suspension/common/error.hpp>
 #include <suspension/common/hdf5.hpp>
 #include <suspension/common/yaml_reader.hpp>
 #include <suspension/pd/particle_dynamics.hpp>
@@ -189,6 +190,37 @@ TEST_P(EngineIdentity, SameBitsAsBeforeTheEngine) {
 // with an uninitialised buffer).
 TEST(EngineIdentity, RepeatedRunIsIdentical) {
   EXPECT_EQ(run_checksum("pd", 0.3, 2), run_checksum("pd", 0.3, 2));
+}
+
+// The one checkpoint reader (engine/state_file.hpp) checks every particle kind for both
+// methods (SPH's former copy had lost the check): a kind out of {0, 1, 2} is an error
+// naming the dataset, not a silent reinterpretation.
+TEST(EngineCheckpoint, AnInvalidParticleKindIsRejectedByPdAndSph) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("suspension-engine-kind-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  for (const std::string method : {"pd", "sph"}) {
+    const auto path = dir / (method + ".h5");
+    auto sim = build(method, 0.0, 1);
+    {
+      auto file = h5::File::create(path);
+      sim->write_checkpoint(file, "/checkpoint");
+      auto kind = file.read_ints("/checkpoint/kind");
+      kind[3] = 7;
+      file.write("/checkpoint/kind", kind);
+      file.close();
+    }
+    auto fresh = build(method, 0.0, 1);
+    const auto file = h5::File::open_read(path);
+    try {
+      fresh->read_checkpoint(file, "/checkpoint");
+      ADD_FAILURE() << method << ": a checkpoint with particle kind 7 was read";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("invalid particle kind"), std::string::npos) << method << ": " << e.what();
+      EXPECT_NE(std::string(e.what()).find("/checkpoint/kind"), std::string::npos) << method << ": " << e.what();
+    }
+  }
+  std::filesystem::remove_all(dir);
 }
 
 INSTANTIATE_TEST_SUITE_P(Runs, EngineIdentity,
