@@ -2,9 +2,17 @@
 # wave, Poiseuille flow, equilibration, stability and blow-ups, checkpoints, scenes.
 suspension_add_test(sph_kernel_tests SOURCES test_kernel.cpp
   LIBRARIES suspension::sph TIMEOUT 60)
+# The verification laboratory that only the tests use (support/: a doubly periodic SPH
+# fluid, its box, the density picture of Fig. 2 right), moved out of the library (issue 13).
+add_library(sph_test_support STATIC support/periodic_box.cpp support/periodic_fluid.cpp support/picture.cpp)
+target_link_libraries(sph_test_support PUBLIC suspension::sph PRIVATE suspension::common)
+target_include_directories(sph_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+suspension_target_defaults(sph_test_support)
 suspension_add_test(sph_periodic_tests SOURCES test_periodic.cpp
-  LIBRARIES suspension::sph suspension::common LABELS no-sanitize TIMEOUT 300)
+  LIBRARIES sph_test_support suspension::sph suspension::common LABELS no-sanitize TIMEOUT 300)
 suspension_add_test(sph_channel_tests SOURCES test_channel.cpp
-  LIBRARIES suspension::sph suspension::common LABELS no-sanitize TIMEOUT 600)
+  LIBRARIES sph_test_support suspension::sph suspension::common LABELS no-sanitize TIMEOUT 600)
+target_include_directories(sph_periodic_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(sph_channel_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 suspension_add_test(sph_scene_tests SOURCES test_scene.cpp
   LIBRARIES suspension::sph suspension::channel suspension::common TIMEOUT 300)

@@ -6,7 +6,7 @@
 #include <suspension/common/hdf5.hpp>
 #include <suspension/common/plot.hpp>
 #include <suspension/pd/spline_pair.hpp>
-#include <suspension/sph/picture.hpp>
+#include "support/picture.hpp"
 #include <suspension/sph/sph_simulation.hpp>
 #include <suspension/sph/viscosity_factor.hpp>
 

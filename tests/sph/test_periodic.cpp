@@ -4,7 +4,7 @@
 // the decaying shear wave against the derived viscosity, no pairing clumps, blow-ups.
 #include <suspension/common/error.hpp>
 #include <suspension/particles/random.hpp>
-#include <suspension/sph/periodic_fluid.hpp>
+#include "support/periodic_fluid.hpp"
 #include <suspension/sph/viscosity_factor.hpp>
 
 #include <gtest/gtest.h>

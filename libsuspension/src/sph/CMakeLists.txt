@@ -6,11 +6,8 @@
 add_library(suspension_sph STATIC
   accumulator.cpp
   tait_equation_of_state.cpp
-  periodic_box.cpp
-  periodic_fluid.cpp
   viscosity_factor.cpp
   fluid_filling.cpp
-  picture.cpp
   parameters.cpp
   sph_simulation.cpp
   equilibration.cpp

@@ -1,6 +1,6 @@
 // Fig. 2 (right)-like picture of an SPH channel (see picture.hpp).
 #include <suspension/common/plot.hpp>
-#include <suspension/sph/picture.hpp>
+#include "picture.hpp"
 
 #include <sstream>
 

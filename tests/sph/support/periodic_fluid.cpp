@@ -1,6 +1,6 @@
 // The SPH fluid in a doubly periodic box (see periodic_fluid.hpp).
 #include <suspension/common/error.hpp>
-#include <suspension/sph/periodic_fluid.hpp>
+#include "periodic_fluid.hpp"
 
 #include <algorithm>
 #include <cmath>

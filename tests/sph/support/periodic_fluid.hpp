@@ -14,7 +14,7 @@
 #include <suspension/particles/verlet_list.hpp>
 #include <suspension/sph/accumulator.hpp>
 #include <suspension/sph/pair_loops.hpp>
-#include <suspension/sph/periodic_box.hpp>
+#include "periodic_box.hpp"
 #include <suspension/sph/tait_equation_of_state.hpp>
 
 #include <cstdint>

@@ -1,6 +1,6 @@
 // Pairs in a doubly periodic box (see periodic_box.hpp).
 #include <suspension/common/error.hpp>
-#include <suspension/sph/periodic_box.hpp>
+#include "periodic_box.hpp"
 
 #include <algorithm>
 #include <cmath>
