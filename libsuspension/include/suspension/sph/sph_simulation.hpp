@@ -26,6 +26,7 @@
 #pragma once
 
 #include <suspension/channel/simulation.hpp>
+#include <suspension/engine/channel_method.hpp>
 #include <suspension/particles/channel_box.hpp>
 #include <suspension/particles/pair_forces.hpp>
 #include <suspension/particles/particle_arrays.hpp>
@@ -38,6 +39,7 @@
 #include <suspension/sph/parameters.hpp>
 #include <suspension/sph/tait_equation_of_state.hpp>
 
+#include <functional>
 #include <optional>
 
 namespace suspension::sph {
@@ -55,13 +57,12 @@ struct EquilibrationReport {
   double minimum_pair_distance = 0;  // smallest fluid-fluid distance / a
 };
 
-// Neighbour-list counters (diagnostics, benchmark).
-struct ListStats {
-  std::int64_t rebuilds = 0;
-  std::size_t pairs = 0;  // listed pairs at the last build (all classes)
-};
+// The pair classes of the Verlet list (the class comment above).
+enum PairClass : int { fluid_fluid = 0, fluid_wall = 1, with_member = 2, member_member = 3 };
 
-class SphSimulation final : public channel::Simulation {
+using ListStats = engine::ListStats;  // neighbour-list counters (diagnostics, benchmark)
+
+class SphSimulation final : public engine::ChannelMethod {
  public:
   // Builds the initial state (lattice, walls, discs); throws suspension::Error if the
   // discs cannot be placed.
@@ -70,9 +71,6 @@ class SphSimulation final : public channel::Simulation {
   // channel::Simulation
   std::string method() const override { return "sph"; }
   void advance(std::int64_t steps) override;
-  std::int64_t step_count() const override { return step_; }
-  double time() const override { return static_cast<double>(step_) * derived_.time_step; }
-  double time_step() const override { return derived_.time_step; }
   channel::Sample sample() const override;
   void add_to_profile(channel::ProfileBins& bins) const override;
   channel::ChannelConstants constants() const override;
@@ -85,21 +83,15 @@ class SphSimulation final : public channel::Simulation {
   // Run the equilibration now if it has not run (a no-op after read_checkpoint).
   void prepare();
 
-  // For tests, tools and diagnostics.
+  // For tests, tools and diagnostics (box, particles, discs, list_stats, body_force,
+  // suspension_density: engine::ChannelMethod).
   const Parameters& params() const { return params_; }
   const Derived& derived() const { return derived_; }
-  const particles::ChannelBox& box() const { return box_; }
-  const particles::ParticleArrays& particles() const { return particles_; }
-  particles::ParticleArrays& mutable_particles() { return particles_; }
-  const rigid::RigidDiscs* discs() const { return discs_ ? &*discs_ : nullptr; }
   const std::vector<double>& density() const { return density_; }     // per particle (fluid, wall)
   const std::vector<double>& pressure() const { return pressure_; }
   const TaitEquationOfState& equation_of_state() const { return eos_; }
   const SphPairLaw& law() const { return law_; }
   const EquilibrationReport& equilibration() const { return report_; }
-  const ListStats& list_stats() const { return stats_; }
-  double body_force() const { return body_force_; }          // g(c) = g0 rho0 / rho_s
-  double suspension_density() const { return density_s_; }   // rho_s, eq. (5)
   // The dynamic viscosity of the model fluid, nu rho0 (the "known SPH viscosity").
   double model_viscosity() const { return derived_.kinematic_viscosity * derived_.fluid_density; }
   double kinetic_energy() const;
@@ -127,38 +119,27 @@ class SphSimulation final : public channel::Simulation {
   void pair_forces_team();                  // phase 4 into the per-chunk buffers (no barrier)
   void step_team(double g);                 // one kick-drift-kick step
   void step(double g);
-  template <class F>
-  void in_team(F&& f);                      // f() on every thread of one region (TeamBarrier)
+  // The SPH force model inside engine::leapfrog_step_team (leapfrog.hpp: the Model contract).
+  friend struct SphForceModel;
+  void in_team(const std::function<void()>& f);  // f() on every thread of one region (TeamBarrier)
   void ensure_ready() const;  // lazily equilibrate (see the class comment)
   std::string step_text() const;
 
   Parameters params_;
   Derived derived_;
-  particles::ChannelBox box_;
-  particles::ParticleArrays particles_;
-  std::optional<rigid::RigidDiscs> discs_;  // absent for c = 0
   SphPairLaw law_;
   TaitEquationOfState eos_;
   WallPlanes walls_;
   pd::SplinePair disc_law_;        // eq. (6), fluid/wall - member
   bool disc_law_repulsive_ = false;  // disc_fluid_cutoff = 1: contact_law_ for fluid/wall - member too
   pd::RepulsivePair contact_law_;  // eq. (6) truncated at r = a, member - member
-  particles::VerletList list_;
   particles::ForceAccumulator forces_;
   ScalarAccumulator density_acc_, wall_acc_;
   std::vector<double> density_, pressure_, pressure_term_, ux_, uy_;
-  particles::CellGrid sort_grid_;          // the cell order of the re-sort at a rebuild
-  particles::ParticleArrays scratch_;      // the re-sort's target arrays (swapped in)
-  std::vector<particles::PaddedDouble> moved_;  // per chunk: largest squared displacement
   std::optional<particles::TeamBarrier> barrier_;  // the barriers of every region (in_team)
   int barrier_size_ = 0;
-  particles::Random random_;
   int fluid_columns_ = 0;  // columns of the fluid lattice laid (n, or up to 10% more)
-  double body_force_ = 0;  // g(c)
-  double density_s_ = 0;   // rho_s
-  std::int64_t step_ = 0;
   EquilibrationReport report_;
-  ListStats stats_;
 };
 
 }  // namespace suspension::sph
