@@ -52,6 +52,20 @@ class SUSPENSION_CLOSURE_API DomainError : public Error {
   using Error::Error;
 };
 
+// A law and its derivatives at one c: the value, d/dc, and the sensitivities to its
+// parameters d/dc* and d/dA (0 for a parameter the law does not have). Used by the fit's
+// Jacobian, and by anyone propagating the uncertainty of c* into mu_r.
+struct LawDerivatives {
+  double value;    // mu_r
+  double d_c;      // d mu_r / dc
+  double d_c_star; // d mu_r / dc*
+  double d_A;      // d mu_r / dA
+};
+// Throws like make() for a bad model or parameters and DomainError for c outside [0, c*).
+// boyer is evaluated at its published mu1, mu2, I0 (those are never fitted).
+SUSPENSION_CLOSURE_API LawDerivatives law_derivatives(const std::string& model, double c,
+                                                      double c_star, double A);
+
 struct Value {
   double relative_viscosity;  // mu_r = mu_s / mu0, dimensionless
   double derivative;          // d mu_r / dc, dimensionless

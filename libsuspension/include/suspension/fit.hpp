@@ -24,19 +24,8 @@
 
 namespace suspension::closure {
 
-// A law and its derivatives at one c: the value, d/dc, and the sensitivities to its
-// parameters d/dc* and d/dA (0 for a parameter the law does not have). Used by the fit's
-// Jacobian, and by anyone propagating the uncertainty of c* into mu_r.
-struct LawDerivatives {
-  double value;    // mu_r
-  double d_c;      // d mu_r / dc
-  double d_c_star; // d mu_r / dc*
-  double d_A;      // d mu_r / dA
-};
-// Throws like make() for a bad model or parameters and DomainError for c outside [0, c*).
-// boyer is evaluated at its published mu1, mu2, I0 (those are never fitted).
-SUSPENSION_CLOSURE_API LawDerivatives law_derivatives(const std::string& model, double c,
-                                                      double c_star, double A);
+// LawDerivatives and law_derivatives() (the Jacobian rows of every fit) are declared in
+// closure.hpp: they belong to the law, not to the fit.
 
 // The data to fit: mu_r_i +- sigma_i at c_i (sigma: absolute 1-sigma error, > 0).
 // A point c = 0, mu_r = 1, sigma = 0 (the normalisation point of a table) is allowed and

@@ -6,7 +6,6 @@
 // (C1), the continuation is finite and increasing for every c >= 0, and its slope never
 // exceeds the slope at the cap, so a fracture solver's Jacobian stays bounded.
 #include <suspension/closure.hpp>
-#include <suspension/fit.hpp>
 
 #include <algorithm>
 #include <cmath>

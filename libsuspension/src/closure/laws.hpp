@@ -15,7 +15,7 @@
 // Internal to libsuspension_closure (hidden symbols).
 #pragma once
 
-#include <suspension/fit.hpp>
+#include <suspension/closure.hpp>
 
 #include <array>
 #include <string>
