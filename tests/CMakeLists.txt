@@ -7,6 +7,8 @@ function(suspension_add_test name)
   cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBRARIES;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBRARIES} GTest::gtest GTest::gtest_main)
+  # the shared test helpers: #include "support/temp_dir.hpp"
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   suspension_target_defaults(${name})
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)

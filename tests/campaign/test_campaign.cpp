@@ -22,7 +22,7 @@
 #include <sstream>
 #include <thread>
 
-#include "temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
@@ -71,7 +71,7 @@ std::string status_of(const fs::path& result) {
 class TinyCampaign : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    reference_dir_ = new campaign_test::TempDir("reference");
+    reference_dir_ = new test_support::TempDir("reference");
     const auto scene = scene_in(reference_dir_->path());
     campaign::CampaignControl control;
     control.cores = 2;
@@ -83,11 +83,11 @@ class TinyCampaign : public ::testing::Test {
     delete reference_csv_;
     delete reference_dir_;
   }
-  static campaign_test::TempDir* reference_dir_;
+  static test_support::TempDir* reference_dir_;
   static campaign::CampaignOutcome* outcome_;
   static std::string* reference_csv_;
 };
-campaign_test::TempDir* TinyCampaign::reference_dir_ = nullptr;
+test_support::TempDir* TinyCampaign::reference_dir_ = nullptr;
 campaign::CampaignOutcome* TinyCampaign::outcome_ = nullptr;
 std::string* TinyCampaign::reference_csv_ = nullptr;
 
@@ -160,7 +160,7 @@ TEST_F(TinyCampaign, StartedAgainWhenCompleteRunsNothingAndGivesTheSameTable) {
 }
 
 TEST_F(TinyCampaign, KillMinus9ThenRestartLosesNothingAndGivesTheSameTable) {
-  campaign_test::TempDir dir("kill");
+  test_support::TempDir dir("kill");
   const auto scene = scene_in(dir.path());
   const auto runs_dir = campaign::runs_directory(scene);
   const pid_t child = fork();
@@ -241,7 +241,7 @@ TEST_F(TinyCampaign, KillMinus9ThenRestartLosesNothingAndGivesTheSameTable) {
 }
 
 TEST(CampaignLock, RefusesASecondHolderAndIsReleased) {
-  campaign_test::TempDir dir("lock");
+  test_support::TempDir dir("lock");
   const auto path = dir.path() / "x.lock";
   {
     campaign::CampaignLock first(path);
@@ -259,7 +259,7 @@ TEST(CampaignLock, RefusesASecondHolderAndIsReleased) {
 }
 
 TEST(CampaignRuns, ARunThatCannotBeBuiltIsRecordedAsFailedNotFatal) {
-  campaign_test::TempDir dir("failing");
+  test_support::TempDir dir("failing");
   // At N = 400 and R/L = 0.05 the discs are too small for two rings (R < 2a): every run
   // with discs fails with the PD scene's message; the pure-fluid runs finish.
   write_text_atomically(dir.path() / "small.yaml", R"(name: small
@@ -293,7 +293,7 @@ base: {sample_interval: 10}
 // not reliable) is continued from its checkpoint up to max_steps; the decision is the
 // run's own, so a second start of the finished campaign runs nothing more.
 TEST(CampaignRuns, ShortRunsAreContinuedToMaxSteps) {
-  campaign_test::TempDir dir("continued");
+  test_support::TempDir dir("continued");
   write_text_atomically(dir.path() / "k.yaml", R"(name: k
 fluid_particles: 400
 concentrations: [0]
@@ -324,7 +324,7 @@ base: {sample_interval: 10}
 }
 
 TEST(CampaignRuns, AChangedSceneDoesNotReuseForeignRunFiles) {
-  campaign_test::TempDir dir("changed");
+  test_support::TempDir dir("changed");
   std::string text = R"(name: c
 fluid_particles: 400
 concentrations: [0]

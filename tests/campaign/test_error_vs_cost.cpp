@@ -14,7 +14,7 @@
 #include <cstdlib>
 #include <random>
 
-#include "temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
@@ -47,7 +47,7 @@ void write_run(const std::filesystem::path& path, double mu, std::mt19937_64& en
 }
 
 TEST(ErrorVsCost, SubCampaignsOfASyntheticMaronPierceCampaign) {
-  campaign_test::TempDir dir("cost");
+  test_support::TempDir dir("cost");
   campaign::CampaignScene scene;
   scene.name = "cost";
   scene.methods = {"pd"};

@@ -10,7 +10,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
@@ -35,7 +35,7 @@ std::string read_file(const fs::path& p) {
 }
 
 TEST(CampaignMpi, TwoRanksGiveTheSameTableAsOneProcess) {
-  campaign_test::TempDir one("one"), two("two");
+  test_support::TempDir one("one"), two("two");
   write_text_atomically(one.path() / "ranks.yaml", scene_text);
   write_text_atomically(two.path() / "ranks.yaml", scene_text);
   campaign::CampaignControl control;

@@ -15,7 +15,7 @@
 #include <random>
 #include <sstream>
 
-#include "temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
@@ -182,7 +182,7 @@ TEST(CampaignTable, ClosureFromChoosesTheFitSetOfTheClosureFile) {
   // fit.closure_from: the closure file comes from the named set; its mu0 is that method's.
   // The PD data follow Maron-Pierce 0.77, the SPH data 1.3x higher (a method that disagrees):
   // the "all" fit lies between, the "pd" fit on the PD data.
-  campaign_test::TempDir dir("closure-from");
+  test_support::TempDir dir("closure-from");
   auto scene = scene_for({"pd", "sph"}, campaign::default_concentrations(), 5);
   scene.output_directory = dir.path();
   auto records = maron_pierce_records(scene.methods);
@@ -222,7 +222,7 @@ TEST(CampaignTable, ClosureFromChoosesTheFitSetOfTheClosureFile) {
 }
 
 TEST(CampaignTable, ProductsAreReadableByTheClosureLibrary) {
-  campaign_test::TempDir dir("products");
+  test_support::TempDir dir("products");
   auto scene = scene_for({"pd", "sph"}, campaign::default_concentrations(), 5);
   scene.output_directory = dir.path();
   const auto records = maron_pierce_records(scene.methods);

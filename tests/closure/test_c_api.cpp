@@ -11,11 +11,11 @@
 #include <thread>
 #include <vector>
 
-#include "temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
-using suspension::closure::testing::TempDir;
+using TempDir = test_support::TempDir;
 
 struct Handle {
   suspension_closure* p = nullptr;

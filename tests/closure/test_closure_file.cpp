@@ -10,12 +10,12 @@
 #include <sstream>
 #include <string>
 
-#include "temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
 using namespace suspension::closure;
-using suspension::closure::testing::TempDir;
+using TempDir = test_support::TempDir;
 
 ClosureFile example(std::unique_ptr<Closure> closure) {
   ClosureFile file;

@@ -13,14 +13,14 @@
 #include <vector>
 
 #include "synthetic.hpp"
-#include "temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
 using namespace suspension::closure;
 using suspension::closure::testing::grid;
 using suspension::closure::testing::synthetic;
-using suspension::closure::testing::TempDir;
+using TempDir = test_support::TempDir;
 
 FitData noiseless(const Closure& law, const std::vector<double>& c) {
   FitData data;

@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "cases.hpp"
+#include "support/temp_dir.hpp"
 
 using namespace frac1d_test;
 namespace fs = std::filesystem;
@@ -31,23 +32,7 @@ output: {times: [10, 50, 100, 500]}
 solver: {cells: 60, rtol: 1.0e-6, atol: 1.0e-10}
 )";
 
-class TempDir {
- public:
-  TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "frac1d-test-XXXXXX").string();
-    if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-    path_ = pattern;
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
+using TempDir = test_support::TempDir;
 
 // The InputError of reading `text`, or fail.
 suspension::InputError error_of(const std::string& text) {
