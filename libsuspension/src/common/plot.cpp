@@ -3,28 +3,66 @@
 // complete (gnuplot exits 0 when its PNG write fails, e.g. on a full disk, leaving a
 // truncated file), and its bytes are written to the final path atomically with the
 // checked writer, so a failed plot never leaves a broken picture behind and says why.
+// gnuplot is started without a shell (posix_spawnp, argv), and every string in the script is
+// a single-quoted gnuplot literal: no file name or title can become a command.
 #include <suspension/common/atomic_file.hpp>
 #include <suspension/common/error.hpp>
 #include <suspension/common/plot.hpp>
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <vector>
+
+extern char** environ;  // POSIX: the environment gnuplot inherits
 
 namespace suspension::plot {
 namespace {
 
+// A gnuplot string literal of `text`, in single quotes: gnuplot substitutes backquoted
+// commands (`cmd`) inside double-quoted strings and not inside single-quoted ones, whose only
+// escape is '' for one quote. So a title, or a path of the temporary directory ($TMPDIR),
+// holding quotes, backquotes, $ or spaces is drawn as written and never becomes a command.
 std::string quote(const std::string& text) {
-  std::string out = "\"";
+  std::string out = "'";
   for (char ch : text) {
-    if (ch == '"' || ch == '\\') out += '\\';
+    if (ch == '\'') out += '\'';
     out += ch;
   }
-  return out + "\"";
+  return out + "'";
+}
+
+// Runs `gnuplot ARGS...` (found on PATH) without a shell: the arguments reach gnuplot as
+// they are. stdin is /dev/null; stdout and stderr go to `log`. Returns gnuplot's exit status,
+// or -1 when it could not be started or did not exit normally (a signal).
+int run_gnuplot(const std::vector<std::string>& args, const std::filesystem::path& log) {
+  std::vector<std::string> words{"gnuplot"};
+  words.insert(words.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& word : words) argv.push_back(word.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  if (posix_spawn_file_actions_init(&actions) != 0) return -1;
+  const std::string log_path = log.string();
+  int rc = posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  if (rc == 0) rc = posix_spawn_file_actions_addopen(&actions, 1, log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  if (rc == 0) rc = posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  pid_t pid = -1;
+  if (rc == 0) rc = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) return -1;  // e.g. ENOENT: no gnuplot on PATH
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return -1;
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 class TempDir {
@@ -133,10 +171,7 @@ void render(const std::vector<Figure>& panels, int rows, int cols,
     write_file(script_path, script.str());
   }
   const auto log = dir.path() / "gnuplot.log";
-  const std::string command = "gnuplot " + quote(script_path.string()) + " > " +
-                              quote(log.string()) + " 2>&1";
-  const int status = std::system(command.c_str());
-  if (status != 0) {
+  if (run_gnuplot({script_path.string()}, log) != 0) {
     throw Error("gnuplot failed drawing " + png.string() + ": " + read_bytes(log));
   }
   const std::string bytes = read_bytes(drawn);
@@ -154,8 +189,15 @@ void render(const std::vector<Figure>& panels, int rows, int cols,
 }  // namespace
 
 bool available() {
+  // gnuplot exits non-zero on an unknown terminal; a missing gnuplot cannot be started.
   static const bool found = [] {
-    return std::system("echo 'set terminal pngcairo' | gnuplot > /dev/null 2>&1") == 0;
+    try {
+      TempDir dir;
+      write_file(dir.path() / "probe.gp", "set terminal pngcairo\n");
+      return run_gnuplot({(dir.path() / "probe.gp").string()}, dir.path() / "probe.log") == 0;
+    } catch (const Error&) {
+      return false;  // no temporary directory: no plots either
+    }
   }();
   return found;
 }
