@@ -33,6 +33,7 @@ suspension_target_defaults(suspension_closure)
 # The `suspension closure ...` and `suspension demo` commands.
 set_property(GLOBAL APPEND PROPERTY SUSPENSION_APP_SOURCES
   ${PROJECT_SOURCE_DIR}/libsuspension/src/app/closure_command.cpp
+  ${PROJECT_SOURCE_DIR}/libsuspension/src/app/closure_fit_command.cpp
   ${PROJECT_SOURCE_DIR}/libsuspension/src/app/demo_command.cpp)
 set_property(GLOBAL APPEND PROPERTY SUSPENSION_APP_LIBRARIES suspension_closure)
 
