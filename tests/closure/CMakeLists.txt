@@ -21,10 +21,11 @@ suspension_target_defaults(closure_c_api_c)
 add_test(NAME closure_c_api_c COMMAND closure_c_api_c)
 set_tests_properties(closure_c_api_c PROPERTIES LABELS closure TIMEOUT 30)
 
-# The commands: `suspension closure eval|fit|plot` and `suspension demo`.
+# The commands: `suspension closure eval|info|fit|plot` and `suspension demo` (its closure
+# stages, and its frac1d stage against `frac1d run`).
 add_test(NAME closure_commands
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/commands_test.sh $<TARGET_FILE:suspension>
-          ${CMAKE_CURRENT_BINARY_DIR}/commands)
-set_tests_properties(closure_commands PROPERTIES LABELS closure TIMEOUT 120)
+          ${CMAKE_CURRENT_BINARY_DIR}/commands $<TARGET_FILE:frac1d>)
+set_tests_properties(closure_commands PROPERTIES LABELS closure TIMEOUT 300)
 # ClosureFile.WhereItHoldsDefaults loads every shipped tables/*-closure.yaml.
 target_compile_definitions(closure_tests PRIVATE SUSPENSION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

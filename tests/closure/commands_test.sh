@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # The closure commands end to end: `suspension closure eval|fit|plot` and `suspension demo`.
-#   commands_test.sh <suspension executable> <scratch directory>
+#   commands_test.sh <suspension executable> <scratch directory> [<frac1d executable>]
 # Checks the acceptance numbers, that fit recovers the model a table was drawn from, that
 # every product exists (PNG signature when gnuplot is there), and that bad input fails
 # with exit status 1 and a message naming the bad key and value.
 set -euo pipefail
 exe="$1"
 work="$2"
+frac1d="${3:-}"
 rm -rf "$work"
 mkdir -p "$work"
 cd "$work"
@@ -145,8 +146,30 @@ out=$("$exe" demo --list)
 expect_in "$out" "regularization" "demo --list"
 expect_error "is not a demo stage" demo --only nothing -o demo2
 
+# demo's frac1d stage: frac1d's default run as a library call with the closure files named
+# (the shipped production closure; pd-campaign's fresh one when it ran): no frac1d process, so
+# a copy of the suspension executable alone in a directory runs it.
+mkdir -p alone
+cp "$exe" alone/suspension
+out=$(alone/suspension demo -o demo-frac1d --only frac1d)
+expect_in "$out" "demo done" "demo --only frac1d finishes"
+expect_in "$out" "frac1d closure file: .*/production-closure.yaml" "demo names the shipped closure"
+for f in frac1d-demo.h5 frac1d-demo.txt; do
+  [[ -s demo-frac1d/$f ]] || fail "demo: $f missing"
+done
+production=$(sed -n 's/^frac1d closure file: \(.*production-closure.yaml\)$/\1/p' <<<"$out")
+if [[ -n "$frac1d" && -n "$production" ]]; then
+  # the same runs as `frac1d run --closure <that file>`: the summary tables agree, wall times aside
+  mkdir -p no-tables
+  "$frac1d" run -o frac1d-run.h5 --tables no-tables --closure "$production" > frac1d-run.log
+  strip_wall() { sed -E 's/ +[0-9.]+$//' "$1"; }
+  diff <(strip_wall frac1d-run.txt) <(strip_wall demo-frac1d/frac1d-demo.txt) ||
+    fail "demo's frac1d stage differs from frac1d run --closure $production"
+fi
+
 if echo 'set terminal pngcairo' | gnuplot > /dev/null 2>&1; then
-  for png in kd-fit.png all.png files.png overlay.png demo/closure-fit.png demo/regularization.png; do
+  for png in kd-fit.png all.png files.png overlay.png demo/closure-fit.png demo/regularization.png \
+             demo-frac1d/frac1d-demo-history.png demo-frac1d/frac1d-demo-profiles.png; do
     is_png "$png" || fail "$png is not a PNG"
   done
 else

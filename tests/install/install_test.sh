@@ -1,10 +1,14 @@
 #!/usr/bin/env bash
 # install_test.sh BUILD_DIR WORK_DIR CMAKE CC CXX SOURCE_DIR [CONFIG [PYTHON [FC]]]
-# Installs BUILD_DIR into WORK_DIR/prefix, moves it to WORK_DIR/moved (relocatability), and
-# builds and runs a CMake consumer, a pkg-config C consumer and the installed command
-# against the moved tree only; with PYTHON, the installed Python module `suspension` (pytest,
-# test_python.py); with FC, a Fortran program built with exactly
+# Installs BUILD_DIR into WORK_DIR/prefix, moves it to WORK_DIR/moved (relocatability), checks
+# that only the targets a user can use are exported (closure, fortran, common), and builds
+# and runs against the moved tree only: a CMake consumer, a pkg-config C consumer, the
+# installed command, and frac1d built alone from its folder (cmake -S frac1d
+# -DCMAKE_PREFIX_PATH=<prefix>: installed targets only), whose run must match the installed
+# frac1d's; with PYTHON, the installed Python module `suspension` (pytest, test_python.py);
+# with FC, a Fortran program built with exactly
 #   gfortran prog.f90 $(pkg-config --cflags --libs suspension-fortran)
+# SOURCE_DIR is tests/install of the source tree.
 set -euo pipefail
 build="$1" work="$2" cmake="$3" cc="$4" cxx="$5" here="$6" config="${7:-}" python="${8:-}" fc="${9:-}"
 rm -rf "$work"
@@ -19,12 +23,25 @@ prefix="$work/moved"
 libdir=$(dirname "$(find "$prefix" -name 'libsuspension_closure.so' | head -1)")
 [[ -n "$libdir" ]] || { echo "libsuspension_closure.so not installed" >&2; exit 1; }
 for f in include/suspension/closure.h include/suspension/closure.hpp include/suspension/fit.hpp \
-         include/suspension/closure_export.h include/suspension/common/error.hpp bin/suspension; do
+         include/suspension/closure_export.h include/suspension/common/error.hpp \
+         include/suspension/common/hdf5.hpp include/suspension/common/yaml_reader.hpp \
+         include/suspension/common/plot.hpp include/suspension/common/atomic_file.hpp \
+         include/suspension/version.hpp bin/suspension bin/frac1d; do
   [[ -e "$prefix/$f" ]] || { echo "not installed: $f" >&2; exit 1; }
 done
 config_file=$(find "$prefix" -name suspensionConfig.cmake | head -1)
 pc_file=$(find "$prefix" -name suspension.pc | head -1)
 [[ -n "$config_file" && -n "$pc_file" ]] || { echo "CMake package or suspension.pc missing" >&2; exit 1; }
+
+step "exported targets: only those a user can use"
+exported=$(cat "$(dirname "$config_file")"/suspension*Targets.cmake | \
+           sed -n 's/^add_library(suspension::\([a-z_]*\) .*/\1/p' | sort | tr '\n' ' ')
+echo "exported: $exported"
+case "$exported" in
+  "closure common "|"closure common fortran ") ;;
+  *) echo "the package exports targets a user cannot use (allowed: closure, common, fortran): $exported" >&2
+     exit 1 ;;
+esac
 
 step "CMake consumer: find_package(suspension CONFIG REQUIRED)"
 "$cmake" -S "$here/consumer" -B consumer-build -DCMAKE_BUILD_TYPE=Release \
@@ -73,6 +90,30 @@ YAML
 step "installed command: closure info"
 "$prefix/bin/suspension" closure info "$work/ranged-closure.yaml" | tee info.txt
 grep -q "valid range" info.txt && grep -q "2D" info.txt || { echo "closure info incomplete" >&2; exit 1; }
+
+step "frac1d alone: cmake -S frac1d -B build-frac1d -DCMAKE_PREFIX_PATH=$prefix"
+root="$(cd "$here/../.." && pwd)"
+"$cmake" -S "$root/frac1d" -B build-frac1d -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix" \
+  -DCMAKE_C_COMPILER="$cc" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF \
+  > frac1d-configure.log
+"$cmake" --build build-frac1d -j"$(nproc)" --target frac1d > frac1d-build.log
+# Installed targets only: no compile or link line names the project's sources or build tree.
+if grep -rlE -e "$root/libsuspension|$build/(lib|generated)/" build-frac1d/CMakeFiles --include='*.make' \
+     --include='link.txt' --include='*.rsp'; then
+  echo "frac1d built alone uses the project's tree, not only the installed package (files above)" >&2
+  exit 1
+fi
+# The same program as the installed frac1d: the same scene gives the same output (the CVODE
+# statistics, the summary table), the wall times aside.
+strip_wall() { sed -E -e 's/; [0-9.e+-]+ s wall//' -e 's/ +[0-9.]+$//' -e '/^frac1d: wrote /d'; }
+mkdir -p alone installed
+(cd alone && "$work/build-frac1d/bin/frac1d" run "$root/frac1d/scenes/nordgren.yaml" -o r.h5 --no-plots) \
+  | strip_wall > alone.txt
+(cd installed && "$prefix/bin/frac1d" run "$root/frac1d/scenes/nordgren.yaml" -o r.h5 --no-plots) \
+  | strip_wall > installed.txt
+diff alone.txt installed.txt || { echo "frac1d built alone differs from the installed frac1d" >&2; exit 1; }
+grep -q "CVODE BDF" alone.txt || { echo "frac1d alone: no run reported" >&2; exit 1; }
+[[ -s alone/r.h5 ]] || { echo "frac1d alone wrote no result file" >&2; exit 1; }
 
 if [[ -n "$python" ]]; then
   step "Python module from the install tree: $python -m pytest"

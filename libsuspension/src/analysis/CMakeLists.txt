@@ -24,7 +24,3 @@ target_include_directories(suspension_analysis PUBLIC
 target_link_libraries(suspension_analysis PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen>)
 suspension_target_defaults(suspension_analysis)
 
-install(TARGETS suspension_analysis EXPORT suspensionTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY ${SUSPENSION_INCLUDE_DIR}/suspension/analysis
-  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/suspension)

@@ -9,12 +9,11 @@ add_executable(suspension main.cpp command.cpp ${app_sources})
 target_include_directories(suspension PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(suspension PRIVATE ${app_libraries} suspension::common CLI11::CLI11)
 suspension_target_defaults(suspension)
-# `suspension demo` finds the shipped closures of the source tree (tables/) and runs
-# the frac1d executable built next to it.
+# `suspension demo` names the shipped production closure of the source tree (tables/, or
+# the installed share/suspension/tables) and runs frac1d's default run as a library call
+# (frac1d/include/suspension/frac1d/default_run.hpp): no frac1d executable, no shell.
 target_compile_definitions(suspension PRIVATE SUSPENSION_SOURCE_TABLES="${PROJECT_SOURCE_DIR}/tables")
-if(TARGET frac1d)
-  add_dependencies(suspension frac1d)
-endif()
+target_link_libraries(suspension PRIVATE suspension::frac1d_io)
 if(SUSPENSION_INSTALL)
   install(TARGETS suspension RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

@@ -7,9 +7,10 @@
 // Stages now:
 //   pd-campaign     a small PD campaign (embedded scene: src/campaign, demo_campaign_scene):
 //                   mu_s/mu0 over c by particle dynamics, its fits, Fig. 3, its closure.
-//   frac1d          the frac1d demo (the `frac1d` executable next to this one): the embedded
-//                   pad-then-slurry PKN treatment once per closure, with the closure just
-//                   fitted by pd-campaign and the shipped production closure from tables/.
+//   frac1d          frac1d's default run as a library call (frac1d::run_default): the embedded
+//                   pad-then-slurry PKN treatment once per closure, with the shipped production
+//                   closure (tables/production-closure.yaml) and the one just fitted by
+//                   pd-campaign passed explicitly.
 //   closure-fit     a SYNTHETIC mu_r(c) table (Maron-Pierce with the paper's c* = 0.77,
 //                   c = 0 ... 0.6, 4 % Gaussian noise, fixed seed: a stand-in for the
 //                   simulated table until the campaign produces one), fitted by all models,
@@ -22,11 +23,11 @@
 #include <suspension/common/error.hpp>
 #include <suspension/common/plot.hpp>
 #include <suspension/fit.hpp>
+#include <suspension/frac1d/default_run.hpp>
 #include <suspension/version.hpp>
 
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -238,54 +239,39 @@ void pd_campaign_stage(DemoContext& context) {
 
 // ---- stage frac1d -----------------------------------------------------------------
 
-// The shipped production closures: tables/*-closure.yaml in the source tree this binary
-// was built from, or in the installed share/suspension/tables.
-std::vector<fs::path> shipped_closures() {
-  std::vector<fs::path> found;
+// The shipped production closure, named: tables/production-closure.yaml of the source tree
+// this binary was built from, or of the installed share/suspension/tables. Empty when
+// neither exists.
+fs::path shipped_closure() {
   const fs::path self = fs::read_symlink("/proc/self/exe");
   for (const fs::path& dir : {fs::path(SUSPENSION_SOURCE_TABLES),
                               self.parent_path().parent_path() / "share/suspension/tables"}) {
     std::error_code error;
-    if (!fs::is_directory(dir, error)) continue;
-    for (const auto& entry : fs::directory_iterator(dir, error)) {
-      const std::string name = entry.path().filename().string();
-      if (name.size() > 13 && name.substr(name.size() - 13) == "-closure.yaml") {
-        found.push_back(entry.path());
-      }
-    }
-    if (!found.empty()) break;
+    const fs::path file = dir / "production-closure.yaml";
+    if (fs::is_regular_file(file, error)) return file;
   }
-  std::sort(found.begin(), found.end());
-  return found;
+  return {};
 }
 
-std::string shell_quote(const std::string& text) {
-  std::string out = "'";
-  for (char ch : text) out += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
-  return out + "'";
-}
-
+// frac1d's default run (frac1d::run_default), called as a library with its closure files
+// passed explicitly: the shipped production closure and the one pd-campaign just fitted.
 void frac1d_stage(DemoContext& context) {
-  const fs::path frac1d = fs::read_symlink("/proc/self/exe").parent_path() / "frac1d";
-  if (!fs::exists(frac1d)) throw Error("the frac1d executable is not next to suspension: " + frac1d.string());
-  std::string command = shell_quote(frac1d.string()) + " run -o " +
-                        shell_quote((context.output / "frac1d-demo.h5").string());
-  std::vector<fs::path> closures = shipped_closures();
-  if (!context.fresh_closure.empty()) closures.push_back(context.fresh_closure);
-  for (const fs::path& file : closures) command += " --closure " + shell_quote(fs::absolute(file).string());
+  std::vector<fs::path> closures;
+  if (const fs::path shipped = shipped_closure(); !shipped.empty()) closures.push_back(shipped);
+  if (!context.fresh_closure.empty()) closures.push_back(fs::absolute(context.fresh_closure));
   if (closures.empty()) std::printf("(no fitted closure found: frac1d runs its built-in laws only)\n");
-  std::printf("$ %s\n", command.c_str());
+  for (const fs::path& file : closures) std::printf("frac1d closure file: %s\n", file.c_str());
   std::fflush(stdout);
-  const int status = std::system(command.c_str());
-  if (status != 0) throw Error("frac1d failed (status " + std::to_string(status) + "): " + command);
-  for (const char* name : {"frac1d-demo.h5", "frac1d-demo.txt"}) {
-    if (fs::exists(context.output / name)) context.made("frac1d result (all closures)", context.output / name);
+  frac1d::RunOptions options;
+  options.output = context.output / "frac1d-demo.h5";
+  const frac1d::RunOutcome outcome = frac1d::run_default({}, closures, options);
+  std::fflush(stdout);
+  if (outcome.status != 0) {
+    throw Error("frac1d: a run of the default scene failed (status " + std::to_string(outcome.status) +
+                "; what was computed is in " + options.output.string() + ")");
   }
-  for (const auto& entry : fs::directory_iterator(context.output)) {
-    const std::string name = entry.path().filename().string();
-    if (name.rfind("frac1d-demo", 0) == 0 && entry.path().extension() == ".png") {
-      context.made("frac1d plot", entry.path());
-    }
+  for (const fs::path& file : outcome.written) {
+    context.made(file.extension() == ".png" ? "frac1d plot" : "frac1d result (all closures)", file);
   }
 }
 

@@ -55,9 +55,3 @@ set_property(GLOBAL APPEND PROPERTY SUSPENSION_APP_SOURCES
   ${PROJECT_SOURCE_DIR}/libsuspension/src/app/campaign_command.cpp)
 set_property(GLOBAL APPEND PROPERTY SUSPENSION_APP_LIBRARIES suspension_campaign)
 
-if(SUSPENSION_INSTALL)
-  install(TARGETS suspension_campaign EXPORT suspensionTargets
-    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-  install(DIRECTORY ${SUSPENSION_INCLUDE_DIR}/suspension/campaign
-    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/suspension)
-endif()

@@ -46,9 +46,3 @@ foreach(method pd sph)
   endif()
 endforeach()
 
-if(SUSPENSION_INSTALL)
-  install(TARGETS suspension_channel EXPORT suspensionTargets
-    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-  install(DIRECTORY ${SUSPENSION_INCLUDE_DIR}/suspension/channel
-    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/suspension)
-endif()

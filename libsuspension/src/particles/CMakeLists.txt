@@ -14,9 +14,3 @@ target_include_directories(suspension_particles PUBLIC
 # suspension_common is internal (not installed): linked only in the build tree.
 target_link_libraries(suspension_particles PUBLIC OpenMP::OpenMP_CXX PRIVATE $<BUILD_INTERFACE:suspension_common>)
 suspension_target_defaults(suspension_particles)
-if(SUSPENSION_INSTALL)
-  install(TARGETS suspension_particles EXPORT suspensionTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-endif()
-if(SUSPENSION_INSTALL)
-  install(DIRECTORY ${SUSPENSION_INCLUDE_DIR}/suspension/particles DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/suspension)
-endif()

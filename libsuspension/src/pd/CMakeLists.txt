@@ -21,9 +21,3 @@ suspension_target_defaults(suspension_pd)
 # fully inlined; GCC's note that a 32-byte vector argument would change the ABI without
 # AVX does not apply (no such call is emitted).
 set_source_files_properties(particle_dynamics.cpp PROPERTIES COMPILE_OPTIONS -Wno-psabi)
-if(SUSPENSION_INSTALL)
-  install(TARGETS suspension_pd EXPORT suspensionTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-endif()
-if(SUSPENSION_INSTALL)
-  install(DIRECTORY ${SUSPENSION_INCLUDE_DIR}/suspension/pd DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/suspension)
-endif()

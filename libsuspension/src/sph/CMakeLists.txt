@@ -28,9 +28,6 @@ target_link_libraries(suspension_sph
 suspension_target_defaults(suspension_sph)
 # sqrt without the errno branch in the pair loops (arguments are sums of squares, never < 0).
 target_compile_options(suspension_sph PRIVATE -fno-math-errno)
-if(SUSPENSION_INSTALL)
-  install(TARGETS suspension_sph EXPORT suspensionTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-endif()
 
 # Benchmark and stability scan (not tests; libsuspension/bench/sph, README.md "speed").
 foreach(tool sph_throughput sph_timestep_scan)
