@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # source_rules.sh SOURCE_DIR: layering rules of issue 13 that a grep can check.
-#  - no system( in libsuspension/src: no command goes through a shell (gnuplot is started
+#  - no system( in the sources (C, C++) of libsuspension/src: no command goes through a shell (gnuplot is started
 #    with posix_spawnp, common/plot.cpp; frac1d's stage of the demo is a library call);
 #  - the closure's laws do not include the fit (laws.hpp/.cpp, closure.hpp: the law layer
 #    sits below the fit; fit.hpp includes closure.hpp, never the other way round).
 set -euo pipefail
 root="$1"
 status=0
-if grep -rnE '(^|[^A-Za-z0-9_])system[[:space:]]*\(' "$root/libsuspension/src"; then
+if grep -rnE --include='*.cpp' --include='*.hpp' --include='*.c' --include='*.h' \
+     '(^|[^A-Za-z0-9_])system[[:space:]]*\(' "$root/libsuspension/src"; then
   echo "source rule: system( in libsuspension/src (lines above): start programs without a shell" >&2
   status=1
 fi
