@@ -14,7 +14,7 @@
 #include <cmath>
 #include <random>
 
-#include "temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
@@ -94,7 +94,7 @@ TEST(ConcentrationAxis, MeasuredScaledFromBelowOrAboveAndNominal) {
 // not on the nominal one (c* = 0.77 / 1.2); the closure file says which axis, and its valid
 // range is the span of the fitted c_eff.
 TEST(ErrorBudget, TheEffectiveAxisRecoversTheLawAndTheFileSaysSo) {
-  campaign_test::TempDir dir("budget-axis");
+  test_support::TempDir dir("budget-axis");
   auto scene = scene_named("axis", dir.path());
   const auto records = effective_records(1.2, 1.0, 0.4, 7);  // no c_eff at 0.4-0.5: scaled
   const auto table = campaign::build_table(scene, records, records.size());
@@ -122,7 +122,7 @@ TEST(ErrorBudget, TheEffectiveAxisRecoversTheLawAndTheFileSaysSo) {
 // systematic of 4% of mu_r at the compared points, interpolated through 0 at c = 0, and a
 // parameter systematic equal to the c* change of the law refitted 4% higher.
 TEST(ErrorBudget, AComparisonCampaignBecomesASystematicOfTheRowsAndTheParameters) {
-  campaign_test::TempDir dir("budget-compare");
+  test_support::TempDir dir("budget-compare");
   // The other campaign: mu_r x 1.04, compared at c = 0.1, 0.3, 0.5 only.
   auto other_scene = scene_named("other", dir.path());
   auto other = effective_records(1.2, 1.04, 1.0, 11);

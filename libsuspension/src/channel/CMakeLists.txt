@@ -24,8 +24,8 @@ set_target_properties(suspension_channel PROPERTIES
 target_include_directories(suspension_channel PUBLIC
   $<BUILD_INTERFACE:${SUSPENSION_INCLUDE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-# suspension::common is internal (not installed), and HDF5/OpenMP are not found by the
-# package config: all three are build-tree-only link dependencies.
+# The engine libraries are not installed (cmake/README.md): suspension_common, HDF5 and OpenMP
+# are build-tree link dependencies.
 target_link_libraries(suspension_channel
   PUBLIC suspension::analysis
   PRIVATE $<BUILD_INTERFACE:suspension::common> $<BUILD_INTERFACE:hdf5::hdf5>
@@ -46,9 +46,3 @@ foreach(method pd sph)
   endif()
 endforeach()
 
-if(SUSPENSION_INSTALL)
-  install(TARGETS suspension_channel EXPORT suspensionTargets
-    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-  install(DIRECTORY ${SUSPENSION_INCLUDE_DIR}/suspension/channel
-    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/suspension)
-endif()

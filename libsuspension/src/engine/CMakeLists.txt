@@ -13,7 +13,3 @@ target_link_libraries(suspension_engine
   PRIVATE $<BUILD_INTERFACE:suspension_common>
           $<BUILD_INTERFACE:$<TARGET_NAME_IF_EXISTS:suspension_channel>>)
 suspension_target_defaults(suspension_engine)
-if(SUSPENSION_INSTALL)
-  install(TARGETS suspension_engine EXPORT suspensionTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-  install(DIRECTORY ${SUSPENSION_INCLUDE_DIR}/suspension/engine DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/suspension)
-endif()

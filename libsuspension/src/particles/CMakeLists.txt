@@ -12,12 +12,6 @@ add_library(suspension_particles STATIC
 add_library(suspension::particles ALIAS suspension_particles)
 target_include_directories(suspension_particles PUBLIC
   $<BUILD_INTERFACE:${SUSPENSION_INCLUDE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-# suspension_common is internal (not installed): linked only in the build tree.
+# The engine libraries are not installed (cmake/README.md): suspension_common is a build-tree link.
 target_link_libraries(suspension_particles PUBLIC OpenMP::OpenMP_CXX PRIVATE $<BUILD_INTERFACE:suspension_common>)
 suspension_target_defaults(suspension_particles)
-if(SUSPENSION_INSTALL)
-  install(TARGETS suspension_particles EXPORT suspensionTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-endif()
-if(SUSPENSION_INSTALL)
-  install(DIRECTORY ${SUSPENSION_INCLUDE_DIR}/suspension/particles DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/suspension)
-endif()

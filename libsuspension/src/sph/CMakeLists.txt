@@ -18,7 +18,7 @@ set_target_properties(suspension_sph PROPERTIES POSITION_INDEPENDENT_CODE ON EXP
 target_include_directories(suspension_sph PUBLIC
   $<BUILD_INTERFACE:${SUSPENSION_INCLUDE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # suspension_channel comes after sph in libsuspension/CMakeLists.txt: named by generator
-# expression (as src/pd does); suspension_common is internal (build tree only).
+# expression (as src/pd does); suspension_common is a build-tree link (cmake/README.md).
 target_link_libraries(suspension_sph
   PUBLIC suspension_particles suspension_rigid suspension_engine suspension_pd OpenMP::OpenMP_CXX
   PRIVATE $<BUILD_INTERFACE:suspension_common>
@@ -26,9 +26,6 @@ target_link_libraries(suspension_sph
 suspension_target_defaults(suspension_sph)
 # sqrt without the errno branch in the pair loops (arguments are sums of squares, never < 0).
 target_compile_options(suspension_sph PRIVATE -fno-math-errno)
-if(SUSPENSION_INSTALL)
-  install(TARGETS suspension_sph EXPORT suspensionTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-endif()
 
 # Benchmark and stability scan (not tests; libsuspension/bench/sph, README.md "speed").
 foreach(tool sph_throughput sph_timestep_scan)
