@@ -162,7 +162,8 @@ if [[ -n "$frac1d" && -n "$production" ]]; then
   # the same runs as `frac1d run --closure <that file>`: the summary tables agree, wall times aside
   mkdir -p no-tables
   "$frac1d" run -o frac1d-run.h5 --tables no-tables --closure "$production" > frac1d-run.log
-  strip_wall() { sed -E 's/ +[0-9.]+$//' "$1"; }
+  # the wall-time column is the last but one (after it: c>valid %)
+  strip_wall() { sed -E 's/ +[0-9.]+( +[0-9.e+-]+)$/\1/' "$1"; }
   diff <(strip_wall frac1d-run.txt) <(strip_wall demo-frac1d/frac1d-demo.txt) ||
     fail "demo's frac1d stage differs from frac1d run --closure $production"
 fi

@@ -7,8 +7,12 @@
 set -euo pipefail
 root="$1"
 status=0
-if grep -rnE --include='*.cpp' --include='*.hpp' --include='*.c' --include='*.h' \
-     '(^|[^A-Za-z0-9_])system[[:space:]]*\(' "$root/libsuspension/src"; then
+# Line comments are left out ("the channel system (...)" is prose, not a call).
+found=0
+while IFS= read -r -d '' f; do
+  if sed 's|//.*||' "$f" | grep -nE '(^|[^A-Za-z0-9_])system[[:space:]]*\(' | sed "s|^|$f:|"; then found=1; fi
+done < <(find "$root/libsuspension/src" \( -name '*.cpp' -o -name '*.hpp' -o -name '*.c' -o -name '*.h' \) -print0)
+if [[ $found -eq 1 ]]; then
   echo "source rule: system( in libsuspension/src (lines above): start programs without a shell" >&2
   status=1
 fi

@@ -105,7 +105,7 @@ if grep -rlE -e "$root/libsuspension|$build/(lib|generated)/" build-frac1d/CMake
 fi
 # The same program as the installed frac1d: the same scene gives the same output (the CVODE
 # statistics, the summary table), the wall times aside.
-strip_wall() { sed -E -e 's/; [0-9.e+-]+ s wall//' -e 's/ +[0-9.]+$//' -e '/^frac1d: wrote /d'; }
+strip_wall() { sed -E -e 's/; [0-9.e+-]+ s wall//' -e 's/ +[0-9.]+( +[0-9.e+-]+)$/\1/' -e '/^frac1d: wrote /d'; }
 mkdir -p alone installed
 (cd alone && "$work/build-frac1d/bin/frac1d" run "$root/frac1d/scenes/nordgren.yaml" -o r.h5 --no-plots) \
   | strip_wall > alone.txt
