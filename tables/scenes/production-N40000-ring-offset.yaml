@@ -14,6 +14,7 @@ max_steps: 3300000
 threads_per_run: 1
 checkpoint_interval: 300
 base:
+  sample_interval: 200     # steps between samples (1.5 model time: dt halves at 4e4); see tables/README.md "Session 9"
   placement: packed
   ring_offset: -0.5
 output_directory: ..
