@@ -8,6 +8,7 @@
 
 #include <cmath>
 
+#include "estimator.hpp"
 #include "mock_simulation.hpp"
 #include "test_support.hpp"
 
@@ -22,6 +23,52 @@ namespace {
 double ar1_relative_error(double phi, double w, double relative_sigma) {
   const double g = (1 + phi) / (1 - phi) - 2 * phi * (1 - std::pow(phi, w)) / (w * (1 - phi) * (1 - phi));
   return relative_sigma * std::sqrt(g / w);
+}
+
+// The flux-mode floor in the run's own estimates (estimator.hpp): a PD or SPH channel
+// (ChannelConstants::flux_mode_floor) whose blocking estimate of tau_int lies below
+// rho_s L^2 / (12 mu_s) reports the floor, its errors of v_av, mu_s and Re raised by
+// sqrt(floor / estimate) and its effective samples lowered by estimate / floor (the stderr
+// of a mean is sqrt(2 tau_int var / T)); the estimate is kept. A longer estimate, or a test
+// double without the flag, is left alone. Exact arithmetic: 1e-12.
+TEST(ChannelEstimates, TheFluxModeFloorRaisesTheErrorsOfAShortCorrelationTime) {
+  channel::ChannelConstants c;
+  c.density = 1.5;
+  c.length = 40.0;
+  c.flux_mode_floor = true;
+  channel::Estimates e;
+  e.viscosity = 2.0;  // floor = 1.5 * 1600 / 24 = 100
+  e.viscosity_stderr = 0.02;
+  e.v_av_stderr = 0.003;
+  e.reynolds_stderr = 0.5;
+  e.effective_samples = 80.0;
+  e.correlation_time = 25.0;
+  auto floored = e;
+  channel::apply_flux_mode_floor(floored, c);
+  EXPECT_NEAR(floored.correlation_time_floor, 100.0, 1e-12);
+  EXPECT_NEAR(floored.correlation_time_estimate, 25.0, 1e-12);
+  EXPECT_NEAR(floored.correlation_time, 100.0, 1e-12);
+  EXPECT_NEAR(floored.error_scale, 2.0, 1e-12);
+  EXPECT_NEAR(floored.viscosity_stderr, 0.04, 1e-12);
+  EXPECT_NEAR(floored.v_av_stderr, 0.006, 1e-12);
+  EXPECT_NEAR(floored.reynolds_stderr, 1.0, 1e-12);
+  EXPECT_NEAR(floored.effective_samples, 20.0, 1e-12);
+
+  auto longer = e;
+  longer.correlation_time = 150.0;
+  channel::apply_flux_mode_floor(longer, c);
+  EXPECT_NEAR(longer.correlation_time, 150.0, 0.0);
+  EXPECT_NEAR(longer.correlation_time_floor, 100.0, 1e-12);
+  EXPECT_EQ(longer.error_scale, 1.0);
+  EXPECT_EQ(longer.viscosity_stderr, 0.02);
+
+  auto mock = e;
+  c.flux_mode_floor = false;
+  channel::apply_flux_mode_floor(mock, c);
+  EXPECT_EQ(mock.correlation_time, 25.0);
+  EXPECT_EQ(mock.correlation_time_estimate, 25.0);
+  EXPECT_TRUE(std::isnan(mock.correlation_time_floor));
+  EXPECT_EQ(mock.viscosity_stderr, 0.02);
 }
 
 TEST(ErrorVsTime, MatchesTheAnalyticErrorOfAnAr1Series) {

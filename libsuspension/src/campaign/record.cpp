@@ -100,7 +100,15 @@ RunRecord read_run_record(const std::filesystem::path& result, const RunSpec& sp
 
   if (r.discs == 0 && !std::isfinite(r.effective_concentration)) r.effective_concentration = 0.0;
 
-  apply_hydrodynamic_floor(r);
+  if (f.exists("/result/correlation_time_estimate")) {
+    // The run applied the flux-mode floor itself (ChannelConstants::flux_mode_floor): its
+    // correlation_time and errors are already the floored ones.
+    r.correlation_time_estimate = f.read_scalar("/result/correlation_time_estimate");
+    r.correlation_time_hydrodynamic = scalar_or_nan(f, "/result/correlation_time_floor");
+    r.error_scale = scalar_or_nan(f, "/result/error_scale");
+  } else {
+    apply_hydrodynamic_floor(r);  // a result file of a binary before the run-side floor
+  }
 
   const auto time = f.read_doubles("/series/time");
   const auto v = f.read_doubles("/series/v_av");

@@ -20,6 +20,28 @@ namespace {
 constexpr std::int64_t min_profile_blocks = 16;
 }  // namespace
 
+void apply_flux_mode_floor(Estimates& e, const ChannelConstants& constants) {
+  e.correlation_time_estimate = e.correlation_time;
+  e.error_scale = 1;
+  if (!constants.flux_mode_floor || !(std::isfinite(e.viscosity) && e.viscosity > 0) ||
+      !(constants.density > 0 && constants.length > 0)) {
+    return;
+  }
+  const double floor = constants.density * constants.length * constants.length / (12.0 * e.viscosity);
+  e.correlation_time_floor = floor;
+  const double estimate = e.correlation_time;
+  // Without a finite positive estimate there is no error to scale (error_reliable says so).
+  if (!(std::isfinite(estimate) && estimate > 0) || estimate >= floor) return;
+  // stderr^2 = 2 tau_int var / T: the errors grow as sqrt(tau_int), the effective samples
+  // T / (2 tau_int) fall as 1 / tau_int.
+  e.error_scale = std::sqrt(floor / estimate);
+  e.correlation_time = floor;
+  e.v_av_stderr *= e.error_scale;
+  e.viscosity_stderr *= e.error_scale;
+  e.reynolds_stderr *= e.error_scale;
+  e.effective_samples *= estimate / floor;
+}
+
 Estimates estimate_from_series(const Series& series, const ChannelConstants& constants,
                                double sample_time) {
   Estimates e;
@@ -79,6 +101,7 @@ Estimates estimate_from_series(const Series& series, const ChannelConstants& con
     e.reynolds = constants.density * velocity.mean * constants.length / mu.value;
     e.reynolds_stderr = 2 * e.reynolds * velocity.standard_error / velocity.mean;
   }
+  apply_flux_mode_floor(e, constants);
   return e;
 }
 

@@ -15,6 +15,12 @@
 
 namespace suspension::channel {
 
+// The flux-mode floor of tau_int (ChannelConstants::flux_mode_floor): where the blocking
+// estimate of v_av's correlation time lies below rho_s L^2 / (12 mu_s), the floor replaces
+// it and the errors of v_av, mu_s and Re grow by sqrt(floor / estimate); the estimate is
+// kept in correlation_time_estimate. Called by estimate_from_series.
+void apply_flux_mode_floor(Estimates& e, const ChannelConstants& constants);
+
 // The series part: steady window, v_av, eq. (5), temperature, Reynolds number.
 // `sample_time`: simulation time between samples. Fewer than 16 samples: not steady.
 Estimates estimate_from_series(const Series& series, const ChannelConstants& constants,

@@ -99,6 +99,17 @@ std::string summary(const RunOutcome& o) {
          std::to_string(e.steady_samples) + " steady samples, " + format("%.1f", e.effective_samples) +
          " independent\n";
   }
+  if (std::isfinite(e.correlation_time)) {
+    s += "  tau_int of v_av = " + format("%.4g", e.correlation_time) + " model time";
+    if (e.error_scale > 1) {
+      s += " (the flux-mode floor rho_s L^2 / (12 mu_s); the blocking estimate " +
+           format("%.4g", e.correlation_time_estimate) + " lies below it: errors of v_av, mu_s, Re x " +
+           format("%.3g", e.error_scale) + ")";
+    } else if (std::isfinite(e.correlation_time_floor)) {
+      s += " (blocking; the flux-mode floor is " + format("%.4g", e.correlation_time_floor) + ")";
+    }
+    s += "\n";
+  }
   if (std::isfinite(e.viscosity)) {
     s += "  mu_s (eq. 5)    = " + format("%.6g", e.viscosity) + " +- " + format("%.3g", e.viscosity_stderr) + " (" +
          format("%.2f", 100 * e.viscosity_stderr / e.viscosity) + "%" +

@@ -163,7 +163,14 @@ void write_results(h5::File& f, const ResultContent& c) {
   f.write_scalar(r + "/steady_start_wall_time", e.steady_start_wall, "s (wall clock of computing)");
   f.write_scalar(r + "/relaxation_time", e.relaxation_time,
                  "model time (tau of v_av = v_inf + A exp(-t/tau))");
-  f.write_scalar(r + "/correlation_time", e.correlation_time, "model time (integrated autocorrelation time of v_av)");
+  f.write_scalar(r + "/correlation_time", e.correlation_time,
+                 "model time (integrated autocorrelation time of v_av: max(blocking estimate, flux-mode floor))");
+  f.write_scalar(r + "/correlation_time_estimate", e.correlation_time_estimate,
+                 "model time (blocking estimate of the integrated autocorrelation time of v_av)");
+  f.write_scalar(r + "/correlation_time_floor", e.correlation_time_floor,
+                 "model time (flux-mode floor rho_s L^2 / (12 mu_s); NaN: none)");
+  f.write_scalar(r + "/error_scale", e.error_scale,
+                 "1 (sqrt(floor / estimate) by which the errors of v_av, mu_s, Re were raised; 1: not raised)");
   f.write_scalar(r + "/effective_samples", e.effective_samples, "1");
   f.write_scalar(r + "/steady_samples", static_cast<double>(e.steady_samples), "samples");
   const double reference = c.constants.reference_viscosity;

@@ -98,6 +98,7 @@ channel::ChannelConstants channel_constants(const ChannelSystem& s, double refer
   c.sound_speed = s.scale.sound_speed;
   c.time_unit = s.scale.time_unit;
   c.reference_viscosity = reference_viscosity;
+  c.flux_mode_floor = true;  // fluid between the two no-slip wall rows of the channel
   c.fluid_particles = static_cast<std::int64_t>(s.particles.count(Kind::fluid));
   c.discs = s.discs ? static_cast<std::int64_t>(s.discs->count()) : 0;
   c.particle_distance = s.scale.distance;

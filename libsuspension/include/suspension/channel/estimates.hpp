@@ -24,7 +24,11 @@ struct Estimates {
   std::int64_t steady_samples = 0;   // samples in the steady window
   double relaxation_time = nan;      // tau of the fit v_av = v_inf + A exp(-t/tau) (model time)
   bool relaxation_fit_valid = false; // tau inside the searched range and A above the noise
-  double correlation_time = nan;     // integrated autocorrelation time of v_av (model time)
+  double correlation_time = nan;     // integrated autocorrelation time of v_av (model time):
+                                     // max(blocking estimate, flux-mode floor)
+  double correlation_time_estimate = nan;  // the blocking estimate alone (model time)
+  double correlation_time_floor = nan;     // rho_s L^2 / (12 mu_s) (model time; NaN: no floor)
+  double error_scale = 1;            // sqrt(floor / estimate) where the floor set the errors, else 1
   double effective_samples = nan;    // steady_samples / statistical inefficiency
   double v_av = nan, v_av_stderr = nan;             // mean over the steady window
   double density = nan;                             // rho_s, eq. (5)

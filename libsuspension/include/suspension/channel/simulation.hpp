@@ -60,6 +60,11 @@ struct ChannelConstants {
   double particle_distance = 0;  // a (the equilibrium distance of eq. 6 at this resolution)
   double disc_radius = 0;        // nominal R (c = pi R^2 N_p / L^2); 0 without discs
   double disc_ring_radius = 0;   // radius of the outer ring of members, R + ring_offset
+  // The flow is a fluid between two no-slip walls (PD, SPH): v_av is then the channel's flux
+  // mode, whose integrated autocorrelation time cannot fall below rho_s L^2 / (12 mu_s)
+  // (src/channel/README.md, "The error of v_av"); the driver keeps the run's error from
+  // falling below what that floor allows. A test double without this physics leaves it off.
+  bool flux_mode_floor = false;
 };
 
 // Positions for a picture or an H5MD snapshot.
