@@ -28,6 +28,8 @@ target_link_libraries(suspension_sph
 suspension_target_defaults(suspension_sph)
 # sqrt without the errno branch in the pair loops (arguments are sums of squares, never < 0).
 target_compile_options(suspension_sph PRIVATE -fno-math-errno)
+# The channel's four-pair passes (pair_loops.hpp, namespace lanes) are instantiated here.
+set_source_files_properties(sph_simulation.cpp PROPERTIES COMPILE_OPTIONS -Wno-psabi)
 
 # Benchmark and stability scan (not tests; libsuspension/bench/sph, README.md "speed").
 foreach(tool sph_throughput sph_timestep_scan)

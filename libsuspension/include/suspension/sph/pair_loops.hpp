@@ -28,12 +28,15 @@
 #include <suspension/sph/core_potential.hpp>
 #include <suspension/sph/lucy_kernel.hpp>
 #include <suspension/sph/monaghan_viscosity.hpp>
+#include <suspension/particles/simd.hpp>
 
 #include <omp.h>
 
 #include <cmath>
 #include <cstddef>
+#include <concepts>
 #include <cstdint>
+#include <type_traits>
 
 namespace suspension::sph {
 
@@ -91,6 +94,235 @@ struct FluidView {
   const double* pressure_term = nullptr;  // p / rho^2
 };
 
+// ------------------------------------------------------------- four pairs per evaluation
+// The two hot passes in the channel (fluid-fluid density and forces) evaluate four pairs
+// of a row at once (particles::Double4 lanes) and then add the four results one by one in
+// list order, exactly as the scalar loops do: every lane does the scalar loop's IEEE
+// operations in the scalar loop's order (correctly rounded +, -, *, /, sqrt; minimum
+// image by the same comparisons; selections are bitwise), neither build enables FMA, so
+// the sums are the scalar loops' bits (channel_engine_identity_tests). Compiled with AVX2
+// and chosen at run time; without AVX2 the scalar loops run (the four-lane form compiled
+// for baseline x86-64, two SSE2 registers per Double4, was slower than them). A row's
+// last 1-3 pairs go through one more evaluation whose unused lanes are the particle itself
+// (never added). The periodic test box keeps the scalar loops. Everything here is a
+// template, instantiated only where a channel pass is (src/sph/sph_simulation.cpp, compiled
+// with -Wno-psabi as PD's loop: everything is inlined, no 32-byte vector crosses a call).
+namespace lanes {
+using particles::Double4;
+using particles::Mask4;
+
+template <class V = Double4>
+[[gnu::always_inline]] inline V splat(double v) noexcept {
+  return V{v, v, v, v};
+}
+// mask ? a : b, bitwise (no arithmetic on the values).
+template <class V>
+  requires std::same_as<V, Double4>
+[[gnu::always_inline]] inline V blend(Mask4 mask, V a, V b) noexcept {
+  return reinterpret_cast<Double4>((reinterpret_cast<Mask4>(a) & mask) | (reinterpret_cast<Mask4>(b) & ~mask));
+}
+template <class V>
+  requires std::same_as<V, Double4>
+[[gnu::always_inline]] inline V sqrt4(V v) noexcept {
+  return V{std::sqrt(v[0]), std::sqrt(v[1]), std::sqrt(v[2]), std::sqrt(v[3])};
+}
+// ChannelBox::minimum_image lane by lane: d - L if d > L/2, d + L if d < -L/2.
+template <class V>
+  requires std::same_as<V, Double4>
+[[gnu::always_inline]] inline V minimum_image(V d, double length) noexcept {
+  const double half = 0.5 * length;
+  const V l = splat(length);
+  return blend(d > splat(half), d - l, blend(d < splat(-half), d + l, d));
+}
+// Neighbours k .. k+3 of row i; in a row's last, partial quad the lanes past its end are
+// i itself (distance 0; computed, never added).
+struct Quad {
+  std::size_t j[4];
+};
+[[gnu::always_inline]] inline Quad full_quad(const std::int32_t* neighbours, std::size_t k) noexcept {
+  return Quad{{static_cast<std::size_t>(neighbours[k]), static_cast<std::size_t>(neighbours[k + 1]),
+               static_cast<std::size_t>(neighbours[k + 2]), static_cast<std::size_t>(neighbours[k + 3])}};
+}
+[[gnu::always_inline]] inline Quad tail_quad(const std::int32_t* neighbours, std::size_t k, std::size_t used,
+                                             std::size_t i) noexcept {
+  return Quad{{static_cast<std::size_t>(neighbours[k]), used > 1 ? static_cast<std::size_t>(neighbours[k + 1]) : i,
+               used > 2 ? static_cast<std::size_t>(neighbours[k + 2]) : i, i}};
+}
+template <class V = Double4>
+[[gnu::always_inline]] inline V gather(const double* a, const Quad& q) noexcept {
+  return V{a[q.j[0]], a[q.j[1]], a[q.j[2]], a[q.j[3]]};
+}
+
+// The density pass's constants: w = m (sigma/h^2)(1 + 3q)(1 - q)^3, q = min(r/h, 1), as
+// mass * SmoothingKernel::value_clamped(r).
+template <class Unused = void>
+struct DensityLanes {
+  Double4 inv_h, one, three, scale, mass;
+  DensityLanes(const SmoothingKernel& kernel, double m)
+      : inv_h(splat(kernel.inv_support())), one(splat(1.0)), three(splat(3.0)), scale(splat(kernel.value_scale())),
+        mass(splat(m)) {}
+  template <class V>
+    requires std::same_as<V, Double4>
+  [[gnu::always_inline]] V weight(V dx, V dy) const noexcept {
+    const V r = sqrt4(dx * dx + dy * dy);
+    const V rq = r * inv_h;
+    const V q = blend(one < rq, one, rq);  // std::min(r / h, 1)
+    const V t = one - q;
+    return mass * (scale * (one + three * q) * t * t * t);
+  }
+};
+
+// rho += m w(r) over the fluid-fluid rows [first, last): both ends (add_density_team's
+// DensitySides::both, the channel image).
+template <class Unused = void>
+[[gnu::always_inline]] inline void density_rows4(const particles::PairList& list, std::size_t first, std::size_t last,
+                                                 double length, const double* __restrict px,
+                                                 const double* __restrict py, const SmoothingKernel& kernel,
+                                                 double mass, double* __restrict rho) {
+  const std::size_t* offsets = list.offsets.data();
+  const std::int32_t* neighbours = list.neighbours.data();
+  const DensityLanes<> lane(kernel, mass);
+  for (std::size_t i = first; i < last; ++i) {
+    const Double4 xi = splat(px[i]), yi = splat(py[i]);
+    double sum_i = 0.0;
+    std::size_t k = offsets[i];
+    const std::size_t end = offsets[i + 1];
+    for (; k + 4 <= end; k += 4) {
+      const Quad q = full_quad(neighbours, k);
+      const Double4 w = lane.weight(minimum_image(xi - gather(px, q), length), yi - gather(py, q));
+      sum_i += w[0];
+      rho[q.j[0]] += w[0];
+      sum_i += w[1];
+      rho[q.j[1]] += w[1];
+      sum_i += w[2];
+      rho[q.j[2]] += w[2];
+      sum_i += w[3];
+      rho[q.j[3]] += w[3];
+    }
+    if (k < end) {
+      const std::size_t used = end - k;
+      const Quad q = tail_quad(neighbours, k, used, i);
+      const Double4 w = lane.weight(minimum_image(xi - gather(px, q), length), yi - gather(py, q));
+      for (std::size_t m = 0; m < used; ++m) {
+        sum_i += w[m];
+        rho[q.j[m]] += w[m];
+      }
+    }
+    rho[i] += sum_i;
+  }
+}
+
+// The force pass's constants and SphPairLaw::force_over_r lane by lane: the kernel
+// gradient (SmoothingKernel::gradient_over_r of sqrt(r2)), MonaghanViscosity::term,
+// CorePotential::force_over_r, in their operations' order.
+template <class Unused = void>
+struct ForceLanes {
+  Double4 one, zero, inv_h, gscale, visc, eps, mm, core_a2, core_inv_a2, core_scale;
+  explicit ForceLanes(const SphPairLaw& law)
+      : one(splat(1.0)),
+        zero(splat(0.0)),
+        inv_h(splat(law.kernel.inv_support())),
+        gscale(splat(law.kernel.gradient_scale())),
+        visc(splat(-16.0 * law.viscosity.kinematic_viscosity())),
+        eps(splat(law.viscosity.regulariser())),
+        mm(splat(law.mass * law.mass)),
+        core_a2(splat(law.core.cutoff2())),
+        core_inv_a2(splat(1.0 / law.core.cutoff2())),
+        core_scale(splat(2.0 * law.core.force() / law.core.cutoff())) {}
+  // s of F_i = s (r_i - r_j) from r^2, rho_i + rho_j, P_i + P_j and v_ij . r_ij.
+  template <class V>
+    requires std::same_as<V, Double4>
+  [[gnu::always_inline]] V force_over_r(V r2, V rho_sum, V pressure_sum, V v_dot_r) const noexcept {
+    const V t0 = one - sqrt4(r2) * inv_h;
+    const V t = blend(t0 < zero, zero, t0);  // std::max(1 - r/h, 0)
+    const V g = gscale * t * t;
+    const V s_visc = visc * v_dot_r / (rho_sum * (r2 + eps));
+    const V c = one - r2 * core_inv_a2;
+    const V core = blend(r2 < core_a2, core_scale * c * c * c, zero);
+    return mm * (pressure_sum + s_visc) * g + core;
+  }
+};
+
+// Fluid-fluid forces over rows [first, last), both ends (add_fluid_forces_team).
+template <class Unused = void>
+[[gnu::always_inline]] inline void fluid_force_rows4(const particles::PairList& list, std::size_t first,
+                                                     std::size_t last, double length, const FluidView& v,
+                                                     const SphPairLaw& law, double* __restrict fx,
+                                                     double* __restrict fy) {
+  const std::size_t* offsets = list.offsets.data();
+  const std::int32_t* neighbours = list.neighbours.data();
+  const double* __restrict px = v.x;
+  const double* __restrict py = v.y;
+  const double* __restrict pvx = v.vx;
+  const double* __restrict pvy = v.vy;
+  const double* __restrict prho = v.density;
+  const double* __restrict pp = v.pressure_term;
+  const ForceLanes<> lane(law);
+  for (std::size_t i = first; i < last; ++i) {
+    const Double4 xi = splat(px[i]), yi = splat(py[i]), vxi = splat(pvx[i]), vyi = splat(pvy[i]);
+    const Double4 rho_i = splat(prho[i]), p_i = splat(pp[i]);
+    double fxi = 0.0, fyi = 0.0;
+    std::size_t k = offsets[i];
+    const std::size_t end = offsets[i + 1];
+    // gx, gy of the quad q (the scalar loop's s * dx, s * dy).
+    auto evaluate = [&](const Quad& q, Double4& gx, Double4& gy) __attribute__((always_inline)) {
+      const Double4 dx = minimum_image(xi - gather(px, q), length), dy = yi - gather(py, q);
+      const Double4 r2 = dx * dx + dy * dy;
+      const Double4 v_dot_r = (vxi - gather(pvx, q)) * dx + (vyi - gather(pvy, q)) * dy;
+      const Double4 s = lane.force_over_r(r2, rho_i + gather(prho, q), p_i + gather(pp, q), v_dot_r);
+      gx = s * dx;
+      gy = s * dy;
+    };
+    for (; k + 4 <= end; k += 4) {
+      const Quad q = full_quad(neighbours, k);
+      Double4 gx, gy;
+      evaluate(q, gx, gy);
+      for (int m = 0; m < 4; ++m) {
+        fxi += gx[m];
+        fyi += gy[m];
+        fx[q.j[m]] -= gx[m];
+        fy[q.j[m]] -= gy[m];
+      }
+    }
+    if (k < end) {
+      const std::size_t used = end - k;
+      const Quad q = tail_quad(neighbours, k, used, i);
+      Double4 gx, gy;
+      evaluate(q, gx, gy);
+      for (std::size_t m = 0; m < used; ++m) {
+        fxi += gx[m];
+        fyi += gy[m];
+        fx[q.j[m]] -= gx[m];
+        fy[q.j[m]] -= gy[m];
+      }
+    }
+    fx[i] += fxi;
+    fy[i] += fyi;
+  }
+}
+
+#if defined(__x86_64__) || defined(__i386__)
+template <class Unused = void>
+__attribute__((target("avx2"))) void density_rows4_avx2(const particles::PairList& list, std::size_t first,
+                                                        std::size_t last, double length, const double* px,
+                                                        const double* py, const SmoothingKernel& kernel,
+                                                        double mass, double* rho) {
+  density_rows4(list, first, last, length, px, py, kernel, mass, rho);
+}
+template <class Unused = void>
+__attribute__((target("avx2"))) void fluid_force_rows4_avx2(const particles::PairList& list, std::size_t first,
+                                                            std::size_t last, double length, const FluidView& v,
+                                                            const SphPairLaw& law, double* fx, double* fy) {
+  fluid_force_rows4(list, first, last, length, v, law, fx, fy);
+}
+inline bool has_avx2() {
+  static const bool yes = __builtin_cpu_supports("avx2");
+  return yes;
+}
+#define SUSPENSION_SPH_LANES 1
+#endif
+}  // namespace lanes
+
 // Which ends of a pair a density pass adds to.
 enum class DensitySides { both, fluid_only };
 
@@ -108,6 +340,14 @@ void add_density_team(const particles::PairList& list, const Image& image, const
     const double* __restrict px = x;
     const double* __restrict py = y;
     const auto [first, last] = list.chunk(t, chunks);
+#ifdef SUSPENSION_SPH_LANES
+    if constexpr (sides == DensitySides::both && std::is_same_v<Image, ChannelImage>) {
+      if (lanes::has_avx2()) {
+        lanes::density_rows4_avx2(list, first, last, image.box.length, px, py, kernel, mass, rho);
+        continue;
+      }
+    }
+#endif
     for (std::size_t i = first; i < last; ++i) {
       const double xi = px[i], yi = py[i];
       double sum_i = 0.0;
@@ -155,6 +395,14 @@ void add_fluid_forces_team(const particles::PairList& list, const Image& image, 
     const double* __restrict prho = v.density;
     const double* __restrict pp = v.pressure_term;
     const auto [first, last] = list.chunk(t, chunks);
+#ifdef SUSPENSION_SPH_LANES
+    if constexpr (std::is_same_v<Image, ChannelImage>) {
+      if (lanes::has_avx2()) {
+        lanes::fluid_force_rows4_avx2(list, first, last, image.box.length, v, law, fx, fy);
+        continue;
+      }
+    }
+#endif
     for (std::size_t i = first; i < last; ++i) {
       const double xi = px[i], yi = py[i], vxi = pvx[i], vyi = pvy[i];
       const double rho_i = prho[i], p_i = pp[i];
