@@ -166,6 +166,44 @@ TEST_F(Driver, StoppedAndResumedRunEqualsUninterruptedBitForBit) {
   EXPECT_NE(again.message.find("already finished"), std::string::npos);
 }
 
+// profile_interval (src/channel/README.md): the profile sampled on its own interval. Equal to
+// sample_interval it is the default bit for bit; denser (every 2 steps against the series'
+// 10) the steady profile averages 5x the samples over the same window while the series is
+// untouched, and a stopped and resumed run equals the uninterrupted one bit for bit; sparser
+// (every 30) a third. Counts exact: the mock's steady window is the same in all three.
+TEST_F(Driver, TheProfileHasItsOwnSamplingInterval) {
+  const auto plain = dir / "plain.h5", same = dir / "same.h5", dense = dir / "dense.h5", sparse = dir / "sparse.h5",
+             parts = dir / "parts.h5";
+  ASSERT_EQ(channel::run_scene(mock_scene(), "mock.yaml", quiet_control(plain)).status, channel::RunStatus::finished);
+  ASSERT_EQ(channel::run_scene(mock_scene("profile_interval: 10\n"), "mock.yaml", quiet_control(same)).status,
+            channel::RunStatus::finished);
+  expect_same_results(plain, same);
+  ASSERT_EQ(channel::run_scene(mock_scene("profile_interval: 2\n"), "mock.yaml", quiet_control(dense)).status,
+            channel::RunStatus::finished);
+  ASSERT_EQ(channel::run_scene(mock_scene("profile_interval: 30\n"), "mock.yaml", quiet_control(sparse)).status,
+            channel::RunStatus::finished);
+  const auto fp = h5::File::open_read(plain), fd = h5::File::open_read(dense), fs = h5::File::open_read(sparse);
+  EXPECT_EQ(fp.read_doubles("/series/v_av"), fd.read_doubles("/series/v_av"));
+  EXPECT_EQ(fp.read_scalar("/result/viscosity"), fd.read_scalar("/result/viscosity"));
+  const auto first = fp.attribute_int("/profile", "first_sample");
+  ASSERT_EQ(fd.attribute_int("/profile", "first_sample"), first);
+  const auto samples = fp.attribute_int("/profile", "samples");
+  ASSERT_GT(samples, 100);
+  // Blocks of 50 profile samples: the window's first block may start up to a block late.
+  EXPECT_NEAR(static_cast<double>(fd.attribute_int("/profile", "samples")), 5.0 * static_cast<double>(samples), 50.0);
+  EXPECT_NEAR(static_cast<double>(fs.attribute_int("/profile", "samples")), static_cast<double>(samples) / 3.0, 50.0);
+  EXPECT_NE(fp.read_scalar("/result/viscosity_profile"), fd.read_scalar("/result/viscosity_profile"));
+
+  int chunks = 0;
+  auto control = quiet_control(parts);
+  control.stop_requested = [&] { return ++chunks == 777; };  // between two series samples
+  ASSERT_EQ(channel::run_scene(mock_scene("profile_interval: 2\n"), "mock.yaml", control).status,
+            channel::RunStatus::stopped);
+  control.stop_requested = nullptr;
+  ASSERT_EQ(channel::resume_run(parts, control).status, channel::RunStatus::finished);
+  expect_same_results(dense, parts);
+}
+
 TEST_F(Driver, PeriodicCheckpointsDoNotChangeTheResult) {
   const auto whole = dir / "whole.h5", often = dir / "often.h5";
   ASSERT_EQ(channel::run_scene(mock_scene(), "mock.yaml", quiet_control(whole)).status, channel::RunStatus::finished);

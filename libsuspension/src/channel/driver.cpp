@@ -95,7 +95,8 @@ class Driver {
   void build(std::optional<int> checkpoint_threads);
   void open_snapshots(std::int64_t committed_frames);
   RunOutcome loop();
-  void take_sample();
+  void take_sample();           // the series (and the profile when it is due at this step)
+  void take_profile_sample();   // the profile alone
   double wall() const { return wall_before_ + seconds_since(segment_start_); }
   double cpu() const { return cpu_before_ + cpu_seconds(threads_) - segment_cpu_start_; }
   void start_segment() {
@@ -273,12 +274,21 @@ RunOutcome Driver::resume(const std::filesystem::path& result) {
 void Driver::take_sample() {
   const auto sample = sim_->sample();
   series_.append(sim_->step_count(), wall(), cpu(), sample);
-  if (profile_.bins() == 0) profile_ = ProfileAccumulator(constants_.length, options_.profile_bins);
-  sim_->add_to_profile(profile_.current());
-  profile_.end_sample(static_cast<std::int64_t>(series_.size()) - 1);
+  if (sim_->step_count() % options_.profile_every() == 0) take_profile_sample();
   // The density measurement reads a snapshot: it never changes the simulation's state.
   const auto index = static_cast<std::int64_t>(series_.size()) - 1;
   if (density_.due(index)) density_.add(index, sim_->snapshot());
+}
+
+// A profile sample carries the index of the series sample at or after its step (the steady
+// window, found on the series, selects the profile blocks by that index): the last series
+// sample when one was taken at this step, else the next one.
+void Driver::take_profile_sample() {
+  if (profile_.bins() == 0) profile_ = ProfileAccumulator(constants_.length, options_.profile_bins);
+  sim_->add_to_profile(profile_.current());
+  const bool series_here = sim_->step_count() % options_.sample_interval == 0;
+  const auto size = static_cast<std::int64_t>(series_.size());
+  profile_.end_sample(series_here ? size - 1 : size);
 }
 
 bool Driver::target_reached(const Estimates& e) const {
@@ -297,6 +307,7 @@ RunOutcome Driver::loop() {
   while (sim_->step_count() < options_.steps) {
     const auto step = sim_->step_count();
     auto next = next_multiple(step, options_.sample_interval);
+    next = std::min(next, next_multiple(step, options_.profile_every()));
     if (snapshots_) next = std::min(next, next_multiple(step, options_.snapshot_interval));
     next = std::min(next, options_.steps);
     try {
@@ -310,6 +321,7 @@ RunOutcome Driver::loop() {
       throw Error("method '" + options_.method + "' advanced to step " + std::to_string(sim_->step_count()) +
                   " instead of " + std::to_string(next));
     }
+    if (next % options_.sample_interval != 0 && next % options_.profile_every() == 0) take_profile_sample();
     if (next % options_.sample_interval == 0) {
       take_sample();
       if (const auto bad = non_finite_sample(); !bad.empty()) {
@@ -398,7 +410,8 @@ void Driver::write_files(const std::string& status, const std::string& message, 
   if (snapshots_) snapshots_->flush();
   analysis_error_.clear();
   estimates = analyse_series();
-  const double inefficiency = 2 * estimates.correlation_time / sample_time();
+  const double inefficiency =
+      2 * estimates.correlation_time / (sim_->time_step() * static_cast<double>(options_.profile_every()));
   try {
     profile = estimate_from_profile(estimates, profile_, constants_, options_.profile_fit_margin, inefficiency);
   } catch (const Error& e) {

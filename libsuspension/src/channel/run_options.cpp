@@ -46,8 +46,15 @@ const std::vector<engine::Parameter<RunOptions>>& run_option_parameters() {
           .with_units("steps")
           .with_allowed_text("integer >= 0"),
       integer<O, &O::sample_interval>("sample_interval", "sample_interval", 1, 1'000'000'000,
-                                      "steps between samples of the series and of the profile")
+                                      "steps between samples of the series (and of the profile, unless `profile_interval` is given)")
           .with_units("steps"),
+      integer<O, &O::profile_interval>("profile_interval", "profile_interval", 0, 1'000'000'000,
+                                       "steps between samples of the velocity and temperature profile: its noise is the "
+                                       "bins' fast thermal noise, which a denser profile averages away, while the series "
+                                       "(v_av, tau_int >= the flux-mode floor) needs no dense sampling (src/channel/README.md)")
+          .with_units("steps (0 = sample_interval)")
+          .with_default_text("0 (= `sample_interval`)")
+          .with_allowed_text("integer >= 0"),
       integer<O, &O::profile_bins>("profile_bins", "profile_bins", 3, 100'000,
                                    "bins of the profile across the channel, y in [0, L]")
           .with_units("bins"),

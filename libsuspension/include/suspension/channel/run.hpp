@@ -34,7 +34,9 @@ struct RunOptions {
   int threads = 1;                     // OpenMP threads (0 in the scene: all cores)
   double target_error = 0;             // stop when stderr(mu_s)/mu_s <= this (0: off)
   std::int64_t min_steps = 0;          // ... but never before this many steps
-  std::int64_t sample_interval = 10;   // steps between samples of the series and profile
+  std::int64_t sample_interval = 10;   // steps between samples of the series (and of the profile)
+  std::int64_t profile_interval = 0;   // steps between samples of the profile (0: sample_interval)
+  std::int64_t profile_every() const { return profile_interval > 0 ? profile_interval : sample_interval; }
   int profile_bins = 50;               // bins of the profile across the channel
   double profile_fit_margin = 0.05;    // fraction of L at each wall left out of the curvature fit
   double checkpoint_interval = 300;    // wall seconds between checkpoints
