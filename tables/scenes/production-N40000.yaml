@@ -14,7 +14,8 @@ max_steps: 3300000
 threads_per_run: 1
 checkpoint_interval: 300
 base:
-  sample_interval: 200     # steps between samples (1.5 model time: dt halves at 4e4); see tables/README.md "Session 9"
+  sample_interval: 200     # steps between samples of the series (1.5 model time: dt halves at 4e4); see tables/README.md "Session 9"
+  profile_interval: 20     # the profile every 20 steps (0.15 model time, as 10 at N = 1e4)
   placement: packed
   ring_offset: 0
 output_directory: ..

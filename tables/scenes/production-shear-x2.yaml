@@ -12,7 +12,8 @@ max_steps: 900000
 threads_per_run: 1
 checkpoint_interval: 300
 base:
-  sample_interval: 100     # steps between samples (1.5 model time in PD, 3.1 in SPH; tau_int >= 300): see tables/README.md "Session 9"
+  sample_interval: 100     # steps between samples of the series (1.5 model time; tau_int >= 300): see tables/README.md "Session 9"
+  profile_interval: 10     # the profile every 10 steps: its noise is the bins' fast thermal noise (tables/README.md "Session 9")
   placement: packed
   body_force: 5.16e-05
 output_directory: ..
