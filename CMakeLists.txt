@@ -57,6 +57,8 @@ include(SuspensionVersion)
 
 add_subdirectory(libsuspension)
 add_subdirectory(frac1d)
+# The provenance header is current before anything that includes it compiles.
+add_dependencies(suspension_common suspension_version)
 
 if(SUSPENSION_BUILD_TESTS)
   enable_testing()
