@@ -3,7 +3,9 @@
 # CMakeLists.txt and README.md; public headers under include/suspension/.
 set(SUSPENSION_INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/include)
 
-add_subdirectory(src/common)    # errors, atomic files, HDF5, YAML, gnuplot (internal, static)
+# suspension::common (static; installed as the package's component `common`) is two layers:
+add_subdirectory(src/core)      # core: the exception family, ranges, scratch folders
+add_subdirectory(src/io)        # io: atomic files, HDF5, YAML, gnuplot
 # suspension::closure (shared; C and C++ API, fitting) and the other components:
 foreach(component closure analysis particles rigid engine pd sph channel campaign)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${component}/CMakeLists.txt)

@@ -1,12 +1,12 @@
 // Work-precision study on Nordgren's problem (see convergence.hpp).
-#include <suspension/common/atomic_file.hpp>
-#include <suspension/common/plot.hpp>
+#include <suspension/io/atomic_file.hpp>
+#include <suspension/io/plot.hpp>
 #include <suspension/frac1d/convergence.hpp>
 #include <suspension/frac1d/nordgren.hpp>
 #include <suspension/frac1d/scene.hpp>
 #include <suspension/frac1d/solver.hpp>
 
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 // frac1d's default run (default_run.hpp): the embedded scene once per closure.
 #include <suspension/closure.hpp>
-#include <suspension/common/atomic_file.hpp>
-#include <suspension/common/error.hpp>
+#include <suspension/io/atomic_file.hpp>
+#include <suspension/core/error.hpp>
 #include <suspension/frac1d/default_run.hpp>
 #include <suspension/frac1d/output.hpp>
 #include <suspension/frac1d/solver.hpp>

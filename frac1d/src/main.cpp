@@ -2,7 +2,7 @@
 //   frac1d run [SCENE.yaml] [-o OUT.h5]     one scene, or the embedded default per closure
 //   frac1d convergence [-o DIR]              the work-precision report (Nordgren, pad-then-slurry)
 #include <suspension/closure.hpp>
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 #include <suspension/frac1d/convergence.hpp>
 #include <suspension/frac1d/default_run.hpp>
 #include <suspension/frac1d/output.hpp>

@@ -1,7 +1,7 @@
 // frac1d result files, plots and reports (see output.hpp).
-#include <suspension/common/atomic_file.hpp>
-#include <suspension/common/error.hpp>
-#include <suspension/common/plot.hpp>
+#include <suspension/io/atomic_file.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/plot.hpp>
 #include <suspension/frac1d/output.hpp>
 
 #include <cstdio>

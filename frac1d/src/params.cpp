@@ -1,4 +1,4 @@
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 #include <suspension/frac1d/params.hpp>
 
 #include <cmath>

@@ -4,7 +4,7 @@
 // integrals and extremes the run reports.
 #include "pkn_model.hpp"
 
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 
 #include <algorithm>
 #include <cassert>

@@ -1,6 +1,6 @@
 // Scene reading (see scene.hpp).
-#include <suspension/common/error.hpp>
-#include <suspension/common/yaml_reader.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/yaml_reader.hpp>
 #include <suspension/frac1d/scene.hpp>
 
 #include <cmath>

@@ -4,7 +4,7 @@
 // event (the right-hand side jumps there). The integrator (SUNDIALS set-up, callbacks,
 // Jacobian) is integrator.cpp; here: the zones' cells, the run through the schedule, its
 // events (zone births, screen-out, bridging), the outputs and the final state.
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 #include <suspension/frac1d/solver.hpp>
 
 #include <cvode/cvode.h>

@@ -1,6 +1,6 @@
 #include "sundials.hpp"
 
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 
 #include <cstdlib>
 

@@ -8,7 +8,7 @@
 //  * NVE: thermostat and body force off; reports the largest |E - E0| per particle in
 //    units of fa (the leap-frog error grows as dt^2 while stable).
 // Prints one line per dt.
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 #include <suspension/pd/particle_dynamics.hpp>
 
 #include <cmath>

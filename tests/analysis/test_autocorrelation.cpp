@@ -8,7 +8,7 @@
 #include <suspension/analysis/autocorrelation.hpp>
 #include <suspension/analysis/blocking.hpp>
 #include <suspension/analysis/estimate.hpp>
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 
 #include "synthetic.hpp"
 

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include <suspension/analysis/distributions.hpp>
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 
 namespace sa = suspension::analysis;
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include <suspension/analysis/ensemble.hpp>
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 
 #include "synthetic.hpp"
 

@@ -7,7 +7,7 @@
 
 #include <suspension/analysis/distributions.hpp>
 #include <suspension/analysis/profile_fit.hpp>
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 
 #include "synthetic.hpp"
 

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include <suspension/analysis/run_time_scaling.hpp>
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 
 #include "synthetic.hpp"
 

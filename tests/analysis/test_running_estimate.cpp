@@ -7,7 +7,7 @@
 
 #include <suspension/analysis/blocking.hpp>
 #include <suspension/analysis/running_estimate.hpp>
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 
 #include "synthetic.hpp"
 

@@ -7,7 +7,7 @@
 
 #include <suspension/analysis/blocking.hpp>
 #include <suspension/analysis/steady_state.hpp>
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 
 #include "synthetic.hpp"
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include <suspension/analysis/viscosity.hpp>
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 
 namespace sa = suspension::analysis;
 

@@ -3,7 +3,7 @@
 //   campaign_runner SCENE.yaml [CORES] [OUTPUT_DIR]
 #include <suspension/campaign/campaign.hpp>
 #include <suspension/channel/run.hpp>
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 
 #include <cstdio>
 #include <cstdlib>

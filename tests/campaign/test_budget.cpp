@@ -6,8 +6,8 @@
 #include <suspension/campaign/scene.hpp>
 #include <suspension/campaign/table.hpp>
 #include <suspension/closure.hpp>
-#include <suspension/common/error.hpp>
-#include <suspension/common/hdf5.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/hdf5.hpp>
 
 #include <gtest/gtest.h>
 

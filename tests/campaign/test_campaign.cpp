@@ -5,9 +5,9 @@
 // again (nothing re-run, the same table).
 #include <suspension/campaign/campaign.hpp>
 #include <suspension/campaign/lock.hpp>
-#include <suspension/common/atomic_file.hpp>
-#include <suspension/common/error.hpp>
-#include <suspension/common/hdf5.hpp>
+#include <suspension/io/atomic_file.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/hdf5.hpp>
 
 #include <gtest/gtest.h>
 

@@ -5,8 +5,8 @@
 // error; shorter windows must cost less.
 #include <suspension/campaign/error_vs_cost.hpp>
 #include <suspension/closure.hpp>
-#include <suspension/common/hdf5.hpp>
-#include <suspension/common/plot.hpp>
+#include <suspension/io/hdf5.hpp>
+#include <suspension/io/plot.hpp>
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // `mpirun -n 2 campaign_runner SCENE` gives the same table as one process: every run's
 // result is fixed by the campaign (seed, N, steps, threads), not by the rank that ran it.
 #include <suspension/campaign/campaign.hpp>
-#include <suspension/common/atomic_file.hpp>
+#include <suspension/io/atomic_file.hpp>
 
 #include <gtest/gtest.h>
 

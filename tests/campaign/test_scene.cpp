@@ -3,7 +3,7 @@
 #include <suspension/campaign/campaign.hpp>
 #include <suspension/campaign/extremes.hpp>
 #include <suspension/campaign/scene.hpp>
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>

@@ -4,10 +4,10 @@
 #include <suspension/campaign/record.hpp>
 #include <suspension/campaign/scene.hpp>
 #include <suspension/campaign/table.hpp>
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 #include <suspension/closure.hpp>
-#include <suspension/common/atomic_file.hpp>
-#include <suspension/common/hdf5.hpp>
+#include <suspension/io/atomic_file.hpp>
+#include <suspension/io/hdf5.hpp>
 #include <suspension/fit.hpp>
 
 #include <gtest/gtest.h>

@@ -1,8 +1,8 @@
 #include "mock_simulation.hpp"
 
-#include <suspension/common/error.hpp>
-#include <suspension/common/hdf5.hpp>
-#include <suspension/common/yaml_reader.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/hdf5.hpp>
+#include <suspension/io/yaml_reader.hpp>
 
 #include <chrono>
 #include <cmath>

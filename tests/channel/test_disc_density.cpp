@@ -3,7 +3,7 @@
 // the Gibbs dividing radius R0 exactly, whatever the discs' neighbours and the walls do
 // to the measured region. Discs sit close to each other (Voronoi cells matter), at a
 // wall (the wall band cuts their shells) and across the periodic seam.
-#include <suspension/common/hdf5.hpp>
+#include <suspension/io/hdf5.hpp>
 #include <suspension/particles/random.hpp>
 
 #include <gtest/gtest.h>

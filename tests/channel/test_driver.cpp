@@ -3,8 +3,8 @@
 // stop on request and on SIGTERM, adaptive stop, atomic output, blow-ups, bad scenes.
 #include <suspension/channel/run.hpp>
 #include <suspension/channel/simulation.hpp>
-#include <suspension/common/error.hpp>
-#include <suspension/common/hdf5.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/hdf5.hpp>
 
 #include <gtest/gtest.h>
 

@@ -7,9 +7,9 @@
 // To regenerate the README tables after changing a description:
 //   SUSPENSION_UPDATE_README=1 build/bin/parameter_table_tests
 #include <suspension/channel/simulation.hpp>
-#include <suspension/common/error.hpp>
-#include <suspension/common/hdf5.hpp>
-#include <suspension/common/yaml_reader.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/hdf5.hpp>
+#include <suspension/io/yaml_reader.hpp>
 #include <suspension/engine/channel_parameters.hpp>
 #include <suspension/engine/scene_keys.hpp>
 #include <suspension/engine/state_file.hpp>

@@ -1,8 +1,8 @@
 // The error-against-run-time report on result files of the mock channel.
 #include <suspension/channel/report.hpp>
 #include <suspension/channel/run.hpp>
-#include <suspension/common/error.hpp>
-#include <suspension/common/plot.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/plot.hpp>
 
 #include <gtest/gtest.h>
 

@@ -2,9 +2,9 @@
 // pictures; killed with SIGTERM (checkpoint, exit 143) and with SIGKILL (no warning, the
 // last periodic checkpoint) mid-run, then `--resume`d: the series and results equal the
 // uninterrupted run's bit for bit; PD's bad keys are reported through the command.
-#include <suspension/common/error.hpp>
-#include <suspension/common/hdf5.hpp>
-#include <suspension/common/plot.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/hdf5.hpp>
+#include <suspension/io/plot.hpp>
 
 #include <gtest/gtest.h>
 #include <fcntl.h>

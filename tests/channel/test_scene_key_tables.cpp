@@ -13,9 +13,9 @@
 #include <suspension/channel/parameter_attributes.hpp>
 #include <suspension/channel/run.hpp>
 #include <suspension/channel/simulation.hpp>
-#include <suspension/common/error.hpp>
-#include <suspension/common/hdf5.hpp>
-#include <suspension/common/yaml_reader.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/hdf5.hpp>
+#include <suspension/io/yaml_reader.hpp>
 
 #include "readme_table.hpp"
 #include "support/temp_dir.hpp"

@@ -1,8 +1,8 @@
 // H5MD snapshots (layout of h5md_writer.hpp, read back with the HDF5 C API as a reader
 // like OVITO or MDAnalysis would), across a stop and resume; and the PNGs of a run.
 #include <suspension/channel/run.hpp>
-#include <suspension/common/hdf5.hpp>
-#include <suspension/common/plot.hpp>
+#include <suspension/io/hdf5.hpp>
+#include <suspension/io/plot.hpp>
 
 #include <gtest/gtest.h>
 #include <hdf5.h>

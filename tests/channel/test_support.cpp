@@ -1,7 +1,7 @@
 #include "test_support.hpp"
 
-#include <suspension/common/error.hpp>
-#include <suspension/common/hdf5.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/hdf5.hpp>
 
 #include <gtest/gtest.h>
 

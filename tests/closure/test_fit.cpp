@@ -3,7 +3,7 @@
 // reading tables (CSV, HDF5) and bad data.
 #include <gtest/gtest.h>
 #include <suspension/closure.hpp>
-#include <suspension/common/hdf5.hpp>
+#include <suspension/io/hdf5.hpp>
 #include <suspension/fit.hpp>
 
 #include <cmath>

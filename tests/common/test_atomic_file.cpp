@@ -1,6 +1,6 @@
 // AtomicFile: the final path only ever holds a complete file.
-#include <suspension/common/atomic_file.hpp>
-#include <suspension/common/error.hpp>
+#include <suspension/io/atomic_file.hpp>
+#include <suspension/core/error.hpp>
 
 #include <gtest/gtest.h>
 #include <sys/resource.h>

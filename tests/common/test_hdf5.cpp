@@ -1,6 +1,6 @@
 // h5::File: round trips of every kind of value we store, and errors that name the path.
-#include <suspension/common/error.hpp>
-#include <suspension/common/hdf5.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/hdf5.hpp>
 
 #include <gtest/gtest.h>
 #include <sys/resource.h>

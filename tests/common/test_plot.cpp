@@ -1,8 +1,8 @@
 // plot::to_png writes a real PNG (magic bytes), rejects inconsistent series, reports a PNG
 // it could not finish, never lets a name become a command, and says what to install when
 // gnuplot is missing.
-#include <suspension/common/error.hpp>
-#include <suspension/common/plot.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/plot.hpp>
 
 #include <gtest/gtest.h>
 #include <sys/resource.h>

@@ -1,6 +1,6 @@
 // yaml::Reader: every error names the file, the full key, the value and the range.
-#include <suspension/common/error.hpp>
-#include <suspension/common/yaml_reader.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/yaml_reader.hpp>
 
 #include <gtest/gtest.h>
 

@@ -6,7 +6,7 @@
 // cause, exit status 1 (never a signal: no crash at exit), no temporary or partial file
 // left, the previous result or checkpoint intact, and the same command continuing once
 // the limit is gone.
-#include <suspension/common/hdf5.hpp>
+#include <suspension/io/hdf5.hpp>
 
 #include <gtest/gtest.h>
 #include <fcntl.h>

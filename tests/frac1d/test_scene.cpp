@@ -1,6 +1,6 @@
 // Scenes (the example, errors naming file/key/value/range) and the result file.
-#include <suspension/common/error.hpp>
-#include <suspension/common/hdf5.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/hdf5.hpp>
 #include <suspension/frac1d/output.hpp>
 #include <suspension/frac1d/scene.hpp>
 

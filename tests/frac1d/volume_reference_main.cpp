@@ -2,7 +2,7 @@
 // (volume_reference.hpp) on frac1d's pad-slurry case, Richardson-extrapolated, with its
 // uncertainty; writes the report to the file given (frac1d/results/pad_slurry_volume_reference.txt).
 //   frac1d_volume_reference frac1d/results/pad_slurry_volume_reference.txt
-#include <suspension/common/atomic_file.hpp>
+#include <suspension/io/atomic_file.hpp>
 #include <suspension/frac1d/convergence.hpp>
 
 #include <cmath>

@@ -4,7 +4,7 @@
 // a bug. A foreign exception is turned into a trap so that libFuzzer records the input.
 #pragma once
 
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 
 #include <cstddef>
 #include <cstdint>

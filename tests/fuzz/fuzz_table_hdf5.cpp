@@ -3,7 +3,7 @@
 // values: lengths and doubles taken from the bytes, so NaN, inf, negative and huge values
 // come naturally); the file is written with h5::File and read back. Random bytes as an
 // HDF5 file exercise libhdf5's own parser more than ours: fuzz_table has such seeds.
-#include <suspension/common/hdf5.hpp>
+#include <suspension/io/hdf5.hpp>
 #include <suspension/fit.hpp>
 
 #include <unistd.h>

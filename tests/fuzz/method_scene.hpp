@@ -6,7 +6,7 @@
 #pragma once
 
 #include <suspension/channel/run.hpp>
-#include <suspension/common/yaml_reader.hpp>
+#include <suspension/io/yaml_reader.hpp>
 #include <suspension/pd/register.hpp>
 #include <suspension/sph/register.hpp>
 

@@ -26,9 +26,22 @@ for f in include/suspension/closure.h include/suspension/closure.hpp include/sus
          include/suspension/closure_export.h include/suspension/common/error.hpp \
          include/suspension/common/hdf5.hpp include/suspension/common/yaml_reader.hpp \
          include/suspension/common/plot.hpp include/suspension/common/atomic_file.hpp \
+         include/suspension/common/range.hpp include/suspension/common/temp_dir.hpp \
+         include/suspension/core/error.hpp include/suspension/core/range.hpp \
+         include/suspension/core/temp_dir.hpp include/suspension/io/hdf5.hpp \
+         include/suspension/io/yaml_reader.hpp include/suspension/io/plot.hpp \
+         include/suspension/io/atomic_file.hpp \
          include/suspension/version.hpp bin/suspension bin/frac1d; do
   [[ -e "$prefix/$f" ]] || { echo "not installed: $f" >&2; exit 1; }
 done
+
+# The installed header paths of the component `common` before issue 13 split it into core/
+# and io/ still compile (forwarding headers): users' code includes them.
+step "installed headers: the paths suspension/common/*.hpp compile (C++17)"
+printf '#include <suspension/common/%s.hpp>\n' error range temp_dir atomic_file hdf5 plot yaml_reader \
+  > common-paths.cpp
+printf 'int main() { suspension::Error e("x"); return e.what()[0] == 0; }\n' >> common-paths.cpp
+"$cxx" -std=c++17 -fsyntax-only -I"$prefix/include" common-paths.cpp
 config_file=$(find "$prefix" -name suspensionConfig.cmake | head -1)
 pc_file=$(find "$prefix" -name suspension.pc | head -1)
 [[ -n "$config_file" && -n "$pc_file" ]] || { echo "CMake package or suspension.pc missing" >&2; exit 1; }

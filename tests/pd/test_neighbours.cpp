@@ -2,7 +2,7 @@
 // loop, the Verlet list (also after moves within the skin), the threaded force loop,
 // and the spatial sort. Configurations: random, lattice, and particles crowded at the
 // periodic seam and at the walls.
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 #include <suspension/particles/cell_grid.hpp>
 #include <suspension/particles/channel_lattice.hpp>
 #include <suspension/particles/pair_forces.hpp>

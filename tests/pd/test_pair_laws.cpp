@@ -1,6 +1,6 @@
 // Eq. (6), the spline pair force, and the repulsive disc-disc law: force = -dU/dr,
 // continuity, sign, and the closed-form potential against an independent quadrature.
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 #include <suspension/pd/spline_pair.hpp>
 
 #include <gtest/gtest.h>

@@ -2,7 +2,7 @@
 // driver (`suspension run`'s code path), checked against what the physics says, each with
 // its tolerance and why. Label: slow, no-sanitize (tens of seconds of Release CPU).
 #include <suspension/channel/run.hpp>
-#include <suspension/common/hdf5.hpp>
+#include <suspension/io/hdf5.hpp>
 #include <suspension/pd/register.hpp>
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // Rigid discs of ring particles (Fig. 1, eq. 7) and their placement.
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 #include <suspension/particles/channel_lattice.hpp>
 #include <suspension/rigid/disc_shape.hpp>
 #include <suspension/rigid/placement.hpp>

@@ -1,8 +1,8 @@
 // The PD scene keys: defaults, errors naming file/key/value/range, and the factory
 // registered as "pd" with the channel driver.
 #include <suspension/channel/simulation.hpp>
-#include <suspension/common/error.hpp>
-#include <suspension/common/yaml_reader.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/yaml_reader.hpp>
 #include <suspension/pd/particle_dynamics.hpp>
 #include <suspension/pd/register.hpp>
 

@@ -1,7 +1,7 @@
 // The whole PD simulation: conservation laws, determinism, checkpoints, high
 // concentration, blow-up detection, initial state and the channel interface.
-#include <suspension/common/error.hpp>
-#include <suspension/common/hdf5.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/hdf5.hpp>
 #include <suspension/pd/particle_dynamics.hpp>
 #include <suspension/rigid/placement.hpp>
 

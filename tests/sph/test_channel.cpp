@@ -2,9 +2,9 @@
 // viscosity, the equilibration of §2.2 (uniform density, no voids, Fig. 2 right), c = 0.6
 // on the lattice, blow-ups, checkpoints.
 #include <suspension/channel/simulation.hpp>
-#include <suspension/common/error.hpp>
-#include <suspension/common/hdf5.hpp>
-#include <suspension/common/plot.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/hdf5.hpp>
+#include <suspension/io/plot.hpp>
 #include <suspension/pd/spline_pair.hpp>
 #include "support/picture.hpp"
 #include <suspension/sph/sph_simulation.hpp>

@@ -2,7 +2,7 @@
 // Poisson-summation error, antisymmetric pair forces and momentum conservation, energy
 // conservation without viscosity and dissipation with it (the sign convention of e_ij),
 // the decaying shear wave against the derived viscosity, no pairing clumps, blow-ups.
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 #include <suspension/particles/random.hpp>
 #include "support/periodic_fluid.hpp"
 #include <suspension/sph/viscosity_factor.hpp>

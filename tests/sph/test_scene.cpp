@@ -3,9 +3,9 @@
 // stopped mid-way and resumed whose series equals the uninterrupted run's bit for bit.
 #include <suspension/channel/run.hpp>
 #include <suspension/channel/simulation.hpp>
-#include <suspension/common/error.hpp>
-#include <suspension/common/hdf5.hpp>
-#include <suspension/common/yaml_reader.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/hdf5.hpp>
+#include <suspension/io/yaml_reader.hpp>
 #include <suspension/sph/register.hpp>
 #include <suspension/sph/sph_simulation.hpp>
 

@@ -1,5 +1,5 @@
 // The test suite's temporary directory is the project's one helper,
-// suspension::TempDir (libsuspension/include/suspension/common/temp_dir.hpp). Every test
+// suspension::TempDir (libsuspension/include/suspension/core/temp_dir.hpp). Every test
 // target has tests/ on its include path (tests/CMakeLists.txt, suspension_add_test), so a
 // test writes
 //   #include "support/temp_dir.hpp"
@@ -7,7 +7,7 @@
 //   write(dir / "scene.yaml"); ... dir.path() ...
 #pragma once
 
-#include <suspension/common/temp_dir.hpp>
+#include <suspension/core/temp_dir.hpp>
 
 namespace test_support {
 

@@ -5,7 +5,7 @@
 // (non-finite state, a particle faster than 5 v_s, a density outside (0.5, 1.8) rho0,
 // particles through walls, overlapping discs) every 100 steps, and prints "stable" or the
 // blow-up message. The largest stable dt is the answer (README records the numbers).
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 #include <suspension/sph/sph_simulation.hpp>
 
 #include <chrono>

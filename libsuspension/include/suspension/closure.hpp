@@ -28,7 +28,7 @@
 #pragma once
 
 #include <suspension/closure_export.h>
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 
 #include <filesystem>
 #include <memory>

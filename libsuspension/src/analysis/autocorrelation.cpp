@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 
 #include "checks.hpp"
 #include "fft.hpp"

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include <suspension/analysis/distributions.hpp>
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 
 #include "checks.hpp"
 

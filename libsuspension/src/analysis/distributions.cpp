@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 
 namespace suspension::analysis {
 namespace {

@@ -9,7 +9,7 @@
 #include <string>
 
 #include <suspension/analysis/distributions.hpp>
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 
 #include "checks.hpp"
 

@@ -6,7 +6,7 @@
 
 #include <suspension/analysis/autocorrelation.hpp>
 #include <suspension/analysis/blocking.hpp>
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 
 #include "checks.hpp"
 

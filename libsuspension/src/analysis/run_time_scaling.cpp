@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 
 #include "checks.hpp"
 

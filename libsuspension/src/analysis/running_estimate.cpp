@@ -6,7 +6,7 @@
 #include <limits>
 #include <string>
 
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 
 #include "checks.hpp"
 

@@ -8,7 +8,7 @@
 #include <string>
 
 #include <suspension/analysis/autocorrelation.hpp>
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 
 #include "checks.hpp"
 

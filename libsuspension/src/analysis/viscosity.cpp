@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 
 #include "checks.hpp"
 

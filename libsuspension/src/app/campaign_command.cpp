@@ -4,7 +4,7 @@
 #include <suspension/campaign/campaign.hpp>
 #include <suspension/campaign/extremes.hpp>
 #include <suspension/channel/run.hpp>
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 
 #include <cstdio>
 #include <fstream>

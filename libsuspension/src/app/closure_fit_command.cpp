@@ -5,9 +5,9 @@
 //   suspension closure plot table.csv [closure.yaml ...] -o fit.png   curves over the data
 // See libsuspension/src/closure/README.md.
 #include <suspension/closure.hpp>
-#include <suspension/common/atomic_file.hpp>
-#include <suspension/common/error.hpp>
-#include <suspension/common/plot.hpp>
+#include <suspension/io/atomic_file.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/plot.hpp>
 #include <suspension/fit.hpp>
 #include <suspension/version.hpp>
 

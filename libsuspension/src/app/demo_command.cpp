@@ -19,9 +19,9 @@
 //                   reset and the OpenFOAM min(mu, muMax) cap; a table and a PNG.
 #include <suspension/campaign/campaign.hpp>
 #include <suspension/closure.hpp>
-#include <suspension/common/atomic_file.hpp>
-#include <suspension/common/error.hpp>
-#include <suspension/common/plot.hpp>
+#include <suspension/io/atomic_file.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/plot.hpp>
 #include <suspension/fit.hpp>
 #include <suspension/frac1d/default_run.hpp>
 #include <suspension/version.hpp>

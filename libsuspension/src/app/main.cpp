@@ -3,7 +3,7 @@
 //   suspension closure eval|fit|plot
 //   suspension run SCENE.yaml [-o RESULT.h5] | --resume RESULT.h5
 // Each subcommand lives in its component's command file (see command.hpp).
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 #include <suspension/version.hpp>
 
 #include <cstdio>

@@ -4,8 +4,8 @@
 // one campaign::register_methods().
 #include <suspension/channel/report.hpp>
 #include <suspension/channel/run.hpp>
-#include <suspension/common/atomic_file.hpp>
-#include <suspension/common/error.hpp>
+#include <suspension/io/atomic_file.hpp>
+#include <suspension/core/error.hpp>
 
 #include <suspension/campaign/campaign.hpp>
 

@@ -1,8 +1,8 @@
 // The concentration axis and the error budget of a campaign's table (budget.hpp).
 #include <suspension/campaign/budget.hpp>
 #include <suspension/campaign/table.hpp>
-#include <suspension/common/error.hpp>
-#include <suspension/common/hdf5.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/hdf5.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -3,10 +3,10 @@
 #include <suspension/campaign/campaign.hpp>
 #include <suspension/campaign/lock.hpp>
 #include <suspension/campaign/record.hpp>
-#include <suspension/common/atomic_file.hpp>
-#include <suspension/common/error.hpp>
-#include <suspension/common/hdf5.hpp>
-#include <suspension/common/plot.hpp>
+#include <suspension/io/atomic_file.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/hdf5.hpp>
+#include <suspension/io/plot.hpp>
 
 #if defined(SUSPENSION_CAMPAIGN_HAVE_PD)
 #include <suspension/pd/register.hpp>

@@ -2,8 +2,8 @@
 // (error_vs_cost.hpp).
 #include <suspension/analysis/estimate.hpp>
 #include <suspension/campaign/error_vs_cost.hpp>
-#include <suspension/common/error.hpp>
-#include <suspension/common/plot.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/plot.hpp>
 #include <suspension/fit.hpp>
 
 #include <algorithm>

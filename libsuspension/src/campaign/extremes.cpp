@@ -3,10 +3,10 @@
 #include <suspension/campaign/lock.hpp>
 #include <suspension/campaign/record.hpp>
 #include <suspension/closure.hpp>
-#include <suspension/common/atomic_file.hpp>
-#include <suspension/common/error.hpp>
-#include <suspension/common/hdf5.hpp>
-#include <suspension/common/yaml_reader.hpp>
+#include <suspension/io/atomic_file.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/hdf5.hpp>
+#include <suspension/io/yaml_reader.hpp>
 
 
 #include <hdf5.h>

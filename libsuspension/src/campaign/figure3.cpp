@@ -1,6 +1,6 @@
 // Fig. 3 of the seed paper from a campaign's table (table.hpp: plot_figure3).
 #include <suspension/campaign/table.hpp>
-#include <suspension/common/plot.hpp>
+#include <suspension/io/plot.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 // The campaign lock (lock.hpp): flock(2) on NAME.lock; the file holds "pid host time" of
 // the holder for the refusal message.
 #include <suspension/campaign/lock.hpp>
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 
 #include <fcntl.h>
 #include <sys/file.h>

@@ -2,7 +2,7 @@
 // finds MPI; without it the campaign runs in one process and refuses a multi-rank launch.
 #include "transport.hpp"
 
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 
 #include <cstdlib>
 #include <string>

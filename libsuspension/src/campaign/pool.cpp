@@ -4,9 +4,9 @@
 #include <suspension/campaign/record.hpp>
 
 #include <suspension/channel/run.hpp>
-#include <suspension/common/atomic_file.hpp>
-#include <suspension/common/error.hpp>
-#include <suspension/common/hdf5.hpp>
+#include <suspension/io/atomic_file.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/hdf5.hpp>
 
 #include <algorithm>
 #include <chrono>

@@ -2,10 +2,10 @@
 #include <suspension/campaign/table.hpp>
 #include <suspension/channel/parameter_attributes.hpp>
 #include <suspension/closure.hpp>
-#include <suspension/common/atomic_file.hpp>
-#include <suspension/common/error.hpp>
-#include <suspension/common/hdf5.hpp>
-#include <suspension/common/plot.hpp>
+#include <suspension/io/atomic_file.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/hdf5.hpp>
+#include <suspension/io/plot.hpp>
 #include <suspension/version.hpp>
 
 #include <algorithm>

@@ -1,7 +1,7 @@
 // Reading a run's record from its result file (record.hpp).
 #include <suspension/campaign/record.hpp>
-#include <suspension/common/error.hpp>
-#include <suspension/common/hdf5.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/hdf5.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 // Reading a campaign scene and expanding it into runs (scene.hpp, README "Campaign scene").
 #include <suspension/campaign/scene.hpp>
-#include <suspension/common/error.hpp>
-#include <suspension/common/yaml_reader.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/yaml_reader.hpp>
 #include <suspension/engine/scene_keys.hpp>
 
 #include <yaml-cpp/yaml.h>

@@ -1,6 +1,6 @@
 // Per-method, per-concentration statistics and the closure fits (table.hpp).
 #include <suspension/campaign/table.hpp>
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 // disc_density.hpp for the estimator and its error).
 #include "disc_density.hpp"
 
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 
 #include <algorithm>
 #include <cmath>

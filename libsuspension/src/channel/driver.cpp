@@ -4,8 +4,8 @@
 // run is interrupted: a resumed run repeats an uninterrupted one bit for bit.
 #include <suspension/channel/run.hpp>
 #include <suspension/channel/simulation.hpp>
-#include <suspension/common/error.hpp>
-#include <suspension/common/hdf5.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/hdf5.hpp>
 
 #include <omp.h>
 

@@ -6,7 +6,7 @@
 #include <suspension/analysis/steady_state.hpp>
 #include <suspension/analysis/viscosity.hpp>
 
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 
 #include <cmath>
 #include <span>

@@ -3,9 +3,9 @@
 // the file itself is an h5::File (in memory, written by its checked close()).
 #include "h5md_writer.hpp"
 
-#include <suspension/common/atomic_file.hpp>
-#include <suspension/common/error.hpp>
-#include <suspension/common/hdf5.hpp>
+#include <suspension/io/atomic_file.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/hdf5.hpp>
 #include <suspension/version.hpp>
 
 #include <hdf5.h>

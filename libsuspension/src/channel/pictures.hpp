@@ -5,7 +5,7 @@
 
 #include <suspension/channel/estimates.hpp>
 #include <suspension/channel/simulation.hpp>
-#include <suspension/common/plot.hpp>
+#include <suspension/io/plot.hpp>
 
 #include <filesystem>
 #include <string>

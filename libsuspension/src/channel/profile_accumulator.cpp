@@ -1,6 +1,6 @@
 #include "profile_accumulator.hpp"
 
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 
 #include <algorithm>
 #include <limits>

@@ -5,7 +5,7 @@
 #pragma once
 
 #include <suspension/channel/simulation.hpp>
-#include <suspension/common/hdf5.hpp>
+#include <suspension/io/hdf5.hpp>
 
 #include <cstdint>
 #include <string>

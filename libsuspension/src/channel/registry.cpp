@@ -3,8 +3,8 @@
 // run, never through static initialisers (a static library's unused objects are dropped
 // by the linker, and with them such registrations).
 #include <suspension/channel/simulation.hpp>
-#include <suspension/common/yaml_reader.hpp>
-#include <suspension/common/error.hpp>
+#include <suspension/io/yaml_reader.hpp>
+#include <suspension/core/error.hpp>
 
 #include <map>
 #include <mutex>

@@ -2,9 +2,9 @@
 #include <suspension/analysis/autocorrelation.hpp>
 #include <suspension/analysis/blocking.hpp>
 #include <suspension/channel/report.hpp>
-#include <suspension/common/error.hpp>
-#include <suspension/common/hdf5.hpp>
-#include <suspension/common/plot.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/hdf5.hpp>
+#include <suspension/io/plot.hpp>
 #include <suspension/version.hpp>
 
 #include <algorithm>

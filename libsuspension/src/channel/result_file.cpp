@@ -2,9 +2,9 @@
 #include "result_file.hpp"
 
 #include <suspension/channel/parameter_attributes.hpp>
-#include <suspension/common/atomic_file.hpp>
-#include <suspension/common/error.hpp>
-#include <suspension/common/hdf5.hpp>
+#include <suspension/io/atomic_file.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/hdf5.hpp>
 
 #include <cmath>
 #include <numbers>

@@ -1,6 +1,6 @@
 #include "series.hpp"
 
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 
 #include <limits>
 

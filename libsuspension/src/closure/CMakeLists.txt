@@ -50,6 +50,9 @@ if(SUSPENSION_INSTALL)
     ${SUSPENSION_INCLUDE_DIR}/suspension/fit.hpp
     DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/suspension)
   # closure.hpp throws the project's one exception family: its header is public too.
+  install(FILES ${SUSPENSION_INCLUDE_DIR}/suspension/core/error.hpp
+    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/suspension/core)
+  # ... and at its path before issue 13 (a forwarding header, include/suspension/common/).
   install(FILES ${SUSPENSION_INCLUDE_DIR}/suspension/common/error.hpp
     DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/suspension/common)
 endif()

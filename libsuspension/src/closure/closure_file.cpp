@@ -17,8 +17,8 @@
 //   fit: {...}                              optional fit statistics
 //   provenance: {table, commit, date, notes}
 #include <suspension/closure.hpp>
-#include <suspension/common/atomic_file.hpp>
-#include <suspension/common/yaml_reader.hpp>
+#include <suspension/io/atomic_file.hpp>
+#include <suspension/io/yaml_reader.hpp>
 #include <suspension/version.hpp>
 
 #include <yaml-cpp/yaml.h>

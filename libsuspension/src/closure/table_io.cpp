@@ -1,5 +1,5 @@
 // Reading a mu_r(c) table to fit: CSV or HDF5 (see fit.hpp read_table, README "Tables").
-#include <suspension/common/hdf5.hpp>
+#include <suspension/io/hdf5.hpp>
 #include <suspension/fit.hpp>
 
 #include <algorithm>

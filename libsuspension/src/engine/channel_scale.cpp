@@ -1,5 +1,5 @@
 // Eq. (8) of the seed paper: the channel at resolution N (channel_scale.hpp).
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 #include <suspension/engine/channel_scale.hpp>
 
 #include <cmath>

@@ -1,5 +1,5 @@
 // Health checks of the channel system (health.hpp).
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 #include <suspension/engine/health.hpp>
 
 #include <cmath>

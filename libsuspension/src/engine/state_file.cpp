@@ -1,5 +1,5 @@
 // Checkpoints of the channel system (state_file.hpp).
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 #include <suspension/engine/state_file.hpp>
 #include <suspension/particles/checkpoint.hpp>
 #include <suspension/rigid/checkpoint.hpp>

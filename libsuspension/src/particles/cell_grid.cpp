@@ -1,5 +1,5 @@
 // Cell grid and spatial sort (see cell_grid.hpp).
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 #include <suspension/particles/cell_grid.hpp>
 #include <suspension/particles/team.hpp>
 

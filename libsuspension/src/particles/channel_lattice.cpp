@@ -1,5 +1,5 @@
 // Square lattice of the channel and its wall rows (see channel_lattice.hpp).
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 #include <suspension/particles/channel_lattice.hpp>
 
 #include <string>

@@ -1,5 +1,5 @@
 // Checkpoint I/O of ParticleArrays and Random (see checkpoint.hpp).
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 #include <suspension/particles/checkpoint.hpp>
 
 #include <array>

@@ -1,5 +1,5 @@
 // Scaling relations (8) and the derived quantities of a PD channel (see parameters.hpp).
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 #include <suspension/pd/parameters.hpp>
 
 #include <cmath>

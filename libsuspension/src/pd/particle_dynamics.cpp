@@ -1,6 +1,6 @@
 // The PD channel simulation (see particle_dynamics.hpp): construction of the initial
 // state (§2), the leap-frog step, measurements, health checks and checkpoints.
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 #include <suspension/particles/cell_grid.hpp>
 #include <suspension/engine/health.hpp>
 #include <suspension/engine/leapfrog.hpp>

@@ -1,7 +1,7 @@
 // The PD scene keys (read at the edge into pd::Parameters from their descriptions,
 // parameter_table.cpp), the checks that need several keys, and the factory registered as
 // "pd" with the channel driver.
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 #include <suspension/engine/scene_keys.hpp>
 #include <suspension/pd/parameter_table.hpp>
 #include <suspension/pd/particle_dynamics.hpp>

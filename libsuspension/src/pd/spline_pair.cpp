@@ -1,5 +1,5 @@
 // Eq. (6): constants of the spline pair force (its closed-form potential is inline in the header).
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 #include <suspension/pd/spline_pair.hpp>
 
 #include <cmath>

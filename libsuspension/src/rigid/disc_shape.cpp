@@ -1,5 +1,5 @@
 // Fig. 1 of the seed paper: the ring-particle representation of a proppant disc.
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 #include <suspension/rigid/disc_shape.hpp>
 
 #include <cmath>

@@ -1,5 +1,5 @@
 // Disc placement (see placement.hpp).
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 #include <suspension/rigid/placement.hpp>
 
 #include <algorithm>

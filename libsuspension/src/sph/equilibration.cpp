@@ -2,7 +2,7 @@
 // compressed to 0.8 rho0 with small random velocities, is held, then its reference density
 // raised until the mean pressure falls to the target, then settled; then the Poiseuille
 // velocities of the pure fluid are set.
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 #include <suspension/sph/sph_simulation.hpp>
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 // Scaling relations (8) and the derived quantities of an SPH channel (see parameters.hpp).
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 #include <suspension/sph/parameters.hpp>
 
 #include <cmath>

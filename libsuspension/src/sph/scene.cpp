@@ -1,7 +1,7 @@
 // The SPH scene keys (read at the edge into sph::Parameters from their descriptions,
 // parameter_table.cpp), the checks that need several keys, and the factory registered as
 // "sph" with the channel driver.
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 #include <suspension/engine/scene_keys.hpp>
 #include <suspension/sph/parameter_table.hpp>
 #include <suspension/sph/register.hpp>

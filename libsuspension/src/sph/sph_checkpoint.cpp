@@ -5,7 +5,7 @@
 // from them), the disc bodies, the RNG, the EOS reference density and the equilibration
 // report. Densities and pressures are recomputed from the positions on reading: the
 // continuation is bit-identical to an uninterrupted run.
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 #include <suspension/engine/state_file.hpp>
 #include <suspension/particles/checkpoint.hpp>
 #include <suspension/sph/parameter_table.hpp>

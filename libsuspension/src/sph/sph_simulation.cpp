@@ -1,7 +1,7 @@
 // The SPH channel simulation (see sph_simulation.hpp): construction (§2), the SPH force
 // model of the engine's step, measurements and health checks (the equilibration of §2.2:
 // equilibration.cpp; checkpoints and parameters: sph_checkpoint.cpp).
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 #include <suspension/particles/channel_lattice.hpp>
 #include <suspension/engine/health.hpp>
 #include <suspension/engine/leapfrog.hpp>

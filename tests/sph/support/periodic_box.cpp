@@ -1,5 +1,5 @@
 // Pairs in a doubly periodic box (see periodic_box.hpp).
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 #include "periodic_box.hpp"
 
 #include <algorithm>

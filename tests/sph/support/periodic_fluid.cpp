@@ -1,5 +1,5 @@
 // The SPH fluid in a doubly periodic box (see periodic_fluid.hpp).
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
 #include "periodic_fluid.hpp"
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 // Fig. 2 (right)-like picture of an SPH channel (see picture.hpp).
-#include <suspension/common/plot.hpp>
+#include <suspension/io/plot.hpp>
 #include "picture.hpp"
 
 #include <sstream>

@@ -10,7 +10,7 @@
 // Every dataset carries a `units` attribute.
 #pragma once
 
-#include <suspension/common/hdf5.hpp>
+#include <suspension/io/hdf5.hpp>
 #include <suspension/frac1d/scene.hpp>
 #include <suspension/frac1d/solver.hpp>
 

@@ -6,7 +6,7 @@
 // as 1 / 0; a choice or a text as its name; structured keys are written by their owner.
 #pragma once
 
-#include <suspension/common/hdf5.hpp>
+#include <suspension/io/hdf5.hpp>
 #include <suspension/engine/parameter_table.hpp>
 
 #include <cstdint>

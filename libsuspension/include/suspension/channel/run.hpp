@@ -14,7 +14,7 @@
 #pragma once
 
 #include <suspension/channel/estimates.hpp>
-#include <suspension/common/yaml_reader.hpp>
+#include <suspension/io/yaml_reader.hpp>
 #include <suspension/engine/parameter_table.hpp>
 
 #include <cstdint>

@@ -15,7 +15,7 @@
 // This header needs neither YAML nor HDF5 (the physics never sees either).
 #pragma once
 
-#include <suspension/common/range.hpp>
+#include <suspension/core/range.hpp>
 
 #include <cstdint>
 #include <string>

@@ -5,8 +5,8 @@
 #pragma once
 
 #include <suspension/channel/simulation.hpp>
-#include <suspension/common/error.hpp>
-#include <suspension/common/yaml_reader.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/yaml_reader.hpp>
 #include <suspension/engine/parameter_table.hpp>
 #include <suspension/rigid/disc_shape.hpp>
 #include <suspension/rigid/placement.hpp>

@@ -8,7 +8,7 @@
 // equilibration). This is I/O: the physics headers do not include it.
 #pragma once
 
-#include <suspension/common/hdf5.hpp>
+#include <suspension/io/hdf5.hpp>
 #include <suspension/engine/channel_system.hpp>
 #include <suspension/engine/parameter_table.hpp>
 #include <suspension/rigid/placement.hpp>

@@ -6,7 +6,7 @@
 //   <dataset> for the generator: its 4 state words (as int64 bit patterns)
 #pragma once
 
-#include <suspension/common/hdf5.hpp>
+#include <suspension/io/hdf5.hpp>
 #include <suspension/particles/particle_arrays.hpp>
 #include <suspension/particles/random.hpp>
 

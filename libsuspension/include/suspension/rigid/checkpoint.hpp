@@ -4,7 +4,7 @@
 // Reading requires the same disc count and re-indexes the members of `particles`.
 #pragma once
 
-#include <suspension/common/hdf5.hpp>
+#include <suspension/io/hdf5.hpp>
 #include <suspension/particles/particle_arrays.hpp>
 #include <suspension/rigid/rigid_discs.hpp>
 

@@ -4,7 +4,7 @@
 #pragma once
 
 #include <suspension/channel/simulation.hpp>
-#include <suspension/common/yaml_reader.hpp>
+#include <suspension/io/yaml_reader.hpp>
 #include <suspension/sph/parameters.hpp>
 
 namespace suspension::sph {

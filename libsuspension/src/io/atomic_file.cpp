@@ -1,7 +1,7 @@
 // Atomic output and the one checked writer of bytes (see atomic_file.hpp and README.md,
 // "Faults"): every failing call is reported with the file and strerror(errno).
-#include <suspension/common/atomic_file.hpp>
-#include <suspension/common/error.hpp>
+#include <suspension/io/atomic_file.hpp>
+#include <suspension/core/error.hpp>
 
 #include <fcntl.h>
 #include <unistd.h>

@@ -5,10 +5,10 @@
 // checked writer, so a failed plot never leaves a broken picture behind and says why.
 // gnuplot is started without a shell (posix_spawnp, argv), and every string in the script is
 // a single-quoted gnuplot literal: no file name or title can become a command.
-#include <suspension/common/atomic_file.hpp>
-#include <suspension/common/error.hpp>
-#include <suspension/common/plot.hpp>
-#include <suspension/common/temp_dir.hpp>
+#include <suspension/io/atomic_file.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/plot.hpp>
+#include <suspension/core/temp_dir.hpp>
 
 #include <fcntl.h>
 #include <spawn.h>

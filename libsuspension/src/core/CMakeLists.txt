@@ -6,20 +6,21 @@
 # code writing products beside suspension's uses it: frac1d does (frac1d/CMakeLists.txt).
 # Its headers include yaml-cpp's, and it links HDF5: the package's config finds both only
 # when the component is asked for, so a closure-only consumer needs neither.
+#
+# One library, two layers (libsuspension/README.md, "Folders"): core (this folder: the
+# exception family, ranges, scratch folders; includes nothing of the project) and io
+# (../io: atomic files, HDF5, YAML, PNGs, on core), which adds its sources and its
+# dependencies to this target. The headers before that split, suspension/common/*.hpp,
+# stay installed as forwarding headers (include/suspension/common/README.md).
 add_library(suspension_common STATIC
   error.cpp
-  atomic_file.cpp
-  hdf5.cpp
-  yaml_reader.cpp
-  plot.cpp)
+  range.cpp)
 add_library(suspension::common ALIAS suspension_common)
 set_target_properties(suspension_common PROPERTIES EXPORT_NAME common)
 target_include_directories(suspension_common PUBLIC
   $<BUILD_INTERFACE:${SUSPENSION_INCLUDE_DIR}>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-# (HDF5 public as before: in-tree users of <hdf5.h> get its include path from here.)
-target_link_libraries(suspension_common PUBLIC yaml-cpp hdf5::hdf5)
 target_compile_features(suspension_common PUBLIC cxx_std_17)
 suspension_target_defaults(suspension_common)
 if(SUSPENSION_INSTALL)
@@ -28,11 +29,11 @@ if(SUSPENSION_INSTALL)
     INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   # error.hpp is installed with the closure (closure.hpp throws its exceptions).
   install(FILES
-    ${SUSPENSION_INCLUDE_DIR}/suspension/common/atomic_file.hpp
-    ${SUSPENSION_INCLUDE_DIR}/suspension/common/hdf5.hpp
-    ${SUSPENSION_INCLUDE_DIR}/suspension/common/plot.hpp
+    ${SUSPENSION_INCLUDE_DIR}/suspension/core/range.hpp
+    ${SUSPENSION_INCLUDE_DIR}/suspension/core/temp_dir.hpp
+    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/suspension/core)
+  install(FILES
     ${SUSPENSION_INCLUDE_DIR}/suspension/common/range.hpp
     ${SUSPENSION_INCLUDE_DIR}/suspension/common/temp_dir.hpp
-    ${SUSPENSION_INCLUDE_DIR}/suspension/common/yaml_reader.hpp
     DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/suspension/common)
 endif()

@@ -1,20 +1,12 @@
 // Validated YAML reading (see yaml_reader.hpp).
-#include <suspension/common/error.hpp>
-#include <suspension/common/yaml_reader.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/yaml_reader.hpp>
 
 #include <cmath>
 #include <set>
 #include <sstream>
 
 namespace suspension::yaml {
-
-std::string number_text(double v) {
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  std::ostringstream out;
-  out.precision(12);
-  out << v;
-  return out.str();
-}
 
 namespace {
 
@@ -59,18 +51,6 @@ void reject_repeated_keys(const YAML::Node& node, const std::string& file, const
 }
 
 }  // namespace
-
-std::string Range::text() const {
-  return std::string(low_open ? "(" : "[") + number_text(low) + ", " + number_text(high) +
-         (high_open ? ")" : "]");
-}
-
-bool Range::contains(double v) const {
-  if (std::isnan(v)) return false;
-  const bool above = low_open ? v > low : v >= low;
-  const bool below = high_open ? v < high : v <= high;
-  return above && below;
-}
 
 Reader Reader::load_file(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path)) {

@@ -1,7 +1,7 @@
 // RAII layer over the HDF5 C API (see hdf5.hpp for the contract).
-#include <suspension/common/atomic_file.hpp>
-#include <suspension/common/error.hpp>
-#include <suspension/common/hdf5.hpp>
+#include <suspension/io/atomic_file.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/hdf5.hpp>
 #include <suspension/version.hpp>
 
 #include <hdf5.h>

@@ -1,2 +1,2 @@
 // The exception family is header-only; this unit anchors it in the library.
-#include <suspension/common/error.hpp>
+#include <suspension/core/error.hpp>
