@@ -10,7 +10,7 @@
 //                    compute temp/profile), like our thermostat; the same dt and skin.
 // Usage: pd_lammps_setup N STEPS OUTDIR
 #include <suspension/pd/particle_dynamics.hpp>
-#include <suspension/pd/spline_pair.hpp>
+#include <suspension/interactions/spline_pair.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
   const suspension::pd::ParticleDynamics sim(p);
   const auto& d = sim.derived();
   const double a = d.distance;
-  const suspension::pd::SplinePair pair(suspension::pd::SplinePair::make(a, d.force, p.cutoff_ratio));
+  const suspension::interactions::SplinePair pair(suspension::interactions::SplinePair::make(a, d.force, p.cutoff_ratio));
 
   // Table in r (LAMMPS interpolates it internally); r from 0.6 a (never reached at
   // T = 0.125 fa: the force there is 190 f) to a_cut.

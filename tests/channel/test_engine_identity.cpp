@@ -15,7 +15,7 @@
 // the comparison runs on x86-64 only and is skipped elsewhere, saying why.
 //
 // Re-recorded once since (issue 14): the potential energy of eq. (6) is evaluated by another
-// closed-form arrangement and its own logarithm (pd::SplinePair::energy), which changes only
+// closed-form arrangement and its own logarithm (interactions::SplinePair::energy), which changes only
 // the bits of the potential-energy series (<= 1e-15 relative) of PD and of SPH with discs;
 // the trajectories, the other series, the profile and the final states are the bits of 46380e3
 // (checked by comparing result files of ac1b630 and the new build, PD and SPH, 1 and 2 threads).

@@ -9,7 +9,7 @@
 #include <suspension/particles/particle_arrays.hpp>
 #include <suspension/particles/random.hpp>
 #include <suspension/particles/verlet_list.hpp>
-#include <suspension/pd/spline_pair.hpp>
+#include <suspension/interactions/spline_pair.hpp>
 
 #include <gtest/gtest.h>
 
@@ -74,8 +74,8 @@ JitteredLattice jittered_lattice(int columns, double a, double jitter, std::uint
 // row's pairs repulsive (class 1), the rest spline (class 0).
 struct TwoLawLattice {
   static constexpr double a = 0.3, f = 0.3;
-  suspension::pd::SplinePair spline{suspension::pd::SplinePair::make(a, f, 2.1)};
-  suspension::pd::RepulsivePair repulsive{suspension::pd::RepulsivePair::make(a, f)};
+  suspension::interactions::SplinePair spline{suspension::interactions::SplinePair::make(a, f, 2.1)};
+  suspension::interactions::RepulsivePair repulsive{suspension::interactions::RepulsivePair::make(a, f)};
   JitteredLattice lattice;
   TwoLawLattice(int columns, double jitter, std::uint64_t seed) : lattice(jittered_lattice(columns, a, jitter, seed)) {}
   // The list in `chunks` chunks (skin 0.4 a, sorted every 2 builds).
@@ -295,7 +295,7 @@ TEST(VerletList, BuildIsIndependentOfThreadCount) {
 // bit-identical between repeated runs at the same chunk count.
 TEST(PairForces, MatchBruteForceAndNewtonsThirdLaw) {
   const double a = 0.3, f = 0.3;
-  const suspension::pd::SplinePair pair(suspension::pd::SplinePair::make(a, f, 2.1));
+  const suspension::interactions::SplinePair pair(suspension::interactions::SplinePair::make(a, f, 2.1));
   // A jittered lattice of spacing 0.98 a (no overlaps closer than ~0.8 a).
   Config c;
   const auto lattice = make_channel_lattice(24, 0.98 * a, 2);

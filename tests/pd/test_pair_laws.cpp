@@ -1,15 +1,15 @@
 // Eq. (6), the spline pair force, and the repulsive disc-disc law: force = -dU/dr,
 // continuity, sign, and the closed-form potential against an independent quadrature.
 #include <suspension/core/error.hpp>
-#include <suspension/pd/spline_pair.hpp>
+#include <suspension/interactions/spline_pair.hpp>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
 
-using suspension::pd::RepulsivePair;
-using suspension::pd::SplinePair;
+using suspension::interactions::RepulsivePair;
+using suspension::interactions::SplinePair;
 
 namespace {
 // Reference system of §3.

@@ -5,7 +5,7 @@
 #include <suspension/core/error.hpp>
 #include <suspension/io/hdf5.hpp>
 #include <suspension/io/plot.hpp>
-#include <suspension/pd/spline_pair.hpp>
+#include <suspension/interactions/spline_pair.hpp>
 #include "support/picture.hpp"
 #include <suspension/sph/sph_simulation.hpp>
 #include <suspension/sph/viscosity_factor.hpp>
@@ -272,8 +272,8 @@ TEST(SphChannel, DiscFluidCutoffOneKeepsOnlyTheRepulsiveBranchOfSix) {
   const auto& q = full.particles();
   ASSERT_EQ(q.x, repulsive.particles().x);
   const auto d = full.derived();
-  const auto spline = pd::SplinePair(pd::SplinePair::make(d.distance, d.force, p.cutoff_ratio));
-  const auto branch = pd::RepulsivePair(pd::RepulsivePair::make(d.distance, d.force));
+  const auto spline = interactions::SplinePair(interactions::SplinePair::make(d.distance, d.force, p.cutoff_ratio));
+  const auto branch = interactions::RepulsivePair(interactions::RepulsivePair::make(d.distance, d.force));
   double expected = 0.0, well = 0.0;
   for (std::size_t i = 0; i < q.size(); ++i) {
     if (q.kind[i] != Kind::member) continue;

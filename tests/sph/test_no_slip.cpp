@@ -3,7 +3,7 @@
 // Poiseuille flow without slip; the momentum of fluid and discs changes only by the body
 // force and the frozen walls' reaction (round-off); a disc's force and torque are the sums
 // of its pair terms, recomputed here by brute force.
-#include <suspension/pd/spline_pair.hpp>
+#include <suspension/interactions/spline_pair.hpp>
 #include <suspension/sph/sph_simulation.hpp>
 #include <suspension/sph/viscosity_factor.hpp>
 
@@ -171,7 +171,7 @@ TEST(SphNoSlip, DiscForceAndTorqueAreTheSumsOfTheirPairTerms) {
   const auto& discs = *sim.discs();
   const auto& box = sim.box();
   const auto& law = sim.law();
-  const auto contact = pd::RepulsivePair(pd::RepulsivePair::make(sim.derived().distance, sim.derived().force));
+  const auto contact = interactions::RepulsivePair(interactions::RepulsivePair::make(sim.derived().distance, sim.derived().force));
   const auto& rho = sim.density();
   const auto& pr = sim.pressure();
   const auto& ux = sim.viscous_vx();

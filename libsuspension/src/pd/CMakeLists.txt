@@ -1,8 +1,8 @@
-# suspension::pd: the particle-dynamics method of the seed paper (§2.1): spline pair
-# force (6), Berendsen strip thermostat, the PD channel simulation and its scene
-# factory ("method: pd"). Builds on suspension::particles and suspension::rigid.
+# suspension::pd: the particle-dynamics method of the seed paper (§2.1): the spline pair
+# force (6) of suspension::interactions as its fluid law, Berendsen strip thermostat, the
+# PD channel simulation and its scene factory ("method: pd"). Builds on
+# suspension::particles, suspension::rigid and suspension::engine.
 add_library(suspension_pd STATIC
-  spline_pair.cpp
   strip_thermostat.cpp
   parameters.cpp
   parameter_table.cpp
@@ -14,7 +14,7 @@ target_include_directories(suspension_pd PUBLIC
 # channel::register_method and ProfileBins live in suspension_channel (src/channel);
 # suspension_common (YAML, HDF5, errors) is internal: build tree only.
 target_link_libraries(suspension_pd
-  PUBLIC suspension_particles suspension_rigid suspension_engine
+  PUBLIC suspension_particles suspension_interactions suspension_rigid suspension_engine
   PRIVATE $<BUILD_INTERFACE:suspension_common>
           $<BUILD_INTERFACE:$<TARGET_NAME_IF_EXISTS:suspension_channel>>)
 suspension_target_defaults(suspension_pd)

@@ -46,8 +46,8 @@ ParticleDynamics::ParticleDynamics(const Parameters& params)
     : ChannelMethod(params.seed),
       params_(params),
       derived_(derive(params)),
-      fluid_law_(SplinePair::make(derived_.distance, derived_.force, params.cutoff_ratio)),
-      contact_law_(RepulsivePair::make(derived_.distance, derived_.force)) {
+      fluid_law_(interactions::SplinePair::make(derived_.distance, derived_.force, params.cutoff_ratio)),
+      contact_law_(interactions::RepulsivePair::make(derived_.distance, derived_.force)) {
   system_.scale = derived_;
   system_.threads = thread_count(params_);
   build_initial_state();

@@ -2,7 +2,7 @@
 # Lucy kernel, Tait equation of state and Monaghan viscosity (9), the core potential,
 # proppant discs coupled by (6), the equilibration procedure, the SPH channel simulation
 # and its scene factory ("method: sph"). Builds on suspension::particles, suspension::rigid
-# and the pair law (6) of suspension::pd. README.md has the equations and the choices.
+# and the pair law (6) of suspension::interactions. README.md has the equations and the choices.
 add_library(suspension_sph STATIC
   accumulator.cpp
   tait_equation_of_state.cpp
@@ -22,7 +22,7 @@ target_include_directories(suspension_sph PUBLIC
 # suspension_channel comes after sph in libsuspension/CMakeLists.txt: named by generator
 # expression (as src/pd does); suspension_common is a build-tree link (cmake/README.md).
 target_link_libraries(suspension_sph
-  PUBLIC suspension_particles suspension_rigid suspension_engine suspension_pd OpenMP::OpenMP_CXX
+  PUBLIC suspension_particles suspension_interactions suspension_rigid suspension_engine OpenMP::OpenMP_CXX
   PRIVATE $<BUILD_INTERFACE:suspension_common>
           $<BUILD_INTERFACE:$<TARGET_NAME_IF_EXISTS:suspension_channel>>)
 suspension_target_defaults(suspension_sph)
@@ -35,3 +35,6 @@ foreach(tool sph_throughput sph_timestep_scan)
   target_link_libraries(${tool} PRIVATE suspension_sph $<TARGET_NAME_IF_EXISTS:suspension_channel> suspension_common)
   suspension_target_defaults(${tool})
 endforeach()
+# sph_throughput measures SPH against PD on the same channel: it runs PD too (before issue 13
+# it got PD through suspension_sph, which borrowed eq. (6) from it).
+target_link_libraries(sph_throughput PRIVATE suspension_pd)

@@ -30,10 +30,10 @@ SphSimulation::SphSimulation(const Parameters& params)
     : ChannelMethod(params.seed),
       params_(params),
       derived_(derive(params)),
-      disc_law_(pd::SplinePair::make(derived_.distance, derived_.force,
+      disc_law_(interactions::SplinePair::make(derived_.distance, derived_.force,
                                      params.disc_fluid_cutoff > 1.0 ? params.disc_fluid_cutoff : params.cutoff_ratio)),
       disc_law_repulsive_(params.disc_fluid_cutoff == 1.0),
-      contact_law_(pd::RepulsivePair::make(derived_.distance, derived_.force)),
+      contact_law_(interactions::RepulsivePair::make(derived_.distance, derived_.force)),
       no_slip_(params.solid_boundary == SolidBoundary::no_slip) {
   system_.scale = derived_;
   system_.threads = thread_count(params_);

@@ -23,7 +23,7 @@
 #include <suspension/particles/team.hpp>
 #include <suspension/particles/verlet_list.hpp>
 #include <suspension/pd/parameters.hpp>
-#include <suspension/pd/spline_pair.hpp>
+#include <suspension/interactions/spline_pair.hpp>
 #include <suspension/pd/strip_thermostat.hpp>
 #include <suspension/rigid/rigid_discs.hpp>
 
@@ -91,8 +91,8 @@ class ParticleDynamics final : public engine::ChannelMethod {
   Parameters params_;
   Derived derived_;
   std::optional<StripThermostat> thermostat_;
-  SplinePair fluid_law_;
-  RepulsivePair contact_law_;
+  interactions::SplinePair fluid_law_;
+  interactions::RepulsivePair contact_law_;
   std::vector<double> xy_;             // positions interleaved for the pair loop (x0, y0, x1, ...)
   particles::PackedForces forces_;     // per-chunk interleaved force buffers
   std::optional<particles::TeamBarrier> barrier_;  // the barrier of advance()'s team

@@ -18,7 +18,7 @@
 
 #include <suspension/particles/particle_arrays.hpp>
 #include <suspension/particles/pair_forces.hpp>
-#include <suspension/pd/spline_pair.hpp>
+#include <suspension/interactions/spline_pair.hpp>
 #include <suspension/sph/accumulator.hpp>
 #include <suspension/sph/pair_loops.hpp>
 
@@ -89,7 +89,7 @@ struct BoundaryView {
 // `contact` (eq. 6 truncated at r = a), both ends.
 template <class Image>
 void add_boundary_forces_team(const particles::PairList& list, const Image& image, const BoundaryView& v,
-                              const particles::Kind* kind, const SphPairLaw& law, const pd::RepulsivePair& contact,
+                              const particles::Kind* kind, const SphPairLaw& law, const interactions::RepulsivePair& contact,
                               particles::ForceAccumulator& acc) {
   if (list.pair_count() == 0) return;
   const double h2 = law.kernel.support2();

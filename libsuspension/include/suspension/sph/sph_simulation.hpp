@@ -13,7 +13,7 @@
 //   members placed rigidly; Verlet list rebuilt (spatial sort) if a particle moved more
 //   than skin/2; u = v (the half-step velocity, in S_ij; README "stability")
 //   phases: density -> equation of state -> wall extrapolation -> forces (pair_loops.hpp,
-//   eq. 6 via pd::SplinePair / pd::RepulsivePair); disc force and torque;
+//   eq. 6 via interactions::SplinePair / interactions::RepulsivePair); disc force and torque;
 //   v += (F/m + g) dt/2.
 // Pair classes of the Verlet list: 0 fluid-fluid (SPH + core), 1 fluid-wall (SPH + core,
 // wall values extrapolated), 2 fluid-member and wall-member (eq. 6; members also add
@@ -32,7 +32,7 @@
 #include <suspension/particles/particle_arrays.hpp>
 #include <suspension/particles/random.hpp>
 #include <suspension/particles/verlet_list.hpp>
-#include <suspension/pd/spline_pair.hpp>
+#include <suspension/interactions/spline_pair.hpp>
 #include <suspension/rigid/rigid_discs.hpp>
 #include <suspension/sph/accumulator.hpp>
 #include <suspension/sph/fixed_discs.hpp>
@@ -147,9 +147,9 @@ class SphSimulation final : public engine::ChannelMethod {
   SphPairLaw law_;
   TaitEquationOfState eos_;
   WallPlanes walls_;
-  pd::SplinePair disc_law_;        // eq. (6), fluid/wall - member
+  interactions::SplinePair disc_law_;        // eq. (6), fluid/wall - member
   bool disc_law_repulsive_ = false;  // disc_fluid_cutoff = 1: contact_law_ for fluid/wall - member too
-  pd::RepulsivePair contact_law_;  // eq. (6) truncated at r = a, member - member
+  interactions::RepulsivePair contact_law_;  // eq. (6) truncated at r = a, member - member
   particles::ForceAccumulator forces_;
   ScalarAccumulator density_acc_, wall_acc_;
   std::vector<double> density_, pressure_, pressure_term_, ux_, uy_;

@@ -1,11 +1,11 @@
 // Eq. (6): constants of the spline pair force (its closed-form potential is inline in the header).
 #include <suspension/core/error.hpp>
-#include <suspension/pd/spline_pair.hpp>
+#include <suspension/interactions/spline_pair.hpp>
 
 #include <cmath>
 #include <string>
 
-namespace suspension::pd {
+namespace suspension::interactions {
 
 SplinePair::Params SplinePair::make(double distance, double force, double cutoff_ratio) {
   const double b_ratio = std::pow(13.0 / 7.0, 1.0 / 6.0);
@@ -68,4 +68,4 @@ RepulsivePair::Params RepulsivePair::make(double distance, double force) {
   return p;
 }
 
-}  // namespace suspension::pd
+}  // namespace suspension::interactions

@@ -29,7 +29,7 @@
 #include <concepts>
 #include <cstdint>
 
-namespace suspension::pd {
+namespace suspension::interactions {
 
 namespace detail {
 // Branch-free helpers for the formulas below, written once as templates over the real
@@ -212,4 +212,4 @@ class RepulsivePair {
   Params p_;
 };
 
-}  // namespace suspension::pd
+}  // namespace suspension::interactions
