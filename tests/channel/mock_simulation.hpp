@@ -14,7 +14,7 @@
 // sleep_microseconds.
 #pragma once
 
-#include <suspension/channel/simulation.hpp>
+#include <suspension/engine/simulation.hpp>
 
 namespace suspension::testing {
 

@@ -2,7 +2,7 @@
 // relaxation and noise are known: result layout, eq. (5), checkpoint/resume bit for bit,
 // stop on request and on SIGTERM, adaptive stop, atomic output, blow-ups, bad scenes.
 #include <suspension/channel/run.hpp>
-#include <suspension/channel/simulation.hpp>
+#include <suspension/engine/simulation.hpp>
 #include <suspension/core/error.hpp>
 #include <suspension/io/hdf5.hpp>
 

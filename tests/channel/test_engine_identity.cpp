@@ -22,7 +22,7 @@
 //
 // To record new values after a deliberate change of the physics:
 //   SUSPENSION_PRINT_CHECKSUMS=1 ./channel_engine_identity_tests
-#include <suspension/channel/simulation.hpp>
+#include <suspension/engine/simulation.hpp>
 #include <suspension/core/error.hpp>
 #include <suspension/io/hdf5.hpp>
 #include <suspension/io/yaml_reader.hpp>

@@ -6,7 +6,7 @@
 //
 // To regenerate the README tables after changing a description:
 //   SUSPENSION_UPDATE_README=1 build/bin/parameter_table_tests
-#include <suspension/channel/simulation.hpp>
+#include <suspension/engine/simulation.hpp>
 #include <suspension/core/error.hpp>
 #include <suspension/io/hdf5.hpp>
 #include <suspension/io/yaml_reader.hpp>

@@ -12,7 +12,7 @@
 #include <suspension/campaign/scene.hpp>
 #include <suspension/channel/parameter_attributes.hpp>
 #include <suspension/channel/run.hpp>
-#include <suspension/channel/simulation.hpp>
+#include <suspension/engine/simulation.hpp>
 #include <suspension/core/error.hpp>
 #include <suspension/io/hdf5.hpp>
 #include <suspension/io/yaml_reader.hpp>

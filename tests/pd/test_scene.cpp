@@ -1,6 +1,6 @@
 // The PD scene keys: defaults, errors naming file/key/value/range, and the factory
 // registered as "pd" with the channel driver.
-#include <suspension/channel/simulation.hpp>
+#include <suspension/engine/simulation.hpp>
 #include <suspension/core/error.hpp>
 #include <suspension/io/yaml_reader.hpp>
 #include <suspension/pd/particle_dynamics.hpp>

@@ -1,7 +1,7 @@
 // The SPH channel (SphSimulation): pure-fluid Poiseuille flow against the derived model
 // viscosity, the equilibration of §2.2 (uniform density, no voids, Fig. 2 right), c = 0.6
 // on the lattice, blow-ups, checkpoints.
-#include <suspension/channel/simulation.hpp>
+#include <suspension/engine/simulation.hpp>
 #include <suspension/core/error.hpp>
 #include <suspension/io/hdf5.hpp>
 #include <suspension/io/plot.hpp>

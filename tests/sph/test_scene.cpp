@@ -2,7 +2,7 @@
 // errors, a run that finishes with a result file holding the SPH parameters, and a run
 // stopped mid-way and resumed whose series equals the uninterrupted run's bit for bit.
 #include <suspension/channel/run.hpp>
-#include <suspension/channel/simulation.hpp>
+#include <suspension/engine/simulation.hpp>
 #include <suspension/core/error.hpp>
 #include <suspension/io/hdf5.hpp>
 #include <suspension/io/yaml_reader.hpp>

@@ -1,12 +1,13 @@
 # suspension_channel (suspension::channel): the run driver shared by the channel methods
 # (PD, SPH): the method registry, `suspension run` (scene, progress, checkpoints, resume,
 # adaptive stop, result file, H5MD snapshots, PNGs) and `suspension report error-vs-time`.
-# It sees a method only through channel::Simulation (include/suspension/channel/simulation.hpp).
+# It sees a method only through channel::Simulation (include/suspension/engine/simulation.hpp).
 # The engine libraries are not installed (cmake/README.md): suspension_common, HDF5 and OpenMP
 # are build-tree link dependencies.
 suspension_engine_library(channel PIC
-  SOURCES registry.cpp profile_bins.cpp run_options.cpp series.cpp profile_accumulator.cpp disc_density.cpp estimator.cpp result_file.cpp h5md_writer.cpp pictures.cpp progress.cpp stop_signals.cpp driver.cpp report.cpp
-  PUBLIC suspension::analysis
+  SOURCES run_options.cpp series.cpp profile_accumulator.cpp disc_density.cpp estimator.cpp result_file.cpp h5md_writer.cpp pictures.cpp progress.cpp stop_signals.cpp driver.cpp report.cpp
+  PUBLIC suspension::engine
+         suspension::analysis
   PRIVATE $<BUILD_INTERFACE:suspension::common>
           $<BUILD_INTERFACE:hdf5::hdf5>
           $<BUILD_INTERFACE:OpenMP::OpenMP_CXX>)

@@ -34,7 +34,7 @@
 // error includes the correlation in time of both n(r) and n_b.
 #pragma once
 
-#include <suspension/channel/simulation.hpp>
+#include <suspension/engine/simulation.hpp>
 #include <suspension/io/hdf5.hpp>
 
 #include <cstdint>

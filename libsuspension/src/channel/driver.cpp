@@ -3,7 +3,7 @@
 // signals and checkpoints all happen between chunks at the same steps whether or not a
 // run is interrupted: a resumed run repeats an uninterrupted one bit for bit.
 #include <suspension/channel/run.hpp>
-#include <suspension/channel/simulation.hpp>
+#include <suspension/engine/simulation.hpp>
 #include <suspension/core/error.hpp>
 #include <suspension/io/hdf5.hpp>
 

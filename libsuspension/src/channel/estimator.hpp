@@ -6,7 +6,7 @@
 
 #include <suspension/analysis/profile_fit.hpp>
 #include <suspension/channel/estimates.hpp>
-#include <suspension/channel/simulation.hpp>
+#include <suspension/engine/simulation.hpp>
 
 #include <optional>
 

@@ -16,7 +16,7 @@
 // file back to that count (frames written after the checkpoint are written again).
 #pragma once
 
-#include <suspension/channel/simulation.hpp>
+#include <suspension/engine/simulation.hpp>
 
 #include <cstdint>
 #include <filesystem>

@@ -4,7 +4,7 @@
 #pragma once
 
 #include <suspension/channel/estimates.hpp>
-#include <suspension/channel/simulation.hpp>
+#include <suspension/engine/simulation.hpp>
 #include <suspension/io/plot.hpp>
 
 #include <filesystem>

@@ -4,7 +4,7 @@
 // estimated from the block-to-block scatter.
 #pragma once
 
-#include <suspension/channel/simulation.hpp>
+#include <suspension/engine/simulation.hpp>
 #include <suspension/io/hdf5.hpp>
 
 #include <cstdint>

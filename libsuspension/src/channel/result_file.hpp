@@ -5,7 +5,7 @@
 
 #include <suspension/channel/estimates.hpp>
 #include <suspension/channel/run.hpp>
-#include <suspension/channel/simulation.hpp>
+#include <suspension/engine/simulation.hpp>
 
 #include <filesystem>
 #include <string>

@@ -4,7 +4,7 @@
 // run_option_parameters(). Every other key belongs to the method's factory; finish() after
 // both rejects the unknown ones.
 #include <suspension/channel/run.hpp>
-#include <suspension/channel/simulation.hpp>
+#include <suspension/engine/simulation.hpp>
 #include <suspension/engine/scene_keys.hpp>
 
 #include <limits>

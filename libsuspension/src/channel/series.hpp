@@ -5,7 +5,7 @@
 // the CPU time was recorded).
 #pragma once
 
-#include <suspension/channel/simulation.hpp>
+#include <suspension/engine/simulation.hpp>
 #include <suspension/io/hdf5.hpp>
 
 #include <cstdint>

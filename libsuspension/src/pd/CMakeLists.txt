@@ -11,12 +11,11 @@ add_library(suspension_pd STATIC
 add_library(suspension::pd ALIAS suspension_pd)
 target_include_directories(suspension_pd PUBLIC
   $<BUILD_INTERFACE:${SUSPENSION_INCLUDE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-# channel::register_method and ProfileBins live in suspension_channel (src/channel);
+# channel::register_method and ProfileBins live in suspension_engine (simulation.hpp);
 # suspension_common (YAML, HDF5, errors) is internal: build tree only.
 target_link_libraries(suspension_pd
   PUBLIC suspension_particles suspension_interactions suspension_rigid suspension_engine
-  PRIVATE $<BUILD_INTERFACE:suspension_common>
-          $<BUILD_INTERFACE:$<TARGET_NAME_IF_EXISTS:suspension_channel>>)
+  PRIVATE $<BUILD_INTERFACE:suspension_common>)
 suspension_target_defaults(suspension_pd)
 # The 4-lane pair loop (particles/pair_forces.hpp, packed_rows4) instantiated here is
 # fully inlined; GCC's note that a 32-byte vector argument would change the ABI without

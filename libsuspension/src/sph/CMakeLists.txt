@@ -19,12 +19,11 @@ add_library(suspension::sph ALIAS suspension_sph)
 set_target_properties(suspension_sph PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME sph)
 target_include_directories(suspension_sph PUBLIC
   $<BUILD_INTERFACE:${SUSPENSION_INCLUDE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-# suspension_channel comes after sph in libsuspension/CMakeLists.txt: named by generator
-# expression (as src/pd does); suspension_common is a build-tree link (cmake/README.md).
+# channel::register_method and ProfileBins live in suspension_engine (simulation.hpp);
+# suspension_common is a build-tree link (cmake/README.md).
 target_link_libraries(suspension_sph
   PUBLIC suspension_particles suspension_interactions suspension_rigid suspension_engine OpenMP::OpenMP_CXX
-  PRIVATE $<BUILD_INTERFACE:suspension_common>
-          $<BUILD_INTERFACE:$<TARGET_NAME_IF_EXISTS:suspension_channel>>)
+  PRIVATE $<BUILD_INTERFACE:suspension_common>)
 suspension_target_defaults(suspension_sph)
 # sqrt without the errno branch in the pair loops (arguments are sums of squares, never < 0).
 target_compile_options(suspension_sph PRIVATE -fno-math-errno)

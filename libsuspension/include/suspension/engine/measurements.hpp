@@ -5,7 +5,7 @@
 // the temperature bins (below).
 #pragma once
 
-#include <suspension/channel/simulation.hpp>
+#include <suspension/engine/simulation.hpp>
 #include <suspension/engine/channel_system.hpp>
 
 namespace suspension::engine {

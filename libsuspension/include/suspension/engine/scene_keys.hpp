@@ -4,7 +4,7 @@
 // several keys and the factory registered with the channel driver.
 #pragma once
 
-#include <suspension/channel/simulation.hpp>
+#include <suspension/engine/simulation.hpp>
 #include <suspension/core/error.hpp>
 #include <suspension/io/yaml_reader.hpp>
 #include <suspension/engine/parameter_table.hpp>

@@ -13,7 +13,7 @@
 // this class only owns the state and the order of the phases.
 #pragma once
 
-#include <suspension/channel/simulation.hpp>
+#include <suspension/engine/simulation.hpp>
 #include <suspension/engine/channel_method.hpp>
 #include <suspension/particles/cell_grid.hpp>
 #include <suspension/particles/channel_box.hpp>

@@ -3,7 +3,7 @@
 // library's unused objects are dropped by the linker).
 #pragma once
 
-#include <suspension/channel/simulation.hpp>
+#include <suspension/engine/simulation.hpp>
 #include <suspension/io/yaml_reader.hpp>
 #include <suspension/sph/parameters.hpp>
 

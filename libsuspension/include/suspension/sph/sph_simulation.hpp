@@ -25,7 +25,7 @@
 // repeat it.
 #pragma once
 
-#include <suspension/channel/simulation.hpp>
+#include <suspension/engine/simulation.hpp>
 #include <suspension/engine/channel_method.hpp>
 #include <suspension/particles/channel_box.hpp>
 #include <suspension/particles/pair_forces.hpp>

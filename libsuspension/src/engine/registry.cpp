@@ -2,7 +2,7 @@
 // a factory explicitly (pd::register_method(), sph::register_method()) before a scene is
 // run, never through static initialisers (a static library's unused objects are dropped
 // by the linker, and with them such registrations).
-#include <suspension/channel/simulation.hpp>
+#include <suspension/engine/simulation.hpp>
 #include <suspension/io/yaml_reader.hpp>
 #include <suspension/core/error.hpp>
 

@@ -1,6 +1,6 @@
 // ProfileBins::add (simulation.hpp): the method adds every mobile fluid particle of a
 // sample to bins of equal width across the channel, y in [0, L].
-#include <suspension/channel/simulation.hpp>
+#include <suspension/engine/simulation.hpp>
 
 #include <cmath>
 
