@@ -1,6 +1,6 @@
 # What c means (issue 12): the production's PD runs at c = 0.1 and 0.3 with the disc's surface at R
 # (ring_offset -0.5: the outer ring half a spacing inside R) instead of the outer ring at R. If c_eff
-# (the Gibbs radius of the measured fluid density, src/channel/README.md) is what c means, mu_r
+# (the Gibbs radius of the measured fluid density, src/run/README.md) is what c means, mu_r
 # against c_eff collapses onto the production's. Same N, steps, seeds and placement rule.
 #   nice -n 19 suspension campaign tables/scenes/production-ring-offset.yaml
 name: production-ring-offset

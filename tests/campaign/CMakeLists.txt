@@ -2,7 +2,7 @@
 # synthetic records, and tiny real PD campaigns (products, kill -9 and resume, the lock,
 # failed runs, MPI ranks). The tiny campaigns take seconds (N = 400, a few thousand steps).
 add_executable(campaign_runner campaign_runner.cpp)
-target_link_libraries(campaign_runner PRIVATE suspension_campaign suspension_channel)
+target_link_libraries(campaign_runner PRIVATE suspension_campaign suspension_run)
 suspension_target_defaults(campaign_runner)
 
 suspension_add_test(campaign_unit_tests

@@ -2,7 +2,7 @@
 // (the kill -9, lock and MPI tests start it as a child or under mpirun).
 //   campaign_runner SCENE.yaml [CORES] [OUTPUT_DIR]
 #include <suspension/campaign/campaign.hpp>
-#include <suspension/channel/run.hpp>
+#include <suspension/run/run.hpp>
 #include <suspension/core/error.hpp>
 
 #include <cstdio>

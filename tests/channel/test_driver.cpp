@@ -1,7 +1,7 @@
 // The run driver against the mock channel (mock_simulation.hpp), whose viscosity,
 // relaxation and noise are known: result layout, eq. (5), checkpoint/resume bit for bit,
 // stop on request and on SIGTERM, adaptive stop, atomic output, blow-ups, bad scenes.
-#include <suspension/channel/run.hpp>
+#include <suspension/run/run.hpp>
 #include <suspension/engine/simulation.hpp>
 #include <suspension/core/error.hpp>
 #include <suspension/io/hdf5.hpp>

@@ -1,6 +1,6 @@
 // The error-against-run-time report on result files of the mock channel.
-#include <suspension/channel/report.hpp>
-#include <suspension/channel/run.hpp>
+#include <suspension/run/report.hpp>
+#include <suspension/run/run.hpp>
 #include <suspension/core/error.hpp>
 #include <suspension/io/plot.hpp>
 

@@ -10,8 +10,8 @@
 //   SUSPENSION_UPDATE_README=1 build/bin/parameter_table_tests
 #include <suspension/campaign/campaign.hpp>
 #include <suspension/campaign/scene.hpp>
-#include <suspension/channel/parameter_attributes.hpp>
-#include <suspension/channel/run.hpp>
+#include <suspension/run/parameter_attributes.hpp>
+#include <suspension/run/run.hpp>
 #include <suspension/engine/simulation.hpp>
 #include <suspension/core/error.hpp>
 #include <suspension/io/hdf5.hpp>
@@ -207,7 +207,7 @@ channel::RunOptions read_driver(const std::string& text) {
 }  // namespace
 
 TEST(SceneKeyTables, DriverReadmeTableIsGeneratedFromTheDescriptions) {
-  check_readme("libsuspension/src/channel/README.md", "channel::run_option_parameters()",
+  check_readme("libsuspension/src/run/README.md", "channel::run_option_parameters()",
                engine::markdown_table(channel::run_option_parameters(), "`/parameters/driver` attribute"), this_test);
 }
 

@@ -1,6 +1,6 @@
 // H5MD snapshots (layout of h5md_writer.hpp, read back with the HDF5 C API as a reader
 // like OVITO or MDAnalysis would), across a stop and resume; and the PNGs of a run.
-#include <suspension/channel/run.hpp>
+#include <suspension/run/run.hpp>
 #include <suspension/io/hdf5.hpp>
 #include <suspension/io/plot.hpp>
 

@@ -1,7 +1,7 @@
 // Helpers of the channel driver tests: a private temporary directory and mock scenes.
 #pragma once
 
-#include <suspension/channel/run.hpp>
+#include <suspension/run/run.hpp>
 
 #include <filesystem>
 #include <string>

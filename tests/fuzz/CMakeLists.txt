@@ -2,9 +2,9 @@
 # own build folder) each becomes a libFuzzer executable fuzz_<name>; in every build each
 # is also linked with replay_main.cpp into fuzz_<name>_replay and run by CTest on the
 # committed seed corpus (corpus/<name>) and the inputs of past crashes (regressions/<name>).
-set(fuzz_pd_scene_libraries suspension_channel suspension_pd suspension_sph suspension_common)
-set(fuzz_sph_scene_libraries suspension_channel suspension_pd suspension_sph suspension_common)
-set(fuzz_campaign_scene_libraries suspension_campaign suspension_channel suspension_pd suspension_sph suspension_common)
+set(fuzz_pd_scene_libraries suspension_run suspension_pd suspension_sph suspension_common)
+set(fuzz_sph_scene_libraries suspension_run suspension_pd suspension_sph suspension_common)
+set(fuzz_campaign_scene_libraries suspension_campaign suspension_run suspension_pd suspension_sph suspension_common)
 set(fuzz_frac1d_scene_libraries suspension_frac1d_io suspension_common)
 set(fuzz_closure_file_libraries suspension::closure)
 set(fuzz_table_libraries suspension::closure)

@@ -5,7 +5,7 @@
 // for 10^8 particles); the reading and all its range checks are.
 #pragma once
 
-#include <suspension/channel/run.hpp>
+#include <suspension/run/run.hpp>
 #include <suspension/io/yaml_reader.hpp>
 #include <suspension/pd/register.hpp>
 #include <suspension/sph/register.hpp>

@@ -1,7 +1,7 @@
 # Tests of the PD engine: pair laws (6), neighbour structures, rigid discs, thermostat,
 # whole-simulation conservation laws, determinism, checkpoints, scene errors.
 # Tolerances and their reasons are stated next to each check.
-set(pd_libs suspension_pd suspension_common $<TARGET_NAME_IF_EXISTS:suspension_channel>)
+set(pd_libs suspension_pd suspension_common $<TARGET_NAME_IF_EXISTS:suspension_run>)
 suspension_add_test(pd_unit_tests
   SOURCES test_pair_laws.cpp test_neighbours.cpp test_rigid.cpp test_thermostat.cpp
   LIBRARIES ${pd_libs}
@@ -13,7 +13,7 @@ suspension_add_test(pd_simulation_tests
   TIMEOUT 300)
 # Simulated physics (issue 12): short PD runs through the channel driver, checked against
 # the physics (hydrodynamic radius, eq. 5 against the profile, scaling 8).
-if(TARGET suspension_channel)
+if(TARGET suspension_run)
   suspension_add_test(pd_physics_tests
     SOURCES test_physics.cpp
     LIBRARIES ${pd_libs}

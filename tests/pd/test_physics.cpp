@@ -1,7 +1,7 @@
 // Tests that assert simulated physics (issue 12): short PD runs through the channel
 // driver (`suspension run`'s code path), checked against what the physics says, each with
 // its tolerance and why. Label: slow, no-sanitize (tens of seconds of Release CPU).
-#include <suspension/channel/run.hpp>
+#include <suspension/run/run.hpp>
 #include <suspension/io/hdf5.hpp>
 #include <suspension/pd/register.hpp>
 
@@ -44,7 +44,7 @@ std::filesystem::path run(const std::string& scene, const std::string& name) {
 // convention (offset -0.5); and the two must differ by the offset (the fluid sees the
 // ring, not R) to within 0.15 a (the two runs' errors, ~0.02 a each, plus the change of
 // the ring's curvature and member count, measured 0.0x a).
-// Measured (N = 4900, one disc, 3000 steps): see the README of src/channel.
+// Measured (N = 4900, one disc, 3000 steps): see the README of src/run.
 TEST(PdPhysics, HydrodynamicRadiusOfASingleDiscLiesWithinOneSpacingOfTheRing) {
   double radius[2] = {0, 0}, ring[2] = {0, 0};
   const double offsets[2] = {0.0, -0.5};

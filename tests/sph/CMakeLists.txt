@@ -15,7 +15,7 @@ suspension_add_test(sph_channel_tests SOURCES test_channel.cpp
 target_include_directories(sph_periodic_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(sph_channel_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 suspension_add_test(sph_scene_tests SOURCES test_scene.cpp
-  LIBRARIES suspension::sph suspension::channel suspension::common TIMEOUT 300)
+  LIBRARIES suspension::sph suspension::run suspension::common TIMEOUT 300)
 # solid_boundary: no-slip (issue 16): Poiseuille without slip, momentum balance, disc force
 # and torque against brute-force pair sums; small systems, also run under the sanitizers.
 suspension_add_test(sph_no_slip_tests SOURCES test_no_slip.cpp

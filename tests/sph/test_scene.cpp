@@ -1,7 +1,7 @@
 // `method: sph` through the channel registry and run driver: the scene keys and their
 // errors, a run that finishes with a result file holding the SPH parameters, and a run
 // stopped mid-way and resumed whose series equals the uninterrupted run's bit for bit.
-#include <suspension/channel/run.hpp>
+#include <suspension/run/run.hpp>
 #include <suspension/engine/simulation.hpp>
 #include <suspension/core/error.hpp>
 #include <suspension/io/hdf5.hpp>

@@ -3,7 +3,7 @@
 // over K ranks. A scene with `cases:` is a list of extreme cases (extremes.hpp).
 #include <suspension/campaign/campaign.hpp>
 #include <suspension/campaign/extremes.hpp>
-#include <suspension/channel/run.hpp>
+#include <suspension/run/run.hpp>
 #include <suspension/core/error.hpp>
 
 #include <cstdio>

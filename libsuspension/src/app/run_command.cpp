@@ -1,9 +1,9 @@
 // `suspension run SCENE.yaml [-o RESULT.h5]`, `suspension run --resume RESULT.h5` and
-// `suspension report error-vs-time RESULT.h5...` (src/channel, README.md there).
+// `suspension report error-vs-time RESULT.h5...` (src/run, README.md there).
 // The channel methods register explicitly (simulation.hpp: no static registration), by the
 // one campaign::register_methods().
-#include <suspension/channel/report.hpp>
-#include <suspension/channel/run.hpp>
+#include <suspension/run/report.hpp>
+#include <suspension/run/run.hpp>
 #include <suspension/io/atomic_file.hpp>
 #include <suspension/core/error.hpp>
 
@@ -101,7 +101,7 @@ void report(const ReportArguments& a) {
 [[maybe_unused]] const bool registered = app::register_command(20, [](CLI::App& app) {
   auto* cmd = app.add_subcommand("run", "Run one channel simulation scene (method pd or sph) and write its result file");
   auto args = std::make_shared<RunArguments>();
-  auto* scene = cmd->add_option("scene", args->scene, "scene YAML file (keys: src/channel/README.md)");
+  auto* scene = cmd->add_option("scene", args->scene, "scene YAML file (keys: src/run/README.md)");
   auto* resume = cmd->add_option("--resume", args->resume, "continue the run stored in RESULT.h5 (its checkpoint)");
   resume->excludes(scene);
   cmd->add_option("-o,--output", args->output, "result file (default: the scene's 'output', else SCENE.h5)")

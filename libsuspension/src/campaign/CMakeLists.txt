@@ -1,11 +1,11 @@
 # suspension_campaign (suspension::campaign): the ensembles over concentration that make the
 # mu_s(c) table (Fig. 3 of the seed paper), its closure fits, Fig. 3, the error against
 # CPU-hours, resumable campaigns over a worker pool and optionally MPI ranks, and the
-# `suspension campaign` command. Runs go through the channel driver (suspension::channel);
+# `suspension campaign` command. Runs go through the channel driver (suspension::run);
 # the methods (PD, SPH when built) register explicitly here.
 suspension_engine_library(campaign PIC
   SOURCES scene.cpp scene_parameters.cpp lock.cpp record.cpp table.cpp budget.cpp products.cpp figure3.cpp error_vs_cost.cpp pool.cpp mpi_transport.cpp campaign.cpp worker_rank.cpp extremes.cpp demo.cpp
-  PUBLIC suspension::channel
+  PUBLIC suspension::run
          suspension::analysis
          suspension::closure
   PRIVATE $<BUILD_INTERFACE:suspension::common>

@@ -3,7 +3,7 @@
 
 #include <suspension/campaign/record.hpp>
 
-#include <suspension/channel/run.hpp>
+#include <suspension/run/run.hpp>
 #include <suspension/io/atomic_file.hpp>
 #include <suspension/core/error.hpp>
 #include <suspension/io/hdf5.hpp>

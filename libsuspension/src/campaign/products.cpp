@@ -1,6 +1,6 @@
 // The products of a campaign: NAME.h5, NAME.csv, NAME-closure.yaml, NAME.png (table.hpp).
 #include <suspension/campaign/table.hpp>
-#include <suspension/channel/parameter_attributes.hpp>
+#include <suspension/run/parameter_attributes.hpp>
 #include <suspension/closure.hpp>
 #include <suspension/io/atomic_file.hpp>
 #include <suspension/core/error.hpp>

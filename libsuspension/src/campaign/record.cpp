@@ -19,7 +19,7 @@ double scalar_or_nan(const h5::File& f, const std::string& path) {
 }
 
 // The record's members read from the scalars /result/<name> of a result file (NaN when a
-// file has none: older files, runs without discs). Layout: src/channel/README.md.
+// file has none: older files, runs without discs). Layout: src/run/README.md.
 const std::pair<double RunRecord::*, const char*> result_scalars[] = {
     {&RunRecord::viscosity, "viscosity"},
     {&RunRecord::viscosity_stderr, "viscosity_stderr"},

@@ -31,7 +31,7 @@ target_compile_options(suspension_sph PRIVATE -fno-math-errno)
 # Benchmark and stability scan (not tests; libsuspension/bench/sph, README.md "speed").
 foreach(tool sph_throughput sph_timestep_scan)
   add_executable(${tool} ${PROJECT_SOURCE_DIR}/libsuspension/bench/sph/${tool}.cpp)
-  target_link_libraries(${tool} PRIVATE suspension_sph $<TARGET_NAME_IF_EXISTS:suspension_channel> suspension_common)
+  target_link_libraries(${tool} PRIVATE suspension_sph $<TARGET_NAME_IF_EXISTS:suspension_run> suspension_common)
   suspension_target_defaults(${tool})
 endforeach()
 # sph_throughput measures SPH against PD on the same channel: it runs PD too (before issue 13

@@ -3,7 +3,7 @@
 // other campaigns of the same system, carried into the fitted parameters.
 //
 // Concentration axis. `effective` (the default): c_eff = N_p pi R_h^2 / L^2 from the Gibbs
-// radius R_h of the measured fluid density around the discs (src/channel/README.md, "What c
+// radius R_h of the measured fluid density around the discs (src/run/README.md, "What c
 // means"). A row whose runs have no bulk region to measure R_h against (dense lattices) takes
 // c times the ratio c_eff / c of the nearest row below it that has one (R_h - R_ring is a
 // property of the disc and the fluid at this N, 0.43-0.46 a at c = 0.1-0.3), with that row's

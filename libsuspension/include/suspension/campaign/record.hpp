@@ -1,5 +1,5 @@
 // What a campaign keeps of one finished run: its values and the summaries of its series,
-// read from the run's own result file (layout: src/channel/README.md). The run files in
+// read from the run's own result file (layout: src/run/README.md). The run files in
 // NAME.runs/ are the truth; NAME.h5 is rebuilt from them after every finished run.
 // Units: the paper's model units of the run's resolution ("model mass/time" for mu_s).
 #pragma once

@@ -1,7 +1,7 @@
 // A campaign scene (issue 6, "The campaign"): the ensembles over concentration that make
 // the mu_s(c) table of the seed paper (Fig. 3, §4: five realizations per concentration,
 // c = 0 ... 0.6, both methods), read at the edge into plain structs, and the list of runs
-// it expands to. Every run is one ordinary scene of `suspension run` (src/channel), made
+// it expands to. Every run is one ordinary scene of `suspension run` (src/run), made
 // from the campaign's `base` map plus the keys the campaign owns (method, fluid_particles,
 // concentration, seed, steps or target_error, threads), so a run's result is fixed by
 // the campaign alone: not by the machine, the number of MPI ranks or the scheduling.

@@ -1,5 +1,5 @@
 // Measurements and snapshots of the channel system, the same for PD and SPH: what the run
-// driver (src/channel) takes every sample_interval steps (channel::Sample: v_av of eq. 5,
+// driver (src/run) takes every sample_interval steps (channel::Sample: v_av of eq. 5,
 // energies, T, momentum), the profile contribution, the constants of eq. (5), the frames
 // of pictures and H5MD files. A method adds only its potential energy and its choice of
 // the temperature bins (below).

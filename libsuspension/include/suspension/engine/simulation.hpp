@@ -1,7 +1,7 @@
 // The channel of the seed paper (§2): an L x L square, periodic along the flow (x),
 // rigid walls across (y, two rows of frozen fluid particles on each side), driven by a
 // constant body force g along x. Both methods (PD §2.1, SPH §2.2) simulate it; the
-// run driver (src/channel) measures mu_s from v_av by eq. (5), checkpoints, resumes and
+// run driver (src/run) measures mu_s from v_av by eq. (5), checkpoints, resumes and
 // writes the result file, and sees a method only through this interface.
 //
 // Units: the paper's (PD/SPH) units: lengths in the units of a, L; masses of m; time
@@ -56,7 +56,7 @@ struct ChannelConstants {
   double time_unit = 0;     // t* = 2 pi sqrt(m a / 6 f)
   double reference_viscosity = 0;  // SPH: the model's input viscosity; PD: 0 (unknown a priori)
   std::int64_t fluid_particles = 0, discs = 0;
-  // The geometry the driver's disc-density measurement needs (channel/disc_density.hpp).
+  // The geometry the driver's disc-density measurement needs (run/disc_density.hpp).
   double particle_distance = 0;  // a (the equilibrium distance of eq. 6 at this resolution)
   double disc_radius = 0;        // nominal R (c = pi R^2 N_p / L^2); 0 without discs
   double disc_ring_radius = 0;   // radius of the outer ring of members, R + ring_offset

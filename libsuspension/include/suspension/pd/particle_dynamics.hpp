@@ -2,7 +2,7 @@
 // spline force (6), rigid proppant discs of ring particles (Fig. 1, eq. 7), walls of
 // frozen fluid particles, body force g along x on every mobile particle, Berendsen strip
 // thermostat, symplectic leap-frog with dt = 0.01 t*. Implements channel::Simulation,
-// so the run driver (src/channel) measures mu_s from v_av by eq. (5).
+// so the run driver (src/run) measures mu_s from v_av by eq. (5).
 //
 // One step (kick-drift-kick form of the leap-frog, see README):
 //   v += (F/m + g) dt/2;  x += v dt         (fluid; discs: V, omega, centre, angle)

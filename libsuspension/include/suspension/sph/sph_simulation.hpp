@@ -4,7 +4,7 @@
 // particles (Fig. 1, eq. 7) coupled to the fluid and to each other by the pair force (6)
 // (disc-disc truncated at r = a), body force g along x on every mobile particle, the
 // equilibration procedure of §2.2, then the Poiseuille profile. Implements
-// channel::Simulation, so the run driver (src/channel) measures mu_s from v_av by eq. (5).
+// channel::Simulation, so the run driver (src/run) measures mu_s from v_av by eq. (5).
 // An SPH scene builds no thermostat (the viscous heat has nowhere to go: the barotropic
 // EOS has no energy equation); a pure-fluid scene builds no rigid bodies.
 //

@@ -1,5 +1,5 @@
 // The HDF5 attributes of a table of scene keys (engine/parameter_table.hpp) outside the
-// methods' /parameters/<method> groups: the driver's /parameters/driver (src/channel) and
+// methods' /parameters/<method> groups: the driver's /parameters/driver (src/run) and
 // the campaign's /campaign (src/campaign). The conventions are those these files have had
 // since they were first written, which users' scripts read: a number or an integer as
 // `<attribute>` (double, int64) with `<attribute>_units` when the entry states units; a flag

@@ -3,8 +3,8 @@
 // every checkpoint and at the end, so that it always holds one consistent state.
 #pragma once
 
-#include <suspension/channel/estimates.hpp>
-#include <suspension/channel/run.hpp>
+#include <suspension/run/estimates.hpp>
+#include <suspension/run/run.hpp>
 #include <suspension/engine/simulation.hpp>
 
 #include <filesystem>

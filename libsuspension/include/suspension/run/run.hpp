@@ -2,7 +2,7 @@
 // the driver's scene keys, builds the method through the registry (simulation.hpp),
 // advances it in chunks aligned with the sample grid, samples the series and the profile,
 // shows progress, checkpoints on request and every `checkpoint_interval` wall seconds,
-// stops on a target error, and writes the result file (layout: src/channel/README.md).
+// stops on a target error, and writes the result file (layout: src/run/README.md).
 //
 //   channel::RunControl control;
 //   control.stop_requested = [] { return channel::stop_signal_received(); };
@@ -13,7 +13,7 @@
 // run was interrupted and resumed in between.
 #pragma once
 
-#include <suspension/channel/estimates.hpp>
+#include <suspension/run/estimates.hpp>
 #include <suspension/io/yaml_reader.hpp>
 #include <suspension/engine/parameter_table.hpp>
 
@@ -48,7 +48,7 @@ struct RunOptions {
 
 // The driver's scene keys, each described once (key, units, range, default, meaning, its
 // /parameters/driver attribute): the reader, the attributes and the README table
-// (src/channel/README.md "Scene keys of the driver") come from it.
+// (src/run/README.md "Scene keys of the driver") come from it.
 const std::vector<engine::Parameter<RunOptions>>& run_option_parameters();
 
 // Read the driver's keys from `scene` (the method's factory reads the rest; finish()

@@ -1,7 +1,7 @@
 // Writing the result file (result_file.hpp). Units: the paper's model units, "model ...".
 #include "result_file.hpp"
 
-#include <suspension/channel/parameter_attributes.hpp>
+#include <suspension/run/parameter_attributes.hpp>
 #include <suspension/io/atomic_file.hpp>
 #include <suspension/core/error.hpp>
 #include <suspension/io/hdf5.hpp>

@@ -5,7 +5,7 @@
 #pragma once
 
 #include <suspension/analysis/profile_fit.hpp>
-#include <suspension/channel/estimates.hpp>
+#include <suspension/run/estimates.hpp>
 #include <suspension/engine/simulation.hpp>
 
 #include <optional>

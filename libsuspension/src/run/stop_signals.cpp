@@ -3,7 +3,7 @@
 // signal while the first is being handled restores the default action and re-raises it,
 // so an impatient Ctrl-C still ends the process (the last checkpoint stays intact: every
 // write is a temporary file and a rename).
-#include <suspension/channel/run.hpp>
+#include <suspension/run/run.hpp>
 
 #include <csignal>
 

@@ -3,7 +3,7 @@
 // with the detected start of the steady state.
 #pragma once
 
-#include <suspension/channel/estimates.hpp>
+#include <suspension/run/estimates.hpp>
 #include <suspension/engine/simulation.hpp>
 #include <suspension/io/plot.hpp>
 

@@ -1,7 +1,7 @@
 // The error-against-run-time report (report.hpp) on stored result files.
 #include <suspension/analysis/autocorrelation.hpp>
 #include <suspension/analysis/blocking.hpp>
-#include <suspension/channel/report.hpp>
+#include <suspension/run/report.hpp>
 #include <suspension/core/error.hpp>
 #include <suspension/io/hdf5.hpp>
 #include <suspension/io/plot.hpp>

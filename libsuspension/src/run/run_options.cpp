@@ -3,7 +3,7 @@
 // driver", generated: tests/channel/test_parameter_tables.cpp) come from
 // run_option_parameters(). Every other key belongs to the method's factory; finish() after
 // both rejects the unknown ones.
-#include <suspension/channel/run.hpp>
+#include <suspension/run/run.hpp>
 #include <suspension/engine/simulation.hpp>
 #include <suspension/engine/scene_keys.hpp>
 

@@ -2,7 +2,7 @@
 // end on the sample grid (and on the snapshot grid), so that sampling, the health check,
 // signals and checkpoints all happen between chunks at the same steps whether or not a
 // run is interrupted: a resumed run repeats an uninterrupted one bit for bit.
-#include <suspension/channel/run.hpp>
+#include <suspension/run/run.hpp>
 #include <suspension/engine/simulation.hpp>
 #include <suspension/core/error.hpp>
 #include <suspension/io/hdf5.hpp>

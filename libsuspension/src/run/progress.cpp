@@ -1,5 +1,5 @@
 // The progress line and the final summary of a run (run.hpp).
-#include <suspension/channel/run.hpp>
+#include <suspension/run/run.hpp>
 
 #include <unistd.h>
 
