@@ -4,7 +4,7 @@
 # from a wall (the rule of tests/sph/test_no_slip_disc.cpp: a shear rate of 36-60 % of the
 # wall's). The disc's angle comes from the snapshots (/particles/discs/angle), the shear rate
 # at its height from the steady profile (/profile/vx); omega / (-u'(y_c)/2) should be 1 within
-# 5 %. Analysis: /usr/bin/python3 libsuspension/src/sph/results/jeffery_rate.py OUT.h5 OUT.h5md
+# 5 %. Analysis: /usr/bin/python3 tests/sph/verification/jeffery_rate.py OUT.h5 OUT.h5md
 #   nice -n 19 suspension run tables/scenes/sph-no-slip-jeffery-N10000.yaml -o OUT.h5
 method: sph
 fluid_particles: 10000
