@@ -7,7 +7,7 @@ set(SUSPENSION_INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/include)
 add_subdirectory(src/core)      # core: the exception family, ranges, scratch folders
 add_subdirectory(src/io)        # io: atomic files, HDF5, YAML, gnuplot
 # suspension::closure (shared; C and C++ API, fitting) and the other components:
-foreach(component closure analysis particles interactions rigid engine pd sph run campaign)
+foreach(component closure analysis particles interactions rigid engine methods/pd methods/sph run campaign)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${component}/CMakeLists.txt)
     add_subdirectory(src/${component})
   endif()

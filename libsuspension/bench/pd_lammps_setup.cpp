@@ -9,7 +9,7 @@
 //                    the velocity minus the binned (y) strip profile (dynamic group +
 //                    compute temp/profile), like our thermostat; the same dt and skin.
 // Usage: pd_lammps_setup N STEPS OUTDIR
-#include <suspension/pd/particle_dynamics.hpp>
+#include <suspension/methods/pd/particle_dynamics.hpp>
 #include <suspension/interactions/spline_pair.hpp>
 
 #include <cmath>

@@ -7,7 +7,7 @@
 //      particle_steps_per_s=<fluid particles x steps / s> rebuilds=<list builds>
 // Particle-steps count the mobile fluid particles (the walls are frozen), the same count
 // as LAMMPS's integrated group.
-#include <suspension/pd/particle_dynamics.hpp>
+#include <suspension/methods/pd/particle_dynamics.hpp>
 
 #include <sys/resource.h>
 

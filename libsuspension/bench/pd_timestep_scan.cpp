@@ -9,7 +9,7 @@
 //    units of fa (the leap-frog error grows as dt^2 while stable).
 // Prints one line per dt.
 #include <suspension/core/error.hpp>
-#include <suspension/pd/particle_dynamics.hpp>
+#include <suspension/methods/pd/particle_dynamics.hpp>
 
 #include <cmath>
 #include <cstdio>

@@ -3,8 +3,8 @@
 # two weeks work" of a 144-core machine, one core per problem).
 #
 # Cost, from throughput measured on this project's machine (one thread per run, N = 4e4,
-# particle-steps per wall second on an idle core; libsuspension/src/pd/README.md and
-# libsuspension/src/sph/README.md, "Speed"):
+# particle-steps per wall second on an idle core; libsuspension/src/methods/pd/README.md and
+# libsuspension/src/methods/sph/README.md, "Speed"):
 #   PD : 1.58e7 (pd_vs_lammps.sh, commit 9e1cc97; LAMMPS 5.7e6 on the same system)
 #        -> 4e4 x 2e6 / 1.58e7 = 5.1e3 s = 1.4 CPU-hours per run, 65 runs = 92 CPU-hours
 #   SPH: 0.43 of PD at this N (sph_throughput, commit 0b51972) = 6.8e6

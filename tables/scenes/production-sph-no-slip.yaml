@@ -1,4 +1,4 @@
-# The SPH campaign with `solid_boundary: no-slip` (issue 16; libsuspension/src/sph/README.md "Solid
+# The SPH campaign with `solid_boundary: no-slip` (issue 16; libsuspension/src/methods/sph/README.md "Solid
 # boundary: no-slip"): walls and discs as SPH boundary particles (Adami, Hu & Adams 2012), no
 # eq. (6) between fluid and solid. The PD production's system (production.yaml): N = 1e4, c = 0,
 # 0.05, ..., 0.6, every placement `packed`, the same seeds (run seed = 1 + (r - 1) + 100 round(1000 c),

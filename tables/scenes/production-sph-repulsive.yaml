@@ -1,6 +1,6 @@
 # The production SPH campaign (production.yaml: N = 1e4, c = 0 ... 0.6, five placements,
 # 7.5e4 steps, wall clearance 0.5 a) with the disc-fluid force (6) truncated at r = a
-# (disc_fluid.cutoff: 1, the repulsive branch only; libsuspension/src/sph/README.md
+# (disc_fluid.cutoff: 1, the repulsive branch only; libsuspension/src/methods/sph/README.md
 # "Disc-fluid coupling"): the variant in which the attraction of (6) does not bind fluid
 # layers to the rings. Same seeds as production.yaml, hence the same placements: its
 # realizations 1-3 are the production's first three. Not the paper's model; run after

@@ -1,4 +1,4 @@
-# SPH disc-fluid coupling experiment (libsuspension/src/sph/README.md "Disc-fluid coupling"): the production's SPH c = 0.15 realization 1 (seed 15001)
+# SPH disc-fluid coupling experiment (libsuspension/src/methods/sph/README.md "Disc-fluid coupling"): the production's SPH c = 0.15 realization 1 (seed 15001)
 # with (6) between ring and fluid particles truncated at r = a (repulsive branch only).
 method: sph
 fluid_particles: 10000

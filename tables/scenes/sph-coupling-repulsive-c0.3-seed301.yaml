@@ -1,4 +1,4 @@
-# SPH disc-fluid coupling experiment (libsuspension/src/sph/README.md "Disc-fluid coupling"): c = 0.3, another placement (seed 301)
+# SPH disc-fluid coupling experiment (libsuspension/src/methods/sph/README.md "Disc-fluid coupling"): c = 0.3, another placement (seed 301)
 # with (6) between ring and fluid particles truncated at r = a (repulsive branch only).
 method: sph
 fluid_particles: 10000

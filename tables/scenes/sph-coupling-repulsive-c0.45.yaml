@@ -1,4 +1,4 @@
-# SPH disc-fluid coupling experiment (libsuspension/src/sph/README.md "Disc-fluid coupling"): the production's SPH c = 0.45 realization 1 (seed 45001)
+# SPH disc-fluid coupling experiment (libsuspension/src/methods/sph/README.md "Disc-fluid coupling"): the production's SPH c = 0.45 realization 1 (seed 45001)
 # with (6) between ring and fluid particles truncated at r = a (repulsive branch only).
 method: sph
 fluid_particles: 10000

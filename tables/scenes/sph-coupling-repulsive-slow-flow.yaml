@@ -1,4 +1,4 @@
-# SPH disc-fluid coupling experiment (libsuspension/src/sph/README.md "Disc-fluid coupling"): the slow-flow extreme case (alpha/10, g/10, c = 0.3,
+# SPH disc-fluid coupling experiment (libsuspension/src/methods/sph/README.md "Disc-fluid coupling"): the slow-flow extreme case (alpha/10, g/10, c = 0.3,
 # N = 4900; full coupling gives mu_r = 10.4) with (6) truncated at r = a.
 method: sph
 fluid_particles: 4900

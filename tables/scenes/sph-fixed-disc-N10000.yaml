@@ -1,7 +1,7 @@
 # issue 16: one disc held at the channel centre (fixed_discs: true) in the no-slip SPH channel,
 # N = 10000, the paper's R/L = 1/20 (blockage R/(L/2) = 0.1), the body force of (8); ~6 viscous
 # times L^2/(pi^2 nu) of flow from the pure fluid's Poiseuille profile. The drag is the mean of
-# /checkpoint/simulation/fixed_discs/force_x over the steady window (libsuspension/src/sph/README.md
+# /checkpoint/simulation/fixed_discs/force_x over the steady window (libsuspension/src/methods/sph/README.md
 # "Fixed discs"; tables/README.md "SPH no-slip checks").
 #   nice -n 19 suspension run tables/scenes/sph-fixed-disc-N10000.yaml -o OUT.h5
 method: sph

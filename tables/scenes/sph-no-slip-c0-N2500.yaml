@@ -1,6 +1,6 @@
 # issue 16: the pure fluid at N = 2500 (the viscosity mu0 that normalises the fixed disc drag of
 # sph-fixed-disc-N2500.yaml: the same N, seed and body force), 3e4 steps (~11 viscous times).
-# solid_boundary: no-slip (libsuspension/src/sph/README.md "Solid boundary: no-slip", issue 16): the
+# solid_boundary: no-slip (libsuspension/src/methods/sph/README.md "Solid boundary: no-slip", issue 16): the
 # production's SPH c = 0 realization 1 (seed 1, the same placement) with walls and discs as SPH boundary particles.
 method: sph
 fluid_particles: 2500

@@ -1,4 +1,4 @@
-# solid_boundary: no-slip (libsuspension/src/sph/README.md "Solid boundary: no-slip", issue 16): the
+# solid_boundary: no-slip (libsuspension/src/methods/sph/README.md "Solid boundary: no-slip", issue 16): the
 # production's SPH c = 0.3 realization 1 (seed 30001, the same placement) with walls and discs as SPH boundary particles.
 method: sph
 fluid_particles: 10000

@@ -26,10 +26,10 @@
 #include <suspension/core/error.hpp>
 #include <suspension/io/hdf5.hpp>
 #include <suspension/io/yaml_reader.hpp>
-#include <suspension/pd/particle_dynamics.hpp>
-#include <suspension/pd/register.hpp>
-#include <suspension/sph/register.hpp>
-#include <suspension/sph/sph_simulation.hpp>
+#include <suspension/methods/pd/particle_dynamics.hpp>
+#include <suspension/methods/pd/register.hpp>
+#include <suspension/methods/sph/register.hpp>
+#include <suspension/methods/sph/sph_simulation.hpp>
 
 #include <gtest/gtest.h>
 

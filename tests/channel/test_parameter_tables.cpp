@@ -13,8 +13,8 @@
 #include <suspension/engine/channel_parameters.hpp>
 #include <suspension/engine/scene_keys.hpp>
 #include <suspension/engine/state_file.hpp>
-#include <suspension/pd/parameter_table.hpp>
-#include <suspension/sph/parameter_table.hpp>
+#include <suspension/methods/pd/parameter_table.hpp>
+#include <suspension/methods/sph/parameter_table.hpp>
 
 #include "readme_table.hpp"
 #include "support/temp_dir.hpp"
@@ -176,11 +176,11 @@ void check_round_trip(const std::vector<engine::Parameter<P>>& table) {
 }  // namespace
 
 TEST(ParameterTables, PdReadmeTableIsGeneratedFromTheDescriptions) {
-  check_readme("libsuspension/src/pd/README.md", "pd::parameter_table()", engine::markdown_table(pd::parameter_table()));
+  check_readme("libsuspension/src/methods/pd/README.md", "pd::parameter_table()", engine::markdown_table(pd::parameter_table()));
 }
 
 TEST(ParameterTables, SphReadmeTableIsGeneratedFromTheDescriptions) {
-  check_readme("libsuspension/src/sph/README.md", "sph::parameter_table()",
+  check_readme("libsuspension/src/methods/sph/README.md", "sph::parameter_table()",
                engine::markdown_table(sph::parameter_table()));
 }
 

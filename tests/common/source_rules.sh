@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # source_rules.sh SOURCE_DIR: layering rules of issue 13 that a grep can check.
 #  - no system( in the sources (C, C++) of libsuspension/src: no command goes through a shell (gnuplot is started
-#    with posix_spawnp, common/plot.cpp; frac1d's stage of the demo is a library call);
+#    with posix_spawnp, io/plot.cpp; frac1d's stage of the demo is a library call);
 #  - the closure's laws do not include the fit (laws.hpp/.cpp, closure.hpp: the law layer
 #    sits below the fit; fit.hpp includes closure.hpp, never the other way round).
 set -euo pipefail

@@ -2,7 +2,7 @@
 // (`suspension run`, `suspension campaign`, `frac1d run`) in a forked child with a
 // file-size limit (setrlimit RLIMIT_FSIZE, SIGXFSZ ignored, so a write past the limit
 // fails with EFBIG as a full disk fails with ENOSPC) and checks the fault policy of
-// libsuspension/src/common/README.md ("Faults"): one message naming the file and the
+// libsuspension/src/io/README.md ("Faults"): one message naming the file and the
 // cause, exit status 1 (never a signal: no crash at exit), no temporary or partial file
 // left, the previous result or checkpoint intact, and the same command continuing once
 // the limit is gone.

@@ -7,8 +7,8 @@
 
 #include <suspension/run/run.hpp>
 #include <suspension/io/yaml_reader.hpp>
-#include <suspension/pd/register.hpp>
-#include <suspension/sph/register.hpp>
+#include <suspension/methods/pd/register.hpp>
+#include <suspension/methods/sph/register.hpp>
 
 #include "fuzz_support.hpp"
 

@@ -20,5 +20,5 @@ if(TARGET suspension_run)
     LABELS slow no-sanitize
     TIMEOUT 600)
 endif()
-# test_neighbours.cpp instantiates the 4-lane pair loop (fully inlined; see src/pd/CMakeLists.txt).
+# test_neighbours.cpp instantiates the 4-lane pair loop (fully inlined; see src/methods/pd/CMakeLists.txt).
 set_source_files_properties(test_neighbours.cpp PROPERTIES COMPILE_OPTIONS -Wno-psabi)

@@ -3,7 +3,7 @@
 // its tolerance and why. Label: slow, no-sanitize (tens of seconds of Release CPU).
 #include <suspension/run/run.hpp>
 #include <suspension/io/hdf5.hpp>
-#include <suspension/pd/register.hpp>
+#include <suspension/methods/pd/register.hpp>
 
 #include <gtest/gtest.h>
 #include <unistd.h>

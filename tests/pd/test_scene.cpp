@@ -3,8 +3,8 @@
 #include <suspension/engine/simulation.hpp>
 #include <suspension/core/error.hpp>
 #include <suspension/io/yaml_reader.hpp>
-#include <suspension/pd/particle_dynamics.hpp>
-#include <suspension/pd/register.hpp>
+#include <suspension/methods/pd/particle_dynamics.hpp>
+#include <suspension/methods/pd/register.hpp>
 
 #include <gtest/gtest.h>
 

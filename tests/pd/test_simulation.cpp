@@ -2,7 +2,7 @@
 // concentration, blow-up detection, initial state and the channel interface.
 #include <suspension/core/error.hpp>
 #include <suspension/io/hdf5.hpp>
-#include <suspension/pd/particle_dynamics.hpp>
+#include <suspension/methods/pd/particle_dynamics.hpp>
 #include <suspension/rigid/placement.hpp>
 
 #include <gtest/gtest.h>

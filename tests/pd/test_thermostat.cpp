@@ -2,7 +2,7 @@
 // (every bin's momentum unchanged), and relaxes T exactly by the Berendsen law.
 #include <suspension/particles/channel_lattice.hpp>
 #include <suspension/particles/random.hpp>
-#include <suspension/pd/strip_thermostat.hpp>
+#include <suspension/methods/pd/strip_thermostat.hpp>
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-# SPH tests (src/sph): formulas, lattice density, conservation, dissipation, the shear
+# SPH tests (src/methods/sph): formulas, lattice density, conservation, dissipation, the shear
 # wave, Poiseuille flow, equilibration, stability and blow-ups, checkpoints, scenes.
 suspension_add_test(sph_kernel_tests SOURCES test_kernel.cpp
   LIBRARIES suspension::sph TIMEOUT 60)

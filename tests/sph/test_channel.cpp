@@ -7,8 +7,8 @@
 #include <suspension/io/plot.hpp>
 #include <suspension/interactions/spline_pair.hpp>
 #include "support/picture.hpp"
-#include <suspension/sph/sph_simulation.hpp>
-#include <suspension/sph/viscosity_factor.hpp>
+#include <suspension/methods/sph/sph_simulation.hpp>
+#include <suspension/methods/sph/viscosity_factor.hpp>
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
-// `fixed_discs: true` (src/sph/fixed_discs.hpp, README "Fixed discs"): a disc held at the
+// `fixed_discs: true` (src/methods/sph/fixed_discs.hpp, README "Fixed discs"): a disc held at the
 // channel centre in the no-slip Poiseuille channel. The disc stays exactly where it was put
 // and at rest; the fluid's momentum changes only by the body force, the walls' reaction and
 // the disc's drag (to round-off); in steady state the body force on the fluid is carried by
 // the walls and the disc; the recorded series is the mean of the per-step forces.
-#include <suspension/sph/sph_simulation.hpp>
+#include <suspension/methods/sph/sph_simulation.hpp>
 
 #include <gtest/gtest.h>
 

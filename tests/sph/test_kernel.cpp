@@ -1,10 +1,10 @@
 // The Lucy kernel (lucy_kernel.hpp), the Tait EOS, the Monaghan viscous term and the core
 // potential as formulas: normalisation, signs, derivatives, limits.
-#include <suspension/sph/core_potential.hpp>
-#include <suspension/sph/lucy_kernel.hpp>
-#include <suspension/sph/monaghan_viscosity.hpp>
-#include <suspension/sph/tait_equation_of_state.hpp>
-#include <suspension/sph/viscosity_factor.hpp>
+#include <suspension/methods/sph/core_potential.hpp>
+#include <suspension/methods/sph/lucy_kernel.hpp>
+#include <suspension/methods/sph/monaghan_viscosity.hpp>
+#include <suspension/methods/sph/tait_equation_of_state.hpp>
+#include <suspension/methods/sph/viscosity_factor.hpp>
 
 #include <gtest/gtest.h>
 

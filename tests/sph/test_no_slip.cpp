@@ -1,11 +1,11 @@
-// `solid_boundary: no-slip` (src/sph/solid_boundary.hpp, README "Solid boundary: no-slip"):
+// `solid_boundary: no-slip` (src/methods/sph/solid_boundary.hpp, README "Solid boundary: no-slip"):
 // walls and disc members as SPH boundary particles (Adami, Hu & Adams 2012). Pure-fluid
 // Poiseuille flow without slip; the momentum of fluid and discs changes only by the body
 // force and the frozen walls' reaction (round-off); a disc's force and torque are the sums
 // of its pair terms, recomputed here by brute force.
 #include <suspension/interactions/spline_pair.hpp>
-#include <suspension/sph/sph_simulation.hpp>
-#include <suspension/sph/viscosity_factor.hpp>
+#include <suspension/methods/sph/sph_simulation.hpp>
+#include <suspension/methods/sph/viscosity_factor.hpp>
 
 #include "sph/support/parabola_fit.hpp"
 

@@ -2,7 +2,7 @@
 // without spin, turns at half the local vorticity of the flow, omega = -du/dy / 2 (Jeffery's
 // rate for a circular disc in 2D; in Poiseuille flow the vorticity is linear in y, so its
 // Laplacian, the Faxen correction of the rate, vanishes).
-#include <suspension/sph/sph_simulation.hpp>
+#include <suspension/methods/sph/sph_simulation.hpp>
 
 #include "sph/support/parabola_fit.hpp"
 

@@ -5,7 +5,7 @@
 #include <suspension/core/error.hpp>
 #include <suspension/particles/random.hpp>
 #include "support/periodic_fluid.hpp"
-#include <suspension/sph/viscosity_factor.hpp>
+#include <suspension/methods/sph/viscosity_factor.hpp>
 
 #include <gtest/gtest.h>
 

@@ -6,8 +6,8 @@
 #include <suspension/core/error.hpp>
 #include <suspension/io/hdf5.hpp>
 #include <suspension/io/yaml_reader.hpp>
-#include <suspension/sph/register.hpp>
-#include <suspension/sph/sph_simulation.hpp>
+#include <suspension/methods/sph/register.hpp>
+#include <suspension/methods/sph/sph_simulation.hpp>
 
 #include <gtest/gtest.h>
 
@@ -155,7 +155,7 @@ TEST(SphScene, NoSlipSuspensionRunResumesBitForBit) {
 }
 
 TEST(SphScene, FixedDiscRunRecordsItsDragAndResumesBitForBit) {
-  // fixed_discs: true (src/sph/fixed_discs.hpp): one disc held at the centre (N = 40^2,
+  // fixed_discs: true (src/methods/sph/fixed_discs.hpp): one disc held at the centre (N = 40^2,
   // R/L = 0.1, lattice placement), no-slip. The result file carries the drag record with
   // units (4 blocks of 100 steps and an open block of 50); a stopped and resumed run gives
   // the same series and the same record, bit for bit (the open block's sums are in the checkpoint).

@@ -7,8 +7,8 @@
 //   particle-steps/s  (mobile fluid particles x steps / wall seconds, as LAMMPS counts)
 // and for SPH the pair evaluations per second (listed pairs x 2 passes, density and
 // forces, per step / wall seconds), and the ratio SPH / PD. Aim (issue 5): >= 1/3.
-#include <suspension/pd/particle_dynamics.hpp>
-#include <suspension/sph/sph_simulation.hpp>
+#include <suspension/methods/pd/particle_dynamics.hpp>
+#include <suspension/methods/sph/sph_simulation.hpp>
 
 #include <algorithm>
 #include <bit>

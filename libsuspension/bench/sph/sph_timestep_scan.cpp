@@ -6,7 +6,7 @@
 // particles through walls, overlapping discs) every 100 steps, and prints "stable" or the
 // blow-up message. The largest stable dt is the answer (README records the numbers).
 #include <suspension/core/error.hpp>
-#include <suspension/sph/sph_simulation.hpp>
+#include <suspension/methods/sph/sph_simulation.hpp>
 
 #include <chrono>
 #include <cstdio>

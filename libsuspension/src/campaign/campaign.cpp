@@ -9,10 +9,10 @@
 #include <suspension/io/plot.hpp>
 
 #if defined(SUSPENSION_CAMPAIGN_HAVE_PD)
-#include <suspension/pd/register.hpp>
+#include <suspension/methods/pd/register.hpp>
 #endif
 #if defined(SUSPENSION_CAMPAIGN_HAVE_SPH)
-#include <suspension/sph/register.hpp>
+#include <suspension/methods/sph/register.hpp>
 #endif
 
 #include <hdf5.h>

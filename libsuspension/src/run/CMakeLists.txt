@@ -19,7 +19,7 @@ set_property(GLOBAL APPEND PROPERTY SUSPENSION_APP_SOURCES
   ${PROJECT_SOURCE_DIR}/libsuspension/src/app/run_command.cpp)
 set_property(GLOBAL APPEND PROPERTY SUSPENSION_APP_LIBRARIES suspension_run)
 foreach(method pd sph)
-  if(TARGET suspension_${method} AND EXISTS ${SUSPENSION_INCLUDE_DIR}/suspension/${method}/register.hpp)
+  if(TARGET suspension_${method} AND EXISTS ${SUSPENSION_INCLUDE_DIR}/suspension/methods/${method}/register.hpp)
     set_property(GLOBAL APPEND PROPERTY SUSPENSION_APP_LIBRARIES suspension_${method})
   endif()
 endforeach()

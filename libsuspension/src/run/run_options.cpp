@@ -24,7 +24,7 @@ const std::vector<engine::Parameter<RunOptions>>& run_option_parameters() {
   using namespace engine;
   constexpr auto max_int = std::numeric_limits<std::int64_t>::max();
   static const std::vector<Parameter<O>> table = {
-      text<O, &O::method>("method", "method", {}, "the method of the run: particle dynamics (src/pd) or SPH (src/sph)")
+      text<O, &O::method>("method", "method", {}, "the method of the run: particle dynamics (src/methods/pd) or SPH (src/methods/sph)")
           .with_choices_of(&registered_methods)
           .with_default_text("required")
           .with_allowed_text("one of the registered methods (pd, sph)"),

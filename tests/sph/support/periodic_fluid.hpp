@@ -12,10 +12,10 @@
 #include <suspension/particles/pair_forces.hpp>
 #include <suspension/particles/random.hpp>
 #include <suspension/particles/verlet_list.hpp>
-#include <suspension/sph/accumulator.hpp>
-#include <suspension/sph/pair_loops.hpp>
+#include <suspension/methods/sph/accumulator.hpp>
+#include <suspension/methods/sph/pair_loops.hpp>
 #include "periodic_box.hpp"
-#include <suspension/sph/tait_equation_of_state.hpp>
+#include <suspension/methods/sph/tait_equation_of_state.hpp>
 
 #include <cstdint>
 #include <vector>

@@ -4,7 +4,7 @@
 // a blue rim), wall particles grey, disc ring particles black.
 #pragma once
 
-#include <suspension/sph/sph_simulation.hpp>
+#include <suspension/methods/sph/sph_simulation.hpp>
 
 #include <filesystem>
 #include <string>

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Drag of a disc held in the SPH channel (fixed_discs: true; libsuspension/src/sph/README.md "Fixed discs").
+"""Drag of a disc held in the SPH channel (fixed_discs: true; libsuspension/src/methods/sph/README.md "Fixed discs").
 
 Usage: /usr/bin/python3 fixed_disc_drag.py RESULT.h5 [START_VISCOUS_TIMES] [MU0]
 

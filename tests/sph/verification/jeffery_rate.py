@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Jeffery's rate of one free disc in the SPH channel (issue 16; libsuspension/src/sph/README.md).
+"""Jeffery's rate of one free disc in the SPH channel (issue 16; libsuspension/src/methods/sph/README.md).
 
 Usage: /usr/bin/python3 jeffery_rate.py RESULT.h5 SNAPSHOTS.h5md
 

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Slip length and viscosity of a pure-fluid SPH channel run (issue 16; libsuspension/src/sph/README.md).
+"""Slip length and viscosity of a pure-fluid SPH channel run (issue 16; libsuspension/src/methods/sph/README.md).
 
 Usage: /usr/bin/python3 poiseuille_slip.py RESULT.h5
 

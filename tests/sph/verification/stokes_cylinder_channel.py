@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Independent reference for the fixed-disc drag: 2D Stokes flow past a circular cylinder held at
 the centre of a channel, periodic along the flow with period L (one cylinder per period, as the
-SPH channel), walls at y = +-H, driven by a uniform body force G (issue 16; libsuspension/src/sph/README.md
+SPH channel), walls at y = +-H, driven by a uniform body force G (issue 16; libsuspension/src/methods/sph/README.md
 "Fixed discs"). Not SPH: the method of fundamental solutions with periodic Stokeslets.
 
   u = u_P + sum_k S(x - x_k) f_k / (4 pi mu),   u_P = G (H^2 - y^2) / (2 mu)  (Poiseuille)

@@ -7,8 +7,8 @@
 // shows exactly this text) all come from the table, so a parameter is described once.
 //
 // The tables: engine::channel_parameters<P>() (the keys PD and SPH share, in
-// channel_parameters.hpp), pd::parameter_table() (src/pd/parameter_table.cpp),
-// sph::parameter_table() (src/sph/parameter_table.cpp). Adding a parameter is one entry
+// channel_parameters.hpp), pd::parameter_table() (src/methods/pd/parameter_table.cpp),
+// sph::parameter_table() (src/methods/sph/parameter_table.cpp). Adding a parameter is one entry
 // there (and the member in the struct); then regenerate the README table
 // (SUSPENSION_UPDATE_README=1 build/bin/parameter_table_tests).
 //

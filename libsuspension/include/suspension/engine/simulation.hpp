@@ -15,7 +15,7 @@
 #include <vector>
 
 // The interface names the HDF5 file of the checkpoints and the YAML reader of the
-// factories without including them (common/hdf5.hpp, common/yaml_reader.hpp): the
+// factories without including them (io/hdf5.hpp, io/yaml_reader.hpp): the
 // physics headers stay free of I/O headers.
 namespace suspension::h5 {
 class File;

@@ -11,7 +11,7 @@
 // strerror(errno) (WriteError) and leaves no partial file. HDF5 itself never writes to
 // disk, so a full disk can never fail inside H5Fclose. (With the default sec2 driver it
 // did: HDF5 1.10 keeps the identifier of a file whose close failed half-way, and its
-// shutdown at exit closes that freed file again: SIGSEGV. See common/README.md.)
+// shutdown at exit closes that freed file again: SIGSEGV. See src/io/README.md.)
 // A writable file must be close()d to be written; its destructor writes it only when no
 // exception is in flight (and prints, cannot throw, a failure), and discards it during
 // unwinding.

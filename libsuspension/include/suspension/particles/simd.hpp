@@ -42,7 +42,7 @@ inline Double2 maximum(Double2 x, double y) noexcept {
 // register, in the baseline x86-64 build two SSE2 registers (GCC lowers the vector
 // extension element-wise: the same IEEE operations, so the same bits either way; no
 // FMA is enabled in either, so no contraction can change them). The helpers are
-// templates, instantiated only where the 4-lane loop is (src/pd, compiled with
+// templates, instantiated only where the 4-lane loop is (src/methods/pd, compiled with
 // -Wno-psabi: everything is inlined, no 32-byte vector crosses a call).
 using Double4 = double __attribute__((vector_size(32)));
 using Mask4 = std::int64_t __attribute__((vector_size(32)));

@@ -1,5 +1,5 @@
 // Work sharing inside one OpenMP parallel region (the PD step runs a whole advance()
-// in one region; see src/pd/README.md "Performance").
+// in one region; see src/methods/pd/README.md "Performance").
 //
 // Work is cut into `chunks` fixed pieces (the run's thread count), never into "whatever
 // the team is": chunk c is done by thread c mod team size, so a piece of work and the

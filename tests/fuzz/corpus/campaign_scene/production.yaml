@@ -27,7 +27,7 @@ output_directory: ..
 fit:
   bootstrap_samples: 1000
   # The shipped closure is PD's: at this N the SPH suspension is raised by the attraction of
-  # (6) between rings and fluid (libsuspension/src/sph/README.md, "Disc-fluid coupling"), so
+  # (6) between rings and fluid (libsuspension/src/methods/sph/README.md, "Disc-fluid coupling"), so
   # the methods disagree and a joint fit would describe neither; all fits are in the products.
   closure_from: pd
   # c = 0.55 and 0.6 are 9 x 9 lattices whose gaps hold a single fluid layer at this N: PD jams
