@@ -49,12 +49,9 @@ if(SUSPENSION_INSTALL)
     ${SUSPENSION_INCLUDE_DIR}/suspension/closure.hpp
     ${SUSPENSION_INCLUDE_DIR}/suspension/fit.hpp
     DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/suspension)
-  # closure.hpp throws the project's one exception family: its header is public too.
-  install(FILES ${SUSPENSION_INCLUDE_DIR}/suspension/core/error.hpp
-    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/suspension/core)
-  # ... and at its path before issue 13 (a forwarding header, include/suspension/common/).
-  install(FILES ${SUSPENSION_INCLUDE_DIR}/suspension/common/error.hpp
-    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/suspension/common)
+  # closure.hpp throws the project's one exception family: its header is public too (and
+  # its forwarding header at the path before issue 13, src/core/CMakeLists.txt).
+  suspension_install_common_headers(core error)
 endif()
 
 # Language bindings of the closure API (README "Python", "Fortran"). Each is on by default

@@ -23,17 +23,20 @@ target_include_directories(suspension_common PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(suspension_common PUBLIC cxx_std_17)
 suspension_target_defaults(suspension_common)
+# suspension_install_common_headers(<folder> <name>...): installs suspension/<folder>/<name>.hpp
+# and its forwarding header at the path before issue 13, suspension/common/<name>.hpp.
+function(suspension_install_common_headers folder)
+  foreach(name ${ARGN})
+    install(FILES ${SUSPENSION_INCLUDE_DIR}/suspension/${folder}/${name}.hpp
+      DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/suspension/${folder})
+    install(FILES ${SUSPENSION_INCLUDE_DIR}/suspension/common/${name}.hpp
+      DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/suspension/common)
+  endforeach()
+endfunction()
 if(SUSPENSION_INSTALL)
   install(TARGETS suspension_common EXPORT suspensionCommonTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   # error.hpp is installed with the closure (closure.hpp throws its exceptions).
-  install(FILES
-    ${SUSPENSION_INCLUDE_DIR}/suspension/core/range.hpp
-    ${SUSPENSION_INCLUDE_DIR}/suspension/core/temp_dir.hpp
-    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/suspension/core)
-  install(FILES
-    ${SUSPENSION_INCLUDE_DIR}/suspension/common/range.hpp
-    ${SUSPENSION_INCLUDE_DIR}/suspension/common/temp_dir.hpp
-    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/suspension/common)
+  suspension_install_common_headers(core range temp_dir)
 endif()

@@ -11,17 +11,5 @@ target_sources(suspension_common PRIVATE
   plot.cpp)
 target_link_libraries(suspension_common PUBLIC yaml-cpp hdf5::hdf5)
 if(SUSPENSION_INSTALL)
-  install(FILES
-    ${SUSPENSION_INCLUDE_DIR}/suspension/io/atomic_file.hpp
-    ${SUSPENSION_INCLUDE_DIR}/suspension/io/hdf5.hpp
-    ${SUSPENSION_INCLUDE_DIR}/suspension/io/plot.hpp
-    ${SUSPENSION_INCLUDE_DIR}/suspension/io/yaml_reader.hpp
-    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/suspension/io)
-  # The paths of these headers before issue 13 (forwarding headers, ../core/CMakeLists.txt).
-  install(FILES
-    ${SUSPENSION_INCLUDE_DIR}/suspension/common/atomic_file.hpp
-    ${SUSPENSION_INCLUDE_DIR}/suspension/common/hdf5.hpp
-    ${SUSPENSION_INCLUDE_DIR}/suspension/common/plot.hpp
-    ${SUSPENSION_INCLUDE_DIR}/suspension/common/yaml_reader.hpp
-    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/suspension/common)
+  suspension_install_common_headers(io atomic_file hdf5 plot yaml_reader)
 endif()
