@@ -2,7 +2,7 @@
 # pkg-config files. Only targets a user can use are exported (cmake/README.md):
 #   export set suspensionTargets        suspension::closure, suspension::fortran
 #   export set suspensionCommonTargets  suspension::common (component `common`)
-# The simulation engine (particles, rigid, pd, sph, channel), analysis and campaign are
+# The simulation engine (particles, interactions, rigid, engine, pd, sph, run), analysis and campaign are
 # static libraries of the `suspension` command, not installed: their interfaces are the
 # command and its files. tests/install/install_test.sh checks the exported list.
 include(CMakePackageConfigHelpers)

@@ -1,7 +1,7 @@
 # suspension_engine_library(<name> SOURCES ... [PUBLIC ...] [PRIVATE ...] [PIC])
 #
-# One internal static library of the engine layers (particles, rigid, engine, pd, sph,
-# analysis, channel, campaign): target suspension_<name>, alias suspension::<name>, the
+# One internal static library of the engine layers (particles, interactions, rigid, engine,
+# analysis, run, campaign): target suspension_<name>, alias suspension::<name>, the
 # project's include root (build tree and install tree), the given PUBLIC/PRIVATE links and
 # the project's warning flags (suspension_target_defaults). PIC: position-independent code
 # (the libraries linked into the Python module or a shared library); the hot-loop libraries

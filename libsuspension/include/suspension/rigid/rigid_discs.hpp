@@ -7,7 +7,7 @@
 // slot = disc * members + k); this class moves them rigidly with the body and reduces
 // their forces to a force and a torque.
 //
-// Integration (kick / drift of the leap-frog, see pd/README.md): in 2D a rotation is one
+// Integration (kick / drift of the leap-frog, see methods/pd/README.md): in 2D a rotation is one
 // angle, so the drift phi += omega dt is exact and the members keep their shape to
 // rounding for ever (no re-orthogonalisation needed).
 #pragma once
