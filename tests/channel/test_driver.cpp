@@ -166,7 +166,7 @@ TEST_F(Driver, StoppedAndResumedRunEqualsUninterruptedBitForBit) {
   EXPECT_NE(again.message.find("already finished"), std::string::npos);
 }
 
-// profile_interval (src/channel/README.md): the profile sampled on its own interval. Equal to
+// profile_interval (src/run/README.md): the profile sampled on its own interval. Equal to
 // sample_interval it is the default bit for bit; denser (every 2 steps against the series'
 // 10) the steady profile averages 5x the samples over the same window while the series is
 // untouched, and a stopped and resumed run equals the uninterrupted one bit for bit; sparser

@@ -51,7 +51,7 @@ const std::vector<engine::Parameter<RunOptions>>& run_option_parameters() {
       integer<O, &O::profile_interval>("profile_interval", "profile_interval", 0, 1'000'000'000,
                                        "steps between samples of the velocity and temperature profile: its noise is the "
                                        "bins' fast thermal noise, which a denser profile averages away, while the series "
-                                       "(v_av, tau_int >= the flux-mode floor) needs no dense sampling (src/channel/README.md)")
+                                       "(v_av, tau_int >= the flux-mode floor) needs no dense sampling (src/run/README.md)")
           .with_units("steps (0 = sample_interval)")
           .with_default_text("0 (= `sample_interval`)")
           .with_allowed_text("integer >= 0"),

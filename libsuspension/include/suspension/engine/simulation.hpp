@@ -62,7 +62,7 @@ struct ChannelConstants {
   double disc_ring_radius = 0;   // radius of the outer ring of members, R + ring_offset
   // The flow is a fluid between two no-slip walls (PD, SPH): v_av is then the channel's flux
   // mode, whose integrated autocorrelation time cannot fall below rho_s L^2 / (12 mu_s)
-  // (src/channel/README.md, "The error of v_av"); the driver keeps the run's error from
+  // (src/run/README.md, "The error of v_av"); the driver keeps the run's error from
   // falling below what that floor allows. A test double without this physics leaves it off.
   bool flux_mode_floor = false;
 };
