@@ -1,10 +1,10 @@
 // The run driver against the mock channel (mock_simulation.hpp), whose viscosity,
 // relaxation and noise are known: result layout, eq. (5), checkpoint/resume bit for bit,
 // stop on request and on SIGTERM, adaptive stop, atomic output, blow-ups, bad scenes.
-#include <suspension/channel/run.hpp>
-#include <suspension/channel/simulation.hpp>
-#include <suspension/common/error.hpp>
-#include <suspension/common/hdf5.hpp>
+#include <suspension/run/run.hpp>
+#include <suspension/engine/simulation.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/hdf5.hpp>
 
 #include <gtest/gtest.h>
 
@@ -166,7 +166,7 @@ TEST_F(Driver, StoppedAndResumedRunEqualsUninterruptedBitForBit) {
   EXPECT_NE(again.message.find("already finished"), std::string::npos);
 }
 
-// profile_interval (src/channel/README.md): the profile sampled on its own interval. Equal to
+// profile_interval (src/run/README.md): the profile sampled on its own interval. Equal to
 // sample_interval it is the default bit for bit; denser (every 2 steps against the series'
 // 10) the steady profile averages 5x the samples over the same window while the series is
 // untouched, and a stopped and resumed run equals the uninterrupted one bit for bit; sparser

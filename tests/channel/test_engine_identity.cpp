@@ -15,21 +15,21 @@
 // the comparison runs on x86-64 only and is skipped elsewhere, saying why.
 //
 // Re-recorded once since (issue 14): the potential energy of eq. (6) is evaluated by another
-// closed-form arrangement and its own logarithm (pd::SplinePair::energy), which changes only
+// closed-form arrangement and its own logarithm (interactions::SplinePair::energy), which changes only
 // the bits of the potential-energy series (<= 1e-15 relative) of PD and of SPH with discs;
 // the trajectories, the other series, the profile and the final states are the bits of 46380e3
 // (checked by comparing result files of ac1b630 and the new build, PD and SPH, 1 and 2 threads).
 //
 // To record new values after a deliberate change of the physics:
 //   SUSPENSION_PRINT_CHECKSUMS=1 ./channel_engine_identity_tests
-#include <suspension/channel/simulation.hpp>
-#include <suspension/common/error.hpp>
-#include <suspension/common/hdf5.hpp>
-#include <suspension/common/yaml_reader.hpp>
-#include <suspension/pd/particle_dynamics.hpp>
-#include <suspension/pd/register.hpp>
-#include <suspension/sph/register.hpp>
-#include <suspension/sph/sph_simulation.hpp>
+#include <suspension/engine/simulation.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/hdf5.hpp>
+#include <suspension/io/yaml_reader.hpp>
+#include <suspension/methods/pd/particle_dynamics.hpp>
+#include <suspension/methods/pd/register.hpp>
+#include <suspension/methods/sph/register.hpp>
+#include <suspension/methods/sph/sph_simulation.hpp>
 
 #include <gtest/gtest.h>
 

@@ -5,10 +5,10 @@
 // for 10^8 particles); the reading and all its range checks are.
 #pragma once
 
-#include <suspension/channel/run.hpp>
-#include <suspension/common/yaml_reader.hpp>
-#include <suspension/pd/register.hpp>
-#include <suspension/sph/register.hpp>
+#include <suspension/run/run.hpp>
+#include <suspension/io/yaml_reader.hpp>
+#include <suspension/methods/pd/register.hpp>
+#include <suspension/methods/sph/register.hpp>
 
 #include "fuzz_support.hpp"
 

@@ -1,14 +1,14 @@
 // The SPH channel (SphSimulation): pure-fluid Poiseuille flow against the derived model
 // viscosity, the equilibration of §2.2 (uniform density, no voids, Fig. 2 right), c = 0.6
 // on the lattice, blow-ups, checkpoints.
-#include <suspension/channel/simulation.hpp>
-#include <suspension/common/error.hpp>
-#include <suspension/common/hdf5.hpp>
-#include <suspension/common/plot.hpp>
-#include <suspension/pd/spline_pair.hpp>
+#include <suspension/engine/simulation.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/hdf5.hpp>
+#include <suspension/io/plot.hpp>
+#include <suspension/interactions/spline_pair.hpp>
 #include "support/picture.hpp"
-#include <suspension/sph/sph_simulation.hpp>
-#include <suspension/sph/viscosity_factor.hpp>
+#include <suspension/methods/sph/sph_simulation.hpp>
+#include <suspension/methods/sph/viscosity_factor.hpp>
 
 #include <gtest/gtest.h>
 
@@ -272,8 +272,8 @@ TEST(SphChannel, DiscFluidCutoffOneKeepsOnlyTheRepulsiveBranchOfSix) {
   const auto& q = full.particles();
   ASSERT_EQ(q.x, repulsive.particles().x);
   const auto d = full.derived();
-  const auto spline = pd::SplinePair(pd::SplinePair::make(d.distance, d.force, p.cutoff_ratio));
-  const auto branch = pd::RepulsivePair(pd::RepulsivePair::make(d.distance, d.force));
+  const auto spline = interactions::SplinePair(interactions::SplinePair::make(d.distance, d.force, p.cutoff_ratio));
+  const auto branch = interactions::RepulsivePair(interactions::RepulsivePair::make(d.distance, d.force));
   double expected = 0.0, well = 0.0;
   for (std::size_t i = 0; i < q.size(); ++i) {
     if (q.kind[i] != Kind::member) continue;

@@ -3,8 +3,8 @@
 // over K ranks. A scene with `cases:` is a list of extreme cases (extremes.hpp).
 #include <suspension/campaign/campaign.hpp>
 #include <suspension/campaign/extremes.hpp>
-#include <suspension/channel/run.hpp>
-#include <suspension/common/error.hpp>
+#include <suspension/run/run.hpp>
+#include <suspension/core/error.hpp>
 
 #include <cstdio>
 #include <fstream>

@@ -1,7 +1,7 @@
 // Reading a run's record from its result file (record.hpp).
 #include <suspension/campaign/record.hpp>
-#include <suspension/common/error.hpp>
-#include <suspension/common/hdf5.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/hdf5.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -19,7 +19,7 @@ double scalar_or_nan(const h5::File& f, const std::string& path) {
 }
 
 // The record's members read from the scalars /result/<name> of a result file (NaN when a
-// file has none: older files, runs without discs). Layout: src/channel/README.md.
+// file has none: older files, runs without discs). Layout: src/run/README.md.
 const std::pair<double RunRecord::*, const char*> result_scalars[] = {
     {&RunRecord::viscosity, "viscosity"},
     {&RunRecord::viscosity_stderr, "viscosity_stderr"},
