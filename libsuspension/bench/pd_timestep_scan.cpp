@@ -8,8 +8,8 @@
 //  * NVE: thermostat and body force off; reports the largest |E - E0| per particle in
 //    units of fa (the leap-frog error grows as dt^2 while stable).
 // Prints one line per dt.
-#include <suspension/common/error.hpp>
-#include <suspension/pd/particle_dynamics.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/methods/pd/particle_dynamics.hpp>
 
 #include <cmath>
 #include <cstdio>

@@ -1,6 +1,6 @@
 # What c means (issue 12): the production's PD runs at c = 0.1 and 0.3 with the disc's surface at R
 # (ring_offset -0.5: the outer ring half a spacing inside R) instead of the outer ring at R. If c_eff
-# (the Gibbs radius of the measured fluid density, src/channel/README.md) is what c means, mu_r
+# (the Gibbs radius of the measured fluid density, src/run/README.md) is what c means, mu_r
 # against c_eff collapses onto the production's. Same N, steps, seeds and placement rule.
 #   nice -n 19 suspension campaign tables/scenes/production-ring-offset.yaml
 name: production-ring-offset
@@ -13,7 +13,8 @@ max_steps: 900000
 threads_per_run: 1
 checkpoint_interval: 300
 base:
-  sample_interval: 100     # steps between samples (1.5 model time in PD, 3.1 in SPH; tau_int >= 300): see tables/README.md "Session 9"
+  sample_interval: 100     # steps between samples of the series (1.5 model time; tau_int >= 300): see tables/README.md "Session 9"
+  profile_interval: 10     # the profile every 10 steps: its noise is the bins' fast thermal noise (tables/README.md "Session 9")
   placement: packed
   ring_offset: -0.5
 output_directory: ..

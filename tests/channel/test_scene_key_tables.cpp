@@ -10,12 +10,12 @@
 //   SUSPENSION_UPDATE_README=1 build/bin/parameter_table_tests
 #include <suspension/campaign/campaign.hpp>
 #include <suspension/campaign/scene.hpp>
-#include <suspension/channel/parameter_attributes.hpp>
-#include <suspension/channel/run.hpp>
-#include <suspension/channel/simulation.hpp>
-#include <suspension/common/error.hpp>
-#include <suspension/common/hdf5.hpp>
-#include <suspension/common/yaml_reader.hpp>
+#include <suspension/run/parameter_attributes.hpp>
+#include <suspension/run/run.hpp>
+#include <suspension/engine/simulation.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/hdf5.hpp>
+#include <suspension/io/yaml_reader.hpp>
 
 #include "readme_table.hpp"
 #include "support/temp_dir.hpp"
@@ -207,7 +207,7 @@ channel::RunOptions read_driver(const std::string& text) {
 }  // namespace
 
 TEST(SceneKeyTables, DriverReadmeTableIsGeneratedFromTheDescriptions) {
-  check_readme("libsuspension/src/channel/README.md", "channel::run_option_parameters()",
+  check_readme("libsuspension/src/run/README.md", "channel::run_option_parameters()",
                engine::markdown_table(channel::run_option_parameters(), "`/parameters/driver` attribute"), this_test);
 }
 

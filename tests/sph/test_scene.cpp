@@ -1,13 +1,13 @@
 // `method: sph` through the channel registry and run driver: the scene keys and their
 // errors, a run that finishes with a result file holding the SPH parameters, and a run
 // stopped mid-way and resumed whose series equals the uninterrupted run's bit for bit.
-#include <suspension/channel/run.hpp>
-#include <suspension/channel/simulation.hpp>
-#include <suspension/common/error.hpp>
-#include <suspension/common/hdf5.hpp>
-#include <suspension/common/yaml_reader.hpp>
-#include <suspension/sph/register.hpp>
-#include <suspension/sph/sph_simulation.hpp>
+#include <suspension/run/run.hpp>
+#include <suspension/engine/simulation.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/hdf5.hpp>
+#include <suspension/io/yaml_reader.hpp>
+#include <suspension/methods/sph/register.hpp>
+#include <suspension/methods/sph/sph_simulation.hpp>
 
 #include <gtest/gtest.h>
 
@@ -155,7 +155,7 @@ TEST(SphScene, NoSlipSuspensionRunResumesBitForBit) {
 }
 
 TEST(SphScene, FixedDiscRunRecordsItsDragAndResumesBitForBit) {
-  // fixed_discs: true (src/sph/fixed_discs.hpp): one disc held at the centre (N = 40^2,
+  // fixed_discs: true (src/methods/sph/fixed_discs.hpp): one disc held at the centre (N = 40^2,
   // R/L = 0.1, lattice placement), no-slip. The result file carries the drag record with
   // units (4 blocks of 100 steps and an open block of 50); a stopped and resumed run gives
   // the same series and the same record, bit for bit (the open block's sums are in the checkpoint).

@@ -4,9 +4,9 @@
 // several keys and the factory registered with the channel driver.
 #pragma once
 
-#include <suspension/channel/simulation.hpp>
-#include <suspension/common/error.hpp>
-#include <suspension/common/yaml_reader.hpp>
+#include <suspension/engine/simulation.hpp>
+#include <suspension/core/error.hpp>
+#include <suspension/io/yaml_reader.hpp>
 #include <suspension/engine/parameter_table.hpp>
 #include <suspension/rigid/disc_shape.hpp>
 #include <suspension/rigid/placement.hpp>

@@ -1,0 +1,2 @@
+// The exception family is header-only; this unit anchors it in the library.
+#include <suspension/core/error.hpp>
