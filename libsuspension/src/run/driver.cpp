@@ -1,5 +1,5 @@
 // The run loop of a channel simulation (run.hpp). The method advances in chunks that
-// end on the sample grid (and on the snapshot grid), so that sampling, the health check,
+// end on the sample grid (and on the profile's and the snapshots' grids), so that sampling, the health check,
 // signals and checkpoints all happen between chunks at the same steps whether or not a
 // run is interrupted: a resumed run repeats an uninterrupted one bit for bit.
 #include <suspension/run/run.hpp>
