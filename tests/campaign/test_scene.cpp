@@ -4,6 +4,7 @@
 #include <suspension/campaign/extremes.hpp>
 #include <suspension/campaign/scene.hpp>
 #include <suspension/core/error.hpp>
+#include <suspension/methods/pd/parameters.hpp>
 
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
@@ -65,7 +66,7 @@ TEST(CampaignScene, StepsPerMethodOverrideStepsForThatMethodOnly) {
   EXPECT_EQ(s.steps_of("sph"), 3000);
   EXPECT_EQ(s.steps_text(), "pd 6000, sph 3000 steps per run");
   for (const auto& r : campaign::plan_runs(s)) {
-    EXPECT_EQ(YAML::Load(r.scene_text)["steps"].as<int>(), r.method == "sph" ? 3000 : 6000) << r.label;
+    EXPECT_EQ(YAML::Load(r.scene.text)["steps"].as<int>(), r.method == "sph" ? 3000 : 6000) << r.label;
   }
   // min_steps is checked against the fewest steps of any method.
   EXPECT_THROW(read_campaign_scene("methods: [pd, sph]\nfluid_particles: 900\nsteps: 6000\n"
@@ -98,7 +99,7 @@ per_method: {pd: {thermostat: {strip_width: 4}}, sph: {radius_over_length: 0.12}
     files.insert(r.file);
     seeds.insert({r.method, r.seed});
     EXPECT_EQ(r.seed, campaign::run_seed(7, r.concentration, r.realization));
-    const YAML::Node scene = YAML::Load(r.scene_text);
+    const YAML::Node scene = YAML::Load(r.scene.text);
     EXPECT_EQ(scene["method"].as<std::string>(), r.method);
     EXPECT_EQ(scene["fluid_particles"].as<int>(), 900);
     EXPECT_DOUBLE_EQ(scene["concentration"].as<double>(), r.concentration);
@@ -106,6 +107,32 @@ per_method: {pd: {thermostat: {strip_width: 4}}, sph: {radius_over_length: 0.12}
     EXPECT_EQ(scene["steps"].as<int>(), 5000);
     EXPECT_EQ(scene["threads"].as<int>(), 2);
     EXPECT_FALSE(scene["output"]);
+    // The same run, typed (issue 13: read once, here; the pool and the driver get this).
+    // The SPH runs cannot be read: `base` gives both methods a thermostat map, and SPH has
+    // no thermostat key. The plan keeps the error for the run to fail with when it starts
+    // (as before the typed plan), named by campaign file, run and key.
+    if (r.method == "sph") {
+      ASSERT_TRUE(r.scene_error) << r.label;
+      try {
+        std::rethrow_exception(r.scene_error);
+      } catch (const InputError& e) {
+        EXPECT_EQ(e.file(), "t.yaml [run " + r.label + "]");
+        EXPECT_EQ(e.key(), "thermostat");
+      }
+    } else {
+      ASSERT_FALSE(r.scene_error) << r.label;
+      EXPECT_EQ(r.scene.options.method, r.method);
+      EXPECT_EQ(r.scene.options.seed, r.seed);
+      EXPECT_EQ(r.scene.options.steps, 5000);
+      EXPECT_EQ(r.scene.options.threads, 2);
+      EXPECT_EQ(r.scene.method.method, r.method);
+      EXPECT_EQ(r.scene.file, "t.yaml [run " + r.label + "]");
+      const auto& p = *static_cast<const pd::Parameters*>(r.scene.method.value.get());
+      EXPECT_DOUBLE_EQ(p.time_constant, 2.0);
+      EXPECT_DOUBLE_EQ(p.strip_width, 4.0);
+      EXPECT_DOUBLE_EQ(p.radius_over_length, 0.1);
+      EXPECT_DOUBLE_EQ(p.concentration, r.concentration);
+    }
     // base merged with the method's own keys (deep: the thermostat map keeps both keys)
     if (r.method == "pd") {
       EXPECT_DOUBLE_EQ(scene["thermostat"]["time_constant"].as<double>(), 2.0);
@@ -137,7 +164,7 @@ TEST(CampaignScene, SeedsDependOnTheConcentrationNotItsPosition) {
       if (rb.file == ra.file) {
         found = true;
         EXPECT_EQ(rb.seed, ra.seed);
-        EXPECT_EQ(rb.scene_text, ra.scene_text);
+        EXPECT_EQ(rb.scene.text, ra.scene.text);
       }
     }
     EXPECT_TRUE(found) << ra.file;
@@ -147,7 +174,7 @@ TEST(CampaignScene, SeedsDependOnTheConcentrationNotItsPosition) {
 TEST(CampaignScene, TargetErrorGoesIntoEveryRun) {
   const auto s =
       read_campaign_scene("fluid_particles: 900\nsteps: 100000\ntarget_error: 0.02\nmin_steps: 5000\n", "x.yaml");
-  const YAML::Node scene = YAML::Load(campaign::plan_runs(s).front().scene_text);
+  const YAML::Node scene = YAML::Load(campaign::plan_runs(s).front().scene.text);
   EXPECT_DOUBLE_EQ(scene["target_error"].as<double>(), 0.02);
   EXPECT_EQ(scene["min_steps"].as<int>(), 5000);
   EXPECT_EQ(scene["steps"].as<int>(), 100000);
@@ -207,14 +234,14 @@ cases:
   ASSERT_EQ(plan.case_run.size(), 3u);
   ASSERT_EQ(plan.reference_run.size(), 3u);
   for (std::size_t k = 0; k < 3; ++k) {
-    const YAML::Node ref = YAML::Load(plan.runs[plan.reference_run[k]].scene_text);
+    const YAML::Node ref = YAML::Load(plan.runs[plan.reference_run[k]].scene.text);
     EXPECT_DOUBLE_EQ(ref["concentration"].as<double>(), 0.0);
-    const YAML::Node run = YAML::Load(plan.runs[plan.case_run[k]].scene_text);
+    const YAML::Node run = YAML::Load(plan.runs[plan.case_run[k]].scene.text);
     EXPECT_DOUBLE_EQ(run["concentration"].as<double>(), s.cases[k].concentration);
     EXPECT_DOUBLE_EQ(run["radius_over_length"].as<double>(), 0.15);
   }
-  EXPECT_DOUBLE_EQ(YAML::Load(plan.runs[plan.case_run[2]].scene_text)["body_force"].as<double>(), 2.58e-4);
-  EXPECT_DOUBLE_EQ(YAML::Load(plan.runs[plan.reference_run[2]].scene_text)["body_force"].as<double>(), 2.58e-4);
+  EXPECT_DOUBLE_EQ(YAML::Load(plan.runs[plan.case_run[2]].scene.text)["body_force"].as<double>(), 2.58e-4);
+  EXPECT_DOUBLE_EQ(YAML::Load(plan.runs[plan.reference_run[2]].scene.text)["body_force"].as<double>(), 2.58e-4);
 
   // Two cases with the same keys share one reference run.
   const auto t = campaign::read_extreme_scene(R"(
@@ -245,11 +272,11 @@ cases:
   EXPECT_EQ(p3.runs.size(), 4u);
   EXPECT_NE(p3.reference_run[0], p3.reference_run[1]);
   for (std::size_t run : {p3.case_run[1], p3.reference_run[1]}) {
-    const YAML::Node scene = YAML::Load(p3.runs[run].scene_text);
+    const YAML::Node scene = YAML::Load(p3.runs[run].scene.text);
     EXPECT_EQ(scene["fluid_particles"].as<int>(), 1600);
     EXPECT_EQ(scene["steps"].as<int>(), 3000);
   }
-  EXPECT_EQ(YAML::Load(p3.runs[p3.case_run[0]].scene_text)["fluid_particles"].as<int>(), 900);
+  EXPECT_EQ(YAML::Load(p3.runs[p3.case_run[0]].scene.text)["fluid_particles"].as<int>(), 900);
 
   try {
     campaign::read_extreme_scene("fluid_particles: 900\ncases:\n  - {name: a}\n", "e.yaml");

@@ -146,7 +146,7 @@ void MockSimulation::write_parameters(h5::File& file, const std::string& object)
 }
 
 void register_mock_method() {
-  channel::register_method("mock", [](yaml::Reader& scene, const channel::CommonOptions& options) {
+  const auto read = [](yaml::Reader& scene, const channel::CommonOptions& options) {
     auto m = scene.child("mock");
     MockParameters p;
     p.seed = options.seed;
@@ -169,8 +169,16 @@ void register_mock_method() {
     p.raise_signal_step = m.integer("raise_signal_step", -1);
     p.sleep_microseconds = m.integer("sleep_microseconds", 0, 0, 1'000'000);
     m.finish();
+    channel::MethodParameters out;
+    out.value = std::make_shared<const MockParameters>(p);
+    return out;
+  };
+  const auto build = [](const channel::MethodParameters& parameters, const channel::CommonOptions& options) {
+    MockParameters p = *std::static_pointer_cast<const MockParameters>(parameters.value);
+    p.seed = options.seed;
     return std::unique_ptr<channel::Simulation>(std::make_unique<MockSimulation>(p));
-  });
+  };
+  channel::register_method("mock", read, build);
 }
 
 }  // namespace suspension::testing

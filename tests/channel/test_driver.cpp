@@ -417,6 +417,47 @@ TEST_F(Driver, ProgressIsReportedAndTheSummarySaysWhatWasMeasured) {
   EXPECT_NE(text.find("Re ="), std::string::npos) << text;
 }
 
+// Issue 13: the scene is read once, at the edge, into a typed RunScene; the driver runs from
+// the typed keys and keeps the text only as provenance. So a RunScene whose text says
+// something else (here: a comment) runs what its typed keys say, and the result file
+// stores the text as given. Exact: the step count and the stored string.
+TEST_F(Driver, RunsTheTypedSceneAndKeepsItsTextOnlyAsProvenance) {
+  auto scene = channel::read_run_scene(mock_scene(), "mock.yaml");
+  EXPECT_EQ(scene.options.method, "mock");
+  EXPECT_EQ(scene.method.method, "mock");
+  EXPECT_EQ(scene.method.file, "mock.yaml");
+  EXPECT_EQ(scene.options.steps, 20000);
+  scene.options.steps = 3000;  // a typed change the text does not know about
+  scene.text = "# provenance only\n";
+  const auto out = dir / "typed.h5";
+  const auto outcome = channel::run_scene(scene, quiet_control(out));
+  ASSERT_EQ(outcome.status, channel::RunStatus::finished) << outcome.message;
+  EXPECT_EQ(outcome.steps, 3000);
+  auto f = h5::File::open_read(out);
+  EXPECT_EQ(f.read_string("/scene"), "# provenance only\n");
+  EXPECT_EQ(f.attribute_string("/scene", "file"), "mock.yaml");
+}
+
+// The reading at the edge rejects what the driver used to reject later: an unknown key
+// (after both the driver and the method have read theirs) and an unknown method, each
+// naming the file and the key.
+TEST_F(Driver, ReadingTheSceneRejectsUnknownKeysAndMethods) {
+  try {
+    channel::read_run_scene(mock_scene() + "stepz: 10\n", "typo.yaml");
+    FAIL() << "an unknown key was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "typo.yaml");
+    EXPECT_NE(std::string(e.what()).find("stepz"), std::string::npos) << e.what();
+  }
+  try {
+    channel::read_run_scene("method: nosuch\nsteps: 10\n", "method.yaml");
+    FAIL() << "an unknown method was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "method");
+    EXPECT_NE(std::string(e.what()).find("mock"), std::string::npos) << e.what();  // the allowed names
+  }
+}
+
 TEST(Registry, RegistersAndBuildsByName) {
   register_mock_method();
   const auto names = channel::registered_methods();
@@ -424,10 +465,21 @@ TEST(Registry, RegistersAndBuildsByName) {
   auto scene = yaml::Reader::load_string("mock: {viscosity: 0.5}\n", "<test>");
   auto sim = channel::make_simulation("mock", scene, channel::CommonOptions{});
   EXPECT_EQ(sim->method(), "mock");
-  EXPECT_FALSE(channel::register_method("mock", [](yaml::Reader&, const channel::CommonOptions&) {
-    return std::unique_ptr<channel::Simulation>();
-  }));
-  register_mock_method();  // restore the real factory
+  // A second registration under the same name replaces the first and says so; a build
+  // that makes nothing is an error, not a null simulation.
+  EXPECT_FALSE(channel::register_method(
+      "mock",
+      [](yaml::Reader&, const channel::CommonOptions&) {
+        channel::MethodParameters p;
+        p.value = std::make_shared<const int>(0);
+        return p;
+      },
+      [](const channel::MethodParameters&, const channel::CommonOptions&) {
+        return std::unique_ptr<channel::Simulation>();
+      }));
+  auto again = yaml::Reader::load_string("mock: {}\n", "<test>");
+  EXPECT_THROW(channel::make_simulation("mock", again, channel::CommonOptions{}), Error);
+  register_mock_method();  // restore the real functions
 }
 
 TEST(ProfileBins, AddsToTheBinOfY) {

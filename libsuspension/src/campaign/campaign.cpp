@@ -56,7 +56,7 @@ std::uint64_t plan_hash(const std::vector<RunSpec>& runs) {
   };
   for (const auto& r : runs) {
     mix(r.file);
-    mix(r.scene_text);
+    mix(r.scene.text);
   }
   return h;
 }
@@ -145,7 +145,7 @@ Scan scan_runs(const CampaignScene& scene, const std::vector<RunSpec>& runs, boo
         throw Error(path.string() + " is not a readable run result file (" + e.what() +
                     "); move it away and start the campaign again to redo that run");
       }
-      if (!same_run(stored, spec.scene_text)) {
+      if (!same_run(stored, spec.scene.text)) {
         throw Error(path.string() + " holds a run of a different scene than campaign " + scene.name + " (" +
                     scene.file + ") now gives run '" + spec.label +
                     "' (a changed N, steps, base or threads_per_run?). Give the changed campaign another name, or "
@@ -346,7 +346,7 @@ CampaignOutcome Coordinator::run(int slots) {
   }
   remotes_active_ = transport_ ? transport_->size() - 1 : 0;
   {
-    detail::LocalPool pool(runs_, dir_, slots, [this] { return stop_.load(); }, scene_.file);
+    detail::LocalPool pool(runs_, dir_, slots, [this] { return stop_.load(); });
     if (!queue.empty() || remotes_active_ > 0) report_progress(pool, true);
     while (true) {
       if (!stopping_ && control_.stop_requested && control_.stop_requested()) {

@@ -149,8 +149,9 @@ ExtremePlan plan_extremes(const ExtremeScene& scene) {
       run.group = tag;
       run.file = tag + ".h5";
       run.label = tag;
+      read_scene_of(run, run.scene.text, scene.common.file);  // errors name the case
       if (reference) {
-        const auto found = references.find(run.scene_text);
+        const auto found = references.find(run.scene.text);
         if (found != references.end()) {
           plan.reference_run.push_back(found->second);
           continue;
@@ -158,7 +159,7 @@ ExtremePlan plan_extremes(const ExtremeScene& scene) {
       }
       run.index = plan.runs.size();
       if (reference) {
-        references[run.scene_text] = run.index;
+        references[run.scene.text] = run.index;
         plan.reference_run.push_back(run.index);
       } else {
         plan.case_run.push_back(run.index);
@@ -199,7 +200,7 @@ ExtremeOutcome run_extremes(const ExtremeScene& scene, const CampaignControl& co
     hbool_t safe = 0;
     const bool threads_ok = H5is_library_threadsafe(&safe) >= 0 && safe;  // as campaign.cpp
     detail::LocalPool pool(plan.runs, dir, threads_ok ? std::max(1, cores / common.threads_per_run) : 1,
-                           [&stop] { return stop.load(); }, common.file);
+                           [&stop] { return stop.load(); });
     const auto total = plan.runs.size();
     std::size_t ended = total - queue.size();
     const std::size_t ended_before = ended;

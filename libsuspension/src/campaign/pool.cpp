@@ -33,12 +33,11 @@ StartMode start_mode(const std::filesystem::path& result) {
 }
 
 LocalPool::LocalPool(const std::vector<RunSpec>& runs, std::filesystem::path runs_directory, int slots,
-                     std::function<bool()> stop_requested, std::string origin)
+                     std::function<bool()> stop_requested)
     : runs_(runs),
       directory_(std::move(runs_directory)),
       slots_(std::max(1, slots)),
-      stop_(std::move(stop_requested)),
-      origin_(std::move(origin)) {}
+      stop_(std::move(stop_requested)) {}
 
 LocalPool::~LocalPool() {
   for (auto& t : tasks_) {
@@ -77,9 +76,10 @@ void LocalPool::work(Task& t) {
     control.force = true;  // start_mode decided: nothing resumable is replaced
     const auto mode = start_mode(path);
     std::filesystem::remove(failure_marker(path));
+    if (mode != StartMode::resume && spec.scene_error) std::rethrow_exception(spec.scene_error);
     auto outcome = mode == StartMode::resume
                        ? channel::resume_run(path, control)
-                       : channel::run_scene(spec.scene_text, origin_ + " [run " + spec.label + "]", control);
+                       : channel::run_scene(spec.scene, control);
     // Continuation (issue 12): a finished run that is not accepted (steady state not
     // reliable, or a window < min_window tau_int) is taken on from its final checkpoint,
     // step by step, up to max_steps; the decision depends only on the run's own file.

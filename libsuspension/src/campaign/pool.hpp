@@ -41,9 +41,10 @@ StartMode start_mode(const std::filesystem::path& result);
 
 class LocalPool {
  public:
-  // `origin` names the campaign scene in the runs' error messages.
+  // Each run's scene (RunSpec::scene, read when the plan was made) names the campaign
+  // scene and the run in its errors.
   LocalPool(const std::vector<RunSpec>& runs, std::filesystem::path runs_directory, int slots,
-            std::function<bool()> stop_requested, std::string origin);
+            std::function<bool()> stop_requested);
   ~LocalPool();  // waits for the workers (they stop at the next chunk when stop is requested)
   LocalPool(const LocalPool&) = delete;
   LocalPool& operator=(const LocalPool&) = delete;
@@ -71,7 +72,6 @@ class LocalPool {
   std::filesystem::path directory_;
   int slots_ = 1;
   std::function<bool()> stop_;
-  std::string origin_;
   std::list<std::unique_ptr<Task>> tasks_;
 };
 

@@ -1,5 +1,6 @@
 // Reading a campaign scene and expanding it into runs (scene.hpp, README "Campaign scene").
 #include <suspension/campaign/scene.hpp>
+#include <suspension/campaign/campaign.hpp>
 #include <suspension/core/error.hpp>
 #include <suspension/io/yaml_reader.hpp>
 #include <suspension/engine/scene_keys.hpp>
@@ -15,6 +16,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
+#include <utility>
 
 namespace suspension::campaign {
 namespace {
@@ -324,7 +326,20 @@ std::filesystem::path runs_directory(const CampaignScene& scene) {
   return scene.output_directory / (scene.name + ".runs");
 }
 
+void read_scene_of(RunSpec& run, std::string text, const std::string& campaign_file) {
+  run.scene = {};
+  run.scene.text = std::move(text);  // by value: `text` may be run.scene.text itself
+  run.scene.file = campaign_file + " [run " + run.label + "]";
+  run.scene_error = nullptr;
+  try {
+    run.scene = channel::read_run_scene(run.scene.text, run.scene.file);
+  } catch (const std::exception&) {
+    run.scene_error = std::current_exception();
+  }
+}
+
 std::vector<RunSpec> plan_runs(const CampaignScene& scene) {
+  register_methods();
   std::vector<RunSpec> runs;
   for (int r = 1; r <= scene.realizations; ++r) {
     for (double c : scene.concentrations) {
@@ -363,7 +378,7 @@ std::vector<RunSpec> plan_runs(const CampaignScene& scene) {
         }
         for (const auto& item : method_keys) out << YAML::Key << item.first << YAML::Value << item.second;
         out << YAML::EndMap;
-        run.scene_text = std::string(out.c_str()) + "\n";
+        read_scene_of(run, std::string(out.c_str()) + "\n", scene.file);
         runs.push_back(std::move(run));
       }
     }

@@ -19,7 +19,7 @@ CampaignOutcome run_worker_rank(const CampaignScene& scene, const std::vector<Ru
   using Clock = std::chrono::steady_clock;
   auto last_progress = Clock::now();
   {
-    LocalPool pool(runs, runs_directory(scene), slots, [&stop] { return stop.load(); }, scene.file);
+    LocalPool pool(runs, runs_directory(scene), slots, [&stop] { return stop.load(); });
     while (true) {
       if (!stopping && control.stop_requested && control.stop_requested()) {
         stopping = true;

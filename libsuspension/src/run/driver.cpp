@@ -88,11 +88,11 @@ std::filesystem::path sibling(const std::filesystem::path& output, const std::st
 class Driver {
  public:
   explicit Driver(const RunControl& control) : control_(control) {}
-  RunOutcome start(const std::string& scene_text, const std::string& scene_name);
+  RunOutcome start(const RunScene& scene);
   RunOutcome resume(const std::filesystem::path& result);
 
  private:
-  void build(std::optional<int> checkpoint_threads);
+  void build(std::optional<int> checkpoint_threads);  // from scene_
   void open_snapshots(std::int64_t committed_frames);
   RunOutcome loop();
   void take_sample();           // the series (and the profile when it is due at this step)
@@ -121,7 +121,7 @@ class Driver {
 
   const RunControl& control_;
   RunOptions options_;
-  std::string scene_text_, scene_name_;
+  RunScene scene_;  // typed; its text is provenance only
   std::filesystem::path output_;
   int threads_ = 1;
   std::unique_ptr<Simulation> sim_;
@@ -146,8 +146,7 @@ class Driver {
 };
 
 void Driver::build(std::optional<int> checkpoint_threads) {
-  auto scene = yaml::Reader::load_string(scene_text_, scene_name_);
-  options_ = read_run_options(scene);
+  options_ = scene_.options;
   if (control_.steps) options_.steps = *control_.steps;
   threads_ = control_.threads ? *control_.threads : checkpoint_threads ? *checkpoint_threads : options_.threads;
   if (threads_ <= 0) threads_ = omp_get_num_procs();
@@ -155,8 +154,7 @@ void Driver::build(std::optional<int> checkpoint_threads) {
   CommonOptions common;
   common.seed = options_.seed;
   common.threads = threads_;
-  sim_ = make_simulation(options_.method, scene, common);
-  scene.finish();  // unknown keys: errors, after both the driver and the method have read theirs
+  sim_ = build_simulation(scene_.method, common);
   constants_ = sim_->constants();
   if (!(constants_.length > 0)) throw Error("method '" + options_.method + "' reports a channel width L <= 0");
   if (constants_.discs > 0 && constants_.particle_distance > 0 && constants_.disc_ring_radius > 0) {
@@ -176,12 +174,11 @@ void Driver::open_snapshots(std::int64_t committed_frames) {
   snapshots_.emplace(file, committed_frames);
 }
 
-RunOutcome Driver::start(const std::string& scene_text, const std::string& scene_name) {
-  scene_text_ = scene_text;
-  scene_name_ = scene_name;
+RunOutcome Driver::start(const RunScene& scene) {
+  scene_ = scene;
   build(std::nullopt);
   output_ = control_.output ? *control_.output
-                            : !options_.output.empty() ? options_.output : default_output(scene_name_);
+                            : !options_.output.empty() ? options_.output : default_output(scene_.file);
   if (std::filesystem::exists(output_) && !control_.force) {
     std::string status;
     try {
@@ -219,7 +216,6 @@ RunOutcome Driver::resume(const std::filesystem::path& result) {
       status = "stopped";
     }
     if (status == "finished") {
-      scene_name_ = f.attribute_string("/scene", "file");
       RunOutcome done;
       done.status = RunStatus::finished;
       done.result = result;
@@ -238,8 +234,8 @@ RunOutcome Driver::resume(const std::filesystem::path& result) {
     if (status != "running" && status != "stopped") {
       throw Error(result.string() + ": unknown /status '" + status + "'");
     }
-    scene_text_ = f.read_string("/scene");
-    scene_name_ = f.attribute_string("/scene", "file");
+    // The edge of a resume: the scene as the run stored it, read again.
+    scene_ = read_run_scene(f.read_string("/scene"), f.attribute_string("/scene", "file"));
     const std::string d = "/checkpoint/driver";
     build(static_cast<int>(f.attribute_int(d, "threads")));
     // A continued run keeps its extended last step through later interruptions.
@@ -430,8 +426,8 @@ void Driver::write_files(const std::string& status, const std::string& message, 
     }
   }
   ResultContent content{options_,
-                              scene_text_,
-                              scene_name_,
+                              scene_.text,
+                              scene_.file,
                               threads_,
                               *sim_,
                               constants_,
@@ -483,7 +479,7 @@ RunOutcome Driver::finish() {
       if (plot::available()) {
         plot_series(series_, e, sibling(output_, "-series.png"));
         if (p) plot_profile(*p, e, sibling(output_, "-profile.png"));
-        plot_particles(sim_->snapshot(), scene_name_ + ", step " + std::to_string(sim_->step_count()),
+        plot_particles(sim_->snapshot(), scene_.file + ", step " + std::to_string(sim_->step_count()),
                        control_.particles_png.empty() ? sibling(output_, "-particles.png") : control_.particles_png);
       } else {
         warnings = "; no PNGs: gnuplot with the pngcairo terminal is not available";
@@ -497,7 +493,7 @@ RunOutcome Driver::finish() {
       warnings = std::string("; PNGs not written: ") + error.what();
     }
   } else if (!control_.particles_png.empty()) {
-    plot_particles(sim_->snapshot(), scene_name_ + ", step " + std::to_string(sim_->step_count()),
+    plot_particles(sim_->snapshot(), scene_.file + ", step " + std::to_string(sim_->step_count()),
                    control_.particles_png);
   }
   if (!analysis_error_.empty()) warnings += "; the analysis failed: " + analysis_error_;
@@ -548,9 +544,13 @@ void Driver::report_progress() {
 
 }  // namespace
 
-RunOutcome run_scene(const std::string& scene_text, const std::string& scene_name, const RunControl& control) {
+RunOutcome run_scene(const RunScene& scene, const RunControl& control) {
   Driver driver(control);
-  return driver.start(scene_text, scene_name);
+  return driver.start(scene);
+}
+
+RunOutcome run_scene(const std::string& scene_text, const std::string& scene_name, const RunControl& control) {
+  return run_scene(read_run_scene(scene_text, scene_name), control);
 }
 
 RunOutcome resume_run(const std::filesystem::path& result, const RunControl& control) {

@@ -85,4 +85,18 @@ RunOptions read_run_options(yaml::Reader& scene) {
   return o;
 }
 
+RunScene read_run_scene(const std::string& text, const std::string& file) {
+  auto reader = yaml::Reader::load_string(text, file);
+  RunScene scene;
+  scene.file = file;
+  scene.text = text;
+  scene.options = read_run_options(reader);
+  CommonOptions common;
+  common.seed = scene.options.seed;
+  common.threads = scene.options.threads;
+  scene.method = read_method_parameters(scene.options.method, reader, common);
+  reader.finish();  // unknown keys: errors, after both the driver and the method have read theirs
+  return scene;
+}
+
 }  // namespace suspension::channel

@@ -18,8 +18,10 @@
 #pragma once
 
 #include <suspension/engine/parameter_table.hpp>
+#include <suspension/run/run.hpp>
 
 #include <cstdint>
+#include <exception>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -108,7 +110,13 @@ struct RunSpec {
   int realization = 1;         // 1 ... realizations
   std::uint64_t seed = 1;
   std::string file;            // result file name inside the runs folder
-  std::string scene_text;      // the complete scene of `suspension run` (no output key)
+  // The complete scene of `suspension run` (no output key), read once when the run is
+  // planned: scene.text is what its result file stores and what identifies the run.
+  channel::RunScene scene;
+  // Why the scene could not be read (its text and file are still set), or null. Such a run
+  // fails when it is started, with this error, and is recorded as failed like any other
+  // (a campaign at a small N whose discs do not fit at one c goes on with the others).
+  std::exception_ptr scene_error;
   std::string label;           // "pd c=0.300 #2" for progress lines and messages
   std::int64_t max_steps = 0;  // continuation cap (CampaignScene::max_steps; 0: none)
   double min_window = 20;      // acceptance: window >= this many tau_int of v_av
@@ -122,8 +130,14 @@ std::uint64_t run_seed(std::uint64_t first_seed, double concentration, int reali
 
 // Every run of the campaign, realization-major (all concentrations of realization 1,
 // then of 2, ...), so that an interrupted campaign has a table over the whole c range
-// early; methods interleaved.
+// early; methods interleaved. Each run's scene is composed (the driver's keys the campaign
+// owns, then `base` and `per_method` merged) and read here, once, into RunSpec::scene
+// (RunSpec::scene_error when it cannot be). Registers the methods (register_methods()).
 std::vector<RunSpec> plan_runs(const CampaignScene& scene);
+
+// Set run.scene from the composed scene `text`, named "CAMPAIGN_FILE [run LABEL]" in its
+// errors (run.scene_error when it cannot be read).
+void read_scene_of(RunSpec& run, std::string text, const std::string& campaign_file);
 
 // The folder of the run result files: OUTPUT/NAME.runs.
 std::filesystem::path runs_directory(const CampaignScene& scene);

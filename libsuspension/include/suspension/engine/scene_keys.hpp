@@ -15,6 +15,8 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace suspension::engine {
@@ -115,23 +117,36 @@ void check_disc_keys(const yaml::Reader& scene, const P& p, const D& d) {
   }
 }
 
-// channel::register_method(name, ...) with a factory that reads the scene with `read`
-// and builds a Simulation from the parameters; a construction failure that depends on the
-// scene alone (disc placement) becomes an InputError on concentration.
+// channel::register_method(name, ...) for a method whose parameters are a struct P read by
+// `read` (scene, options) -> P, and whose Simulation is constructed from P. The build takes
+// the run's seed and thread count into a copy of P (they may differ from the scene's: a
+// resumed run's threads, a command line's override); a construction failure that depends on
+// the scene alone (disc placement) becomes an InputError on the scene's `concentration`.
 template <class Simulation, class Read>
 void register_channel_method(const std::string& name, Read read) {
-  channel::register_method(name, [read](yaml::Reader& scene, const channel::CommonOptions& options)
-                                     -> std::unique_ptr<channel::Simulation> {
-    const auto p = read(scene, options);
-    try {
-      return std::make_unique<Simulation>(p);
-    } catch (const InputError&) {
-      throw;
-    } catch (const Error& e) {
-      throw InputError(scene.file(), scene.key_of("concentration"), std::to_string(p.concentration),
-                       "a concentration whose discs can be placed (see the message)", e.what());
-    }
-  });
+  using P = std::decay_t<decltype(read(std::declval<yaml::Reader&>(), std::declval<const channel::CommonOptions&>()))>;
+  channel::register_method(
+      name,
+      [read](yaml::Reader& scene, const channel::CommonOptions& options) {
+        channel::MethodParameters out;
+        out.file = scene.file();
+        out.value = std::make_shared<const P>(read(scene, options));
+        return out;
+      },
+      [](const channel::MethodParameters& parameters, const channel::CommonOptions& options)
+          -> std::unique_ptr<channel::Simulation> {
+        P p = *std::static_pointer_cast<const P>(parameters.value);
+        p.seed = options.seed;
+        p.threads = options.threads;
+        try {
+          return std::make_unique<Simulation>(p);
+        } catch (const InputError&) {
+          throw;
+        } catch (const Error& e) {
+          throw InputError(parameters.file, "concentration", std::to_string(p.concentration),
+                           "a concentration whose discs can be placed (see the message)", e.what());
+        }
+      });
 }
 
 }  // namespace suspension::engine

@@ -110,11 +110,30 @@ struct CommonOptions {
   int threads = 1;
 };
 
-// A method registers a factory under its scene name ("pd", "sph"). The factory reads
-// its own keys from `scene` (the driver has already read the common keys: method,
-// steps, seed, threads, target_error, output...) and builds the initial state.
-using Factory = std::function<std::unique_ptr<Simulation>(yaml::Reader& scene, const CommonOptions&)>;
-bool register_method(const std::string& name, Factory factory);
+// A method's keys of one scene, read once at the edge into the method's own parameter
+// struct (pd::Parameters, sph::Parameters) and carried typed from there: the campaign's
+// plan, its pool and MPI ranks, and the driver pass this, never YAML (issue 13). `value`
+// is the struct; only the registration that read it builds from it (register_method
+// pairs the two functions, and build_simulation checks the name).
+struct MethodParameters {
+  std::string method;                  // the registered name ("pd", "sph")
+  std::string file;                    // the scene it was read from (errors of the build)
+  std::shared_ptr<const void> value;   // the method's parameter struct
+};
+
+// A method registers under its scene name ("pd", "sph") two functions: `read` takes its own
+// keys from `scene` (the driver has already read the common keys: method, steps, seed,
+// threads, target_error, output...) and checks them; `build` makes the initial state from
+// what `read` returned, with the run's seed and thread count (a resumed run's threads come
+// from its checkpoint, a command line may override them).
+using ReadParameters = std::function<MethodParameters(yaml::Reader& scene, const CommonOptions&)>;
+using BuildSimulation = std::function<std::unique_ptr<Simulation>(const MethodParameters&, const CommonOptions&)>;
+bool register_method(const std::string& name, ReadParameters read, BuildSimulation build);
+// The method's keys of `scene` (InputError for an unknown method, naming the key `method`).
+MethodParameters read_method_parameters(const std::string& method, yaml::Reader& scene,
+                                        const CommonOptions& options);
+std::unique_ptr<Simulation> build_simulation(const MethodParameters& parameters, const CommonOptions& options);
+// read_method_parameters, then build_simulation: a scene to a simulation in one call.
 std::unique_ptr<Simulation> make_simulation(const std::string& method, yaml::Reader& scene,
                                             const CommonOptions& options);
 std::vector<std::string> registered_methods();

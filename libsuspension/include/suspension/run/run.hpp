@@ -6,7 +6,8 @@
 //
 //   channel::RunControl control;
 //   control.stop_requested = [] { return channel::stop_signal_received(); };
-//   auto outcome = channel::run_scene(scene_text, "scene.yaml", control);
+//   auto scene   = channel::read_run_scene(scene_text, "scene.yaml");  // the edge: YAML once
+//   auto outcome = channel::run_scene(scene, control);
 //   auto again   = channel::resume_run("scene.h5", control);
 //
 // Same scene, seed and thread count => the same series, bit for bit, whether or not the
@@ -16,6 +17,7 @@
 #include <suspension/run/estimates.hpp>
 #include <suspension/io/yaml_reader.hpp>
 #include <suspension/engine/parameter_table.hpp>
+#include <suspension/engine/simulation.hpp>
 
 #include <cstdint>
 #include <filesystem>
@@ -54,6 +56,23 @@ const std::vector<engine::Parameter<RunOptions>>& run_option_parameters();
 // Read the driver's keys from `scene` (the method's factory reads the rest; finish()
 // afterwards rejects unknown keys). Errors name the file, the key, the value and the range.
 RunOptions read_run_options(yaml::Reader& scene);
+
+// A scene of `suspension run`, read once at the edge (issue 13: typed run specifications):
+// the driver's keys, the method's keys in the method's own struct, and the text as written,
+// which is only provenance (the result file's /scene, from which a resume reads it again)
+// and identity (the campaign's plan hash). The campaign plans its runs as RunScenes and
+// hands them to its pool and ranks; nothing below this line parses YAML again.
+struct RunScene {
+  std::string file;            // where it came from: errors, the default output name
+  std::string text;            // the scene as written
+  RunOptions options;          // the driver's keys
+  MethodParameters method;     // the method's keys (options.method names the method)
+};
+
+// Read a scene: the driver's keys, the method's, then unknown keys are errors. Throws
+// InputError naming the file, the key, the value and the allowed range. The methods must be
+// registered (campaign::register_methods()).
+RunScene read_run_scene(const std::string& text, const std::string& file);
 
 // Where the run is, handed to RunControl::progress about once a second.
 struct Progress {
@@ -103,9 +122,11 @@ struct RunOutcome {
   Estimates estimates;
 };
 
-// Run a scene from the beginning. `scene_name` is the file it came from (for error
-// messages and the default output name). Bad input throws InputError; a blow-up returns
-// status failed (the result file keeps the last checkpoint, /status says why).
+// Run a scene from the beginning. Bad input throws InputError; a blow-up returns status
+// failed (the result file keeps the last checkpoint, /status says why).
+RunOutcome run_scene(const RunScene& scene, const RunControl& control);
+// The same from its text: read_run_scene(scene_text, scene_name), then run_scene.
+// `scene_name` is the file it came from (errors, the default output name).
 RunOutcome run_scene(const std::string& scene_text, const std::string& scene_name,
                      const RunControl& control);
 // Continue a run from its result file (status running or stopped). A finished run
