@@ -94,3 +94,29 @@ TEST(Viscosity, BadInputThrowsWithTheQuantityNamed) {
   EXPECT_THROW(sa::viscosity_from_mean_velocity(1.0, 0.01, 10.0, 0.1, -1.0), suspension::Error);
   EXPECT_THROW(sa::ratio({1.0, 0.1, 0.0}, {0.0, 0.1, 0.0}), suspension::Error);
 }
+
+// The flux-mode floor of tau_int (one function for the run and the campaign): exact
+// arithmetic, so exact comparisons (a rounding-level tolerance for the square root).
+TEST(Viscosity, FluxModeFloorReplacesAShorterEstimateAndScalesTheErrors) {
+  const double rho = 1.5, L = 20.0, mu = 0.7;
+  const double floor = rho * L * L / (12.0 * mu);  // 71.43 model time
+  const auto short_one = sa::flux_mode_correlation_floor(rho, L, mu, floor / 4);
+  EXPECT_DOUBLE_EQ(short_one.floor, floor);
+  EXPECT_DOUBLE_EQ(short_one.time, floor);
+  EXPECT_NEAR(short_one.error_scale, 2.0, 1e-15);  // sqrt(4)
+  const auto long_one = sa::flux_mode_correlation_floor(rho, L, mu, 2 * floor);
+  EXPECT_DOUBLE_EQ(long_one.time, 2 * floor);
+  EXPECT_EQ(long_one.error_scale, 1.0);
+  // No finite positive estimate: nothing to scale, the estimate stays (NaN, not the floor).
+  const auto none = sa::flux_mode_correlation_floor(rho, L, mu, std::nan(""));
+  EXPECT_DOUBLE_EQ(none.floor, floor);
+  EXPECT_TRUE(std::isnan(none.time));
+  EXPECT_EQ(none.error_scale, 1.0);
+  // No computable floor (mu <= 0, NaN): the estimate stays, the floor is NaN.
+  for (double bad : {0.0, -1.0, std::nan("")}) {
+    const auto f = sa::flux_mode_correlation_floor(rho, L, bad, 3.0);
+    EXPECT_TRUE(std::isnan(f.floor)) << bad;
+    EXPECT_EQ(f.time, 3.0) << bad;
+    EXPECT_EQ(f.error_scale, 1.0) << bad;
+  }
+}

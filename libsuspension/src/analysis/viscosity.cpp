@@ -71,4 +71,17 @@ ValueWithError relative_viscosity(const ValueWithError& suspension, const ValueW
   return ratio(suspension, fluid);
 }
 
+CorrelationFloor flux_mode_correlation_floor(double density, double width, double viscosity, double estimate) {
+  CorrelationFloor out;
+  out.time = estimate;
+  const bool computable = std::isfinite(density) && density > 0 && std::isfinite(width) && width > 0 &&
+                          std::isfinite(viscosity) && viscosity > 0;
+  if (!computable) return out;
+  out.floor = density * width * width / (12.0 * viscosity);
+  if (!(std::isfinite(estimate) && estimate > 0) || estimate >= out.floor) return out;
+  out.time = out.floor;
+  out.error_scale = std::sqrt(out.floor / estimate);
+  return out;
+}
+
 }  // namespace suspension::analysis

@@ -1,5 +1,6 @@
 // Reading a run's record from its result file (record.hpp).
 #include <suspension/campaign/record.hpp>
+#include <suspension/analysis/viscosity.hpp>
 #include <suspension/core/error.hpp>
 #include <suspension/io/hdf5.hpp>
 
@@ -147,27 +148,20 @@ RunRecord read_run_record(const std::filesystem::path& result, const RunSpec& sp
 }
 
 void apply_hydrodynamic_floor(RunRecord& r) {
+  // The run-side floor's function (analysis::flux_mode_correlation_floor), on the values the
+  // file stores; without a finite positive estimate the correlation time stays (NaN: such a
+  // run is not accepted, judge_run).
   r.correlation_time_estimate = r.correlation_time;
-  r.error_scale = 1.0;
-  r.correlation_time_hydrodynamic = nan;
-  if (!(std::isfinite(r.viscosity) && r.viscosity > 0 && std::isfinite(r.density) && r.density > 0 &&
-        std::isfinite(r.length) && r.length > 0)) {
-    return;
-  }
-  const double floor = r.density * r.length * r.length / (12.0 * r.viscosity);
-  r.correlation_time_hydrodynamic = floor;
+  const auto f = analysis::flux_mode_correlation_floor(r.density, r.length, r.viscosity, r.correlation_time);
+  r.correlation_time_hydrodynamic = f.floor;
+  r.error_scale = f.error_scale;
+  if (!(f.error_scale > 1)) return;
   const double estimate = r.correlation_time;
-  if (std::isfinite(estimate) && estimate >= floor) return;
-  r.correlation_time = floor;
-  // stderr^2 = 2 tau_int var / T: the errors grow as sqrt(tau_int), the effective samples
-  // T / (2 tau_int) fall as 1 / tau_int. Without a finite positive estimate there is no
-  // error to scale: it stays as it is (such a run is not accepted: judge_run).
-  if (std::isfinite(estimate) && estimate > 0) {
-    r.error_scale = std::sqrt(floor / estimate);
-    r.viscosity_stderr *= r.error_scale;
-    r.v_av_stderr *= r.error_scale;
-    r.effective_samples /= floor / estimate;
-  }
+  r.correlation_time = f.time;
+  // The errors grow as sqrt(tau_int), the effective samples T / (2 tau_int) fall as 1 / tau_int.
+  r.viscosity_stderr *= r.error_scale;
+  r.v_av_stderr *= r.error_scale;
+  r.effective_samples /= f.time / estimate;
 }
 
 void judge_run(RunRecord& r, double min_window, bool require_steady) {

@@ -23,23 +23,19 @@ constexpr std::int64_t min_profile_blocks = 16;
 void apply_flux_mode_floor(Estimates& e, const ChannelConstants& constants) {
   e.correlation_time_estimate = e.correlation_time;
   e.error_scale = 1;
-  if (!constants.flux_mode_floor || !(std::isfinite(e.viscosity) && e.viscosity > 0) ||
-      !(constants.density > 0 && constants.length > 0)) {
-    return;
-  }
-  const double floor = constants.density * constants.length * constants.length / (12.0 * e.viscosity);
-  e.correlation_time_floor = floor;
+  if (!constants.flux_mode_floor) return;
+  const auto f = analysis::flux_mode_correlation_floor(constants.density, constants.length, e.viscosity,
+                                                       e.correlation_time);
+  e.correlation_time_floor = f.floor;
+  if (!(f.error_scale > 1)) return;
   const double estimate = e.correlation_time;
-  // Without a finite positive estimate there is no error to scale (error_reliable says so).
-  if (!(std::isfinite(estimate) && estimate > 0) || estimate >= floor) return;
-  // stderr^2 = 2 tau_int var / T: the errors grow as sqrt(tau_int), the effective samples
-  // T / (2 tau_int) fall as 1 / tau_int.
-  e.error_scale = std::sqrt(floor / estimate);
-  e.correlation_time = floor;
+  // The effective samples T / (2 tau_int) fall as 1 / tau_int.
+  e.error_scale = f.error_scale;
+  e.correlation_time = f.time;
   e.v_av_stderr *= e.error_scale;
   e.viscosity_stderr *= e.error_scale;
   e.reynolds_stderr *= e.error_scale;
-  e.effective_samples *= estimate / floor;
+  e.effective_samples *= estimate / f.time;
 }
 
 Estimates estimate_from_series(const Series& series, const ChannelConstants& constants,

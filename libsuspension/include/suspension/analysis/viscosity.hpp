@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 
 #include <suspension/analysis/estimate.hpp>
 
@@ -42,5 +43,22 @@ ValueWithError ratio(const ValueWithError& numerator, const ValueWithError& deno
 // resolution): ratio(suspension, fluid).  With rho_s g renormalised as in the paper this
 // is v_av(0) / v_av(c).
 ValueWithError relative_viscosity(const ValueWithError& suspension, const ValueWithError& fluid);
+
+// The floor of the integrated autocorrelation time of v_av in a channel between no-slip
+// walls (src/run/README.md, "The error of v_av"): the flux mode decays no faster than
+// rho_s L^2 / (12 mu_s), so a shorter blocking estimate is replaced by it and the errors of
+// the mean grow as sqrt(tau_int) (stderr^2 = 2 tau_int var / T). One function for the run's
+// own analysis (channel::apply_flux_mode_floor) and the campaign's reading of result files
+// that predate it (campaign::apply_hydrodynamic_floor).
+struct CorrelationFloor {
+  double floor = std::numeric_limits<double>::quiet_NaN();  // rho_s L^2 / (12 mu_s); NaN: not computable
+  double time = std::numeric_limits<double>::quiet_NaN();   // the tau_int to use: max(estimate, floor)
+  double error_scale = 1;  // sqrt(floor / estimate) where the floor is used, else 1
+};
+// density rho_s, width L, viscosity mu_s and the blocking estimate, all in one unit system.
+// Without a computable floor (a non-finite or non-positive input), or without a finite
+// positive estimate (no error to scale; such a run's error is not reliable), the estimate
+// stays: time = estimate, error_scale = 1.
+CorrelationFloor flux_mode_correlation_floor(double density, double width, double viscosity, double estimate);
 
 }  // namespace suspension::analysis
