@@ -2,7 +2,8 @@
 # The background production of tables/ (issue 12): campaigns one after the other, each resuming where
 # it stopped (the run files in tables/NAME.runs/ are the checkpoints), at nice 19, from one binary.
 #
-#   tables/scripts/run-campaigns.sh BINARY LANE          # LANE: pd or sph (one core each)
+#   tables/scripts/run-campaigns.sh BINARY LANE          # LANE: pd or sph (one core each; names
+#                                                        # of where each starts, see the lists below)
 #
 # Each lane is one worker (--cores 1), so the two lanes together keep both cores of the project
 # machine busy while a session's builds and tests take what they need. Log: tables/campaign-LANE.log
@@ -15,10 +16,13 @@ set -uo pipefail
 bin="${1:?usage: run-campaigns.sh BINARY pd|sph}"
 lane="${2:?usage: run-campaigns.sh BINARY pd|sph}"
 tables="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+# The lanes share no campaign (each campaign holds its lock). The SPH lane's one campaign ends
+# long before the PD production, so it goes on with the PD resolution campaigns (the costliest:
+# one N = 4e4 run is ~8 N = 1e4 runs), so that both cores stay busy to the end.
 case "$lane" in
   pd) campaigns=(production production-ring-offset production-shear-x0.5 production-shear-x2
-                 production-lattice production-N40000 production-N40000-ring-offset) ;;
-  sph) campaigns=(production-sph-no-slip) ;;
+                 production-lattice) ;;
+  sph) campaigns=(production-sph-no-slip production-N40000 production-N40000-ring-offset) ;;
   *) echo "run-campaigns.sh: lane '$lane' is not one of pd, sph" >&2; exit 2 ;;
 esac
 log="$tables/campaign-$lane.log"
