@@ -8,6 +8,8 @@
 #    file of a folder includes headers of its own folder and of lower layers only, never
 #    of its own layer or above, so there is no include circle; and no code of the project
 #    includes the forwarding headers suspension/common/*.hpp (installed for users only).
+#    One header of engine/, parameter_table.hpp, is filed in core: it includes core only and is
+#    installed with the component common (frac1d describes its scene keys with it).
 set -euo pipefail
 root="$1"
 status=0
@@ -40,6 +42,7 @@ header_folder() {
   case "$p" in
     closure.h | closure.hpp | closure_export.h | fit.hpp) REPLY=closure ;;
     version.hpp) REPLY=core ;;  # generated (cmake/version.hpp.in): includes nothing
+    engine/parameter_table.hpp) REPLY=core ;;  # installed with common (frac1d uses it): on core only
     common/*) REPLY=common ;;   # the forwarding headers of the old installed paths
     methods/*/*) p=${p#methods/}; REPLY="methods/${p%%/*}" ;;
     */*) REPLY="${p%%/*}" ;;

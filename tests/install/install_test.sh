@@ -30,7 +30,7 @@ for f in include/suspension/closure.h include/suspension/closure.hpp include/sus
          include/suspension/core/error.hpp include/suspension/core/range.hpp \
          include/suspension/core/temp_dir.hpp include/suspension/io/hdf5.hpp \
          include/suspension/io/yaml_reader.hpp include/suspension/io/plot.hpp \
-         include/suspension/io/atomic_file.hpp \
+         include/suspension/io/atomic_file.hpp include/suspension/engine/parameter_table.hpp \
          include/suspension/version.hpp bin/suspension bin/frac1d; do
   [[ -e "$prefix/$f" ]] || { echo "not installed: $f" >&2; exit 1; }
 done
@@ -42,6 +42,23 @@ printf '#include <suspension/common/%s.hpp>\n' error range temp_dir atomic_file 
   > common-paths.cpp
 printf 'int main() { suspension::Error e("x"); return e.what()[0] == 0; }\n' >> common-paths.cpp
 "$cxx" -std=c++17 -fsyntax-only -I"$prefix/include" common-paths.cpp
+# The descriptions of scene keys (engine/parameter_table.hpp, installed with common: frac1d's
+# scene table is one) compile in C++17, the standard the common target states, and stand alone.
+step "installed headers: suspension/engine/parameter_table.hpp, a table and its README text (C++17)"
+cat > parameter-table.cpp <<'CPP'
+#include <suspension/engine/parameter_table.hpp>
+struct P { double height = 20.0; long cells = 200; int scheme = 0; std::string name; };
+int main() {
+  using namespace suspension;
+  const std::vector<engine::Parameter<P>> table = {
+      engine::number<P, &P::height>("fracture.height", "fracture.height", "m", yaml::positive(), "h"),
+      engine::integer<P, &P::cells>("solver.cells", "solver.cells", 4, 100000, "cells"),
+      engine::choice<P, &P::scheme>("solver.scheme", "solver.scheme", {"a", "b"}, "scheme"),
+      engine::text<P, &P::name>("name", "name", {}, "label").with_default_text("the stem")};
+  return engine::markdown_table(table).empty() ? 1 : 0;
+}
+CPP
+"$cxx" -std=c++17 -Wall -Wextra -Wpedantic -Werror -fsyntax-only -I"$prefix/include" parameter-table.cpp
 config_file=$(find "$prefix" -name suspensionConfig.cmake | head -1)
 pc_file=$(find "$prefix" -name suspension.pc | head -1)
 [[ -n "$config_file" && -n "$pc_file" ]] || { echo "CMake package or suspension.pc missing" >&2; exit 1; }

@@ -39,4 +39,11 @@ if(SUSPENSION_INSTALL)
     INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   # error.hpp is installed with the closure (closure.hpp throws its exceptions).
   suspension_install_common_headers(core range temp_dir)
+  # The descriptions of scene keys (one per parameter: name, units, default, range, meaning;
+  # issue 13) sit with the engine that uses them most, but include core only
+  # (tests/common/source_rules.sh files the header in core): installed at the same path, so
+  # that a consumer describes its scene keys the same way. frac1d does
+  # (frac1d/src/scene_parameters.cpp).
+  install(FILES ${SUSPENSION_INCLUDE_DIR}/suspension/engine/parameter_table.hpp
+    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/suspension/engine)
 endif()

@@ -12,7 +12,10 @@
 // there (and the member in the struct); then regenerate the README table
 // (SUSPENSION_UPDATE_README=1 build/bin/parameter_table_tests).
 //
-// This header needs neither YAML nor HDF5 (the physics never sees either).
+// This header needs neither YAML nor HDF5 (the physics never sees either): it includes core
+// only, so it is installed with the package's component `common` (C++17), for a consumer that
+// describes its own scene keys the same way: frac1d (frac1d/src/scene_parameters.cpp).
+// tests/common/source_rules.sh files it in the layer core, which keeps it on core.
 #pragma once
 
 #include <suspension/core/range.hpp>
@@ -84,7 +87,7 @@ struct Parameter {
 // indices of its names), for the table entries.
 template <auto Member, class P>
 double member_value(const P& p) {
-  using T = std::remove_cvref_t<decltype(p.*Member)>;
+  using T = std::remove_cv_t<std::remove_reference_t<decltype(p.*Member)>>;
   if constexpr (std::is_enum_v<T>) {
     return static_cast<double>(static_cast<std::underlying_type_t<T>>(p.*Member));
   } else {
@@ -93,7 +96,7 @@ double member_value(const P& p) {
 }
 template <auto Member, class P>
 void set_member(P& p, double v) {
-  using T = std::remove_cvref_t<decltype(p.*Member)>;
+  using T = std::remove_cv_t<std::remove_reference_t<decltype(p.*Member)>>;
   if constexpr (std::is_same_v<T, bool>) {
     p.*Member = v != 0.0;
   } else if constexpr (std::is_enum_v<T>) {
@@ -109,12 +112,12 @@ std::int64_t member_integer(const P& p) {
 }
 template <auto Member, class P>
 void set_member_integer(P& p, std::int64_t v) {
-  p.*Member = static_cast<std::remove_cvref_t<decltype(p.*Member)>>(v);
+  p.*Member = static_cast<std::remove_cv_t<std::remove_reference_t<decltype(p.*Member)>>>(v);
 }
 // A std::string or std::filesystem::path member.
 template <auto Member, class P>
 std::string member_text(const P& p) {
-  if constexpr (std::is_same_v<std::remove_cvref_t<decltype(p.*Member)>, std::string>) {
+  if constexpr (std::is_same_v<std::remove_cv_t<std::remove_reference_t<decltype(p.*Member)>>, std::string>) {
     return p.*Member;
   } else {
     return (p.*Member).string();
