@@ -64,6 +64,7 @@ suspension_target_defaults(suspension_frac1d)
 
 add_library(suspension_frac1d_io STATIC
   src/scene.cpp
+  src/scene_parameters.cpp
   src/output.cpp
   src/convergence.cpp
   src/default_run.cpp)

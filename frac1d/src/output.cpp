@@ -3,6 +3,7 @@
 #include <suspension/core/error.hpp>
 #include <suspension/io/plot.hpp>
 #include <suspension/frac1d/output.hpp>
+#include <suspension/frac1d/scene_parameters.hpp>
 
 #include <cstdio>
 #include <sstream>
@@ -19,33 +20,6 @@ plot::Figure figure(const std::string& title, const std::string& x_label,
   return f;
 }
 
-struct Attribute {
-  std::string key;
-  double value;
-  std::string units;
-};
-
-std::vector<Attribute> parameter_attributes(const Params& p) {
-  std::vector<Attribute> a = {
-      {"fracture.height", p.height, "m"},
-      {"fracture.plane_strain_modulus", p.plane_strain_modulus, "Pa"},
-      {"fracture.leakoff_coefficient", p.leakoff_coefficient, "m s^-1/2"},
-      {"fluid.viscosity", p.viscosity, "Pa s"},
-      {"proppant.diameter", p.proppant_diameter, "m"},
-      {"proppant.bridging_factor", p.bridging_factor, "1"},
-      {"proppant.max_concentration", p.max_concentration, "1"},
-      {"proppant.bridging_concentration", p.front_concentration(), "1"},
-      {"solver.cells", static_cast<double>(p.cells), "1"},
-      {"solver.rtol", p.rtol, "1"},
-      {"solver.atol", p.atol, "m^3 (volumes), m (length), s (exposure time)"},
-      {"solver.start_time", p.start_time, "s"},
-      {"solver.max_steps", static_cast<double>(p.max_steps), "1"},
-      {"solver.closed_width", p.closed_width, "m"},
-      {"solver.bridging_ramp", p.bridging_ramp, "1"},
-  };
-  return a;
-}
-
 std::string join(const std::string& group, const std::string& path) {
   return group.empty() ? path : group + path;
 }
@@ -54,7 +28,6 @@ std::string join(const std::string& group, const std::string& path) {
 
 void write_run(h5::File& file, const std::string& group, const SceneRun& run) {
   const Result& r = run.result;
-  const Params& p = run.scene.params;
   const History& h = r.history;
   const std::string hist = join(group, "/history/");
   file.write(hist + "time", h.time, "s");
@@ -150,34 +123,63 @@ void write_run(h5::File& file, const std::string& group, const SceneRun& run) {
   file.set_attribute(sv, "method", "CVODE BDF (orders 1-5), Newton with banded LU + rank-2 "
                                    "Woodbury (bordered band), coloured finite-difference Jacobian");
 
-  const std::string sc = join(group, "/scene");
-  file.write_string(sc + "/yaml", run.scene.text);
-  file.set_attribute(sc, "name", run.scene.name);
-  file.set_attribute(sc, "source", run.scene.source);
-  file.set_attribute(sc, "fluid.closure", run.scene.closure_source);
-  file.set_attribute(sc, "proppant.on_screenout",
-                     p.on_screenout == ScreenoutAction::stop ? "stop" : "continue");
-  file.set_attribute(sc, "solver.jacobian",
-                     p.jacobian == JacobianMode::bordered ? "bordered" : "banded");
-  file.set_attribute(sc, "solver.proppant_scheme",
-                     p.proppant_scheme == ProppantScheme::muscl ? "muscl" : "front-tracking");
-  for (const Attribute& a : parameter_attributes(p)) {
-    file.set_attribute(sc, a.key, a.value);
-    file.set_attribute(sc, a.key + ".units", a.units);
+  write_scene_attributes(file, join(group, "/scene"), run.scene);
+}
+
+void write_scene_attributes(h5::File& file, const std::string& sc, const Scene& scene) {
+  using engine::ParameterType;
+  const Params& p = scene.params;
+  file.write_string(sc + "/yaml", scene.text);
+  file.set_attribute(sc, "source", scene.source);
+  // Every described key with an attribute (scene_parameters.cpp): a number as "<attribute>"
+  // with "<attribute>.units", an integer too (a double, as these files always had it), a
+  // choice or a text as its name.
+  for (const auto& e : scene_parameters()) {
+    if (e.attribute.empty()) continue;
+    const std::string name(e.attribute);
+    switch (e.type) {
+      case ParameterType::number:
+        file.set_attribute(sc, name, e.get(scene));
+        file.set_attribute(sc, name + ".units", std::string(e.units));
+        break;
+      case ParameterType::integer:
+        if (e.written_as_number) {
+          file.set_attribute(sc, name, e.get(scene));
+        } else {
+          file.set_attribute(sc, name, e.get_integer(scene));
+        }
+        if (!e.units.empty()) file.set_attribute(sc, name + ".units", std::string(e.units));
+        break;
+      case ParameterType::choice:
+        file.set_attribute(sc, name, std::string(e.choices.at(static_cast<std::size_t>(e.get(scene)))));
+        break;
+      case ParameterType::text: file.set_attribute(sc, name, e.get_text(scene)); break;
+      case ParameterType::flag:
+      case ParameterType::named_flag:
+        throw Error("frac1d: scene key '" + std::string(e.key) + "': no attribute writer for its type");
+      case ParameterType::structured: break;  // below
+    }
   }
+  // The structured keys, at the attributes the table names: the closure as used, one value
+  // per stage (with the units of until and rate; concentration's were never written), the
+  // output times.
+  const auto put = [&](std::string_view key, const std::vector<double>& values, bool units) {
+    const auto& e = scene_parameter(key);
+    const std::string name(e.attribute);
+    file.set_attribute(sc, name, values);
+    if (units) file.set_attribute(sc, name + ".units", std::string(e.units));
+  };
+  file.set_attribute(sc, std::string(scene_parameter("fluid.closure").attribute), scene.closure_source);
   std::vector<double> until, conc, rate;
   for (const Stage& stage : p.schedule) {
     until.push_back(stage.until);
     conc.push_back(stage.concentration);
     rate.push_back(stage.rate);
   }
-  file.set_attribute(sc, "injection.schedule.until", until);
-  file.set_attribute(sc, "injection.schedule.until.units", "s");
-  file.set_attribute(sc, "injection.schedule.concentration", conc);
-  file.set_attribute(sc, "injection.schedule.rate", rate);
-  file.set_attribute(sc, "injection.schedule.rate.units", "m^3/s (one wing)");
-  file.set_attribute(sc, "output.times", p.output_times);
-  file.set_attribute(sc, "output.times.units", "s");
+  put("injection.schedule[k].until", until, true);
+  put("injection.schedule[k].concentration", conc, false);
+  put("injection.schedule[k].rate", rate, true);
+  put("output.times", p.output_times, true);
 }
 
 void write_result_file(const std::filesystem::path& path, const std::vector<SceneRun>& runs) {

@@ -2,6 +2,7 @@
 #include <suspension/core/error.hpp>
 #include <suspension/io/yaml_reader.hpp>
 #include <suspension/frac1d/scene.hpp>
+#include <suspension/frac1d/scene_parameters.hpp>
 
 #include <cmath>
 #include <fstream>
@@ -54,7 +55,8 @@ ClosureChoice read_closure(yaml::Reader& fluid, const std::filesystem::path& bas
   std::vector<closure::Parameter> given;
   for (const closure::Parameter& p : closure::parameter_defaults(model)) {
     const double fallback = p.name == "c_star" ? default_c_star(model) : p.value;
-    const yaml::Range range = p.name == "c_star" ? yaml::Range{0.0, 1.0, true, false} : yaml::positive();
+    const yaml::Range range =
+        scene_parameter(p.name == "c_star" ? "fluid.closure.c_star" : "fluid.closure.PARAMETER").range;
     given.push_back({p.name, node.number(p.name, fallback, range)});
   }
   node.accept("A");
@@ -67,6 +69,54 @@ ClosureChoice read_closure(yaml::Reader& fluid, const std::filesystem::path& bas
     out.description += " " + (p.name == "c_star" ? std::string("c*") : p.name) + "=" + number_text(p.value);
   }
   return out;
+}
+
+// One key of scene_parameters() from `reader` (its group's map), named `name` there; absent:
+// the value the scene already holds (the default). The reader's errors name file, key,
+// value and allowed range. Structured entries are read by the code below.
+void read_entry(yaml::Reader& reader, const std::string& name, const engine::Parameter<Scene>& e,
+                Scene& scene) {
+  using engine::ParameterType;
+  switch (e.type) {
+    case ParameterType::number:
+      e.set(scene, reader.number(name, e.get(scene), e.range_of ? e.range_of(scene) : e.range));
+      return;
+    case ParameterType::integer:
+      e.set_integer(scene, reader.integer(name, e.get_integer(scene), e.low, e.high));
+      return;
+    case ParameterType::choice: {
+      const std::vector<std::string> names(e.choices.begin(), e.choices.end());
+      const std::string value =
+          reader.choice(name, names.at(static_cast<std::size_t>(e.get(scene))), names);
+      std::size_t index = 0;
+      while (names[index] != value) ++index;
+      e.set(scene, static_cast<double>(index));
+      return;
+    }
+    case ParameterType::text:
+      e.set_text(scene, reader.string(name, e.get_text(scene)));
+      return;
+    case ParameterType::structured:
+      return;
+    case ParameterType::flag:
+    case ParameterType::named_flag:
+      break;
+  }
+  throw Error("frac1d: scene key '" + std::string(e.key) + "': no reader for its type");
+}
+
+// Every described key of `group` ("" for the keys of the root map) in table order; the
+// group's map itself is finished by the caller (after its structured keys).
+void read_group(yaml::Reader& reader, const std::string& group, Scene& scene) {
+  for (const auto& e : scene_parameters()) {
+    const std::string key(e.key);
+    const auto dot = key.find('.');
+    const std::string in = dot == std::string::npos ? "" : key.substr(0, dot);
+    if (in != group) continue;
+    const std::string name = dot == std::string::npos ? key : key.substr(dot + 1);
+    if (name.find_first_of(".[") != std::string::npos) continue;  // a key of a sub-map or list
+    read_entry(reader, name, e, scene);
+  }
 }
 
 }  // namespace
@@ -90,30 +140,33 @@ std::shared_ptr<const closure::Closure> prepare_closure(const closure::Closure& 
 
 Scene read_scene_text(const std::string& text, const std::string& source,
                       const std::filesystem::path& base) {
+  // The keys in table order (scene_parameters.cpp); the structured ones, and the checks that
+  // need the closure, by the code here.
   yaml::Reader root = yaml::Reader::load_string(text, source);
   Scene scene;
   scene.source = source;
   scene.text = text;
   Params& p = scene.params;
-  scene.name = root.string("name", std::filesystem::path(source).stem().string());
+  scene.name = std::filesystem::path(source).stem().string();  // the default of `name`
+  read_group(root, "", scene);
 
   yaml::Reader fracture = root.child("fracture");
-  p.height = fracture.number("height", p.height, yaml::positive());
-  p.plane_strain_modulus = fracture.number("plane_strain_modulus", p.plane_strain_modulus,
-                                           yaml::positive());
-  p.leakoff_coefficient = fracture.number("leakoff_coefficient", 0.0, yaml::non_negative());
+  read_group(fracture, "fracture", scene);
   fracture.finish();
 
   yaml::Reader injection = root.child("injection");
-  const double rate = injection.number("rate", 0.0, yaml::non_negative());
+  read_group(injection, "injection", scene);
+  const double rate = scene.injection_rate;
   std::vector<yaml::Reader> stages = injection.sequence("schedule");
+  const yaml::Range concentration_range = scene_parameter("injection.schedule[k].concentration").range;
+  const yaml::Range rate_range = scene_parameter("injection.schedule[k].rate").range;
   double previous = 0.0;
   for (std::size_t k = 0; k < stages.size(); ++k) {
     yaml::Reader& s = stages[k];
     Stage stage;
     stage.until = s.number_required("until", {previous, inf, true, false});
-    stage.concentration = s.number("concentration", 0.0, {0.0, 1.0, false, true});
-    stage.rate = s.number("rate", rate, yaml::non_negative());
+    stage.concentration = s.number("concentration", 0.0, concentration_range);
+    stage.rate = s.number("rate", rate, rate_range);
     if (k == 0 && !(stage.rate > 0)) {
       if (s.has("rate"))
         s.fail("rate", number_text(stage.rate), "(0, inf)", "must be > 0 in the first stage");
@@ -131,27 +184,20 @@ Scene read_scene_text(const std::string& text, const std::string& source,
   injection.finish();
 
   yaml::Reader fluid = root.child("fluid");
-  p.viscosity = fluid.number("viscosity", p.viscosity, yaml::positive());
+  read_group(fluid, "fluid", scene);
   ClosureChoice law = read_closure(fluid, base);
   fluid.finish();
   scene.closure_source = law.description;
   p.closure_label = law.law->model();
 
   yaml::Reader proppant = root.child("proppant");
-  p.proppant_diameter = proppant.number("diameter", p.proppant_diameter, yaml::positive());
-  p.bridging_factor = proppant.number("bridging_factor", p.bridging_factor, yaml::non_negative());
   const double c_star = law.law->domain_end();
-  p.max_concentration = proppant.number("max_concentration", std::min(0.6, 0.99 * c_star),
-                                        {0.0, 1.0, true, true});
+  p.max_concentration = std::min(0.6, 0.99 * c_star);  // the default of proppant.max_concentration
+  read_group(proppant, "proppant", scene);
   if (!(p.max_concentration < c_star))
     proppant.fail("max_concentration", number_text(p.max_concentration),
                   "(0, c*) with c* = " + number_text(c_star) + " of the closure",
                   "must be below the closure's c*");
-  p.bridging_concentration =
-      proppant.number("bridging_concentration", 0.0, {0.0, p.max_concentration, false, true});
-  p.on_screenout = proppant.choice("on_screenout", "continue", {"continue", "stop"}) == "stop"
-                       ? ScreenoutAction::stop
-                       : ScreenoutAction::keep_going;
   proppant.finish();
   for (std::size_t k = 0; k < p.schedule.size(); ++k) {
     if (!(p.schedule[k].concentration < p.max_concentration))
@@ -163,24 +209,12 @@ Scene read_scene_text(const std::string& text, const std::string& source,
   p.closure_valid_range = law.range;
 
   yaml::Reader output = root.child("output");
+  read_group(output, "output", scene);
   p.output_times = output.numbers("times", {}, {0.0, p.end_time(), true, false});
   output.finish();
 
   yaml::Reader solver = root.child("solver");
-  p.cells = static_cast<int>(solver.integer("cells", p.cells, 4, 100000));
-  p.rtol = solver.number("rtol", p.rtol, {1e-14, 0.1, false, false});
-  p.atol = solver.number("atol", p.atol, yaml::positive());
-  p.start_time = solver.number("start_time", 0.0, {0.0, p.schedule.front().until, false, true});
-  p.max_steps = static_cast<long>(solver.integer("max_steps", p.max_steps, 1, 1000000000));
-  p.jacobian = solver.choice("jacobian", "bordered", {"bordered", "banded"}) == "banded"
-                   ? JacobianMode::banded
-                   : JacobianMode::bordered;
-  p.proppant_scheme =
-      solver.choice("proppant_scheme", "front-tracking", {"front-tracking", "muscl"}) == "muscl"
-          ? ProppantScheme::muscl
-          : ProppantScheme::front_tracking;
-  p.closed_width = solver.number("closed_width", p.closed_width, yaml::positive());
-  p.bridging_ramp = solver.number("bridging_ramp", p.bridging_ramp, {0.0, 10.0, true, false});
+  read_group(solver, "solver", scene);
   solver.finish();
   root.finish();
   p.validate();

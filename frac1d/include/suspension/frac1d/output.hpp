@@ -6,7 +6,8 @@
 //   /profiles/<k>/{x, width, concentration, net_pressure, flux}  (attributes time, length)
 //   /screenout/{time, position, kind}
 //   /solver   attributes: the CVODE statistics, wall time, status, message
-//   /scene    attributes: every resolved parameter (and "<key>.units"); dataset /scene/yaml
+//   /scene    attributes: every resolved parameter (and "<key>.units"), named and written as
+//             frac1d::scene_parameters() describes them; dataset /scene/yaml
 // Every dataset carries a `units` attribute.
 #pragma once
 
@@ -27,6 +28,9 @@ struct SceneRun {
 
 // Write one run at `group` ("" = the root) of an open file.
 void write_run(h5::File& file, const std::string& group, const SceneRun& run);
+// The /scene group of a run at `group_path` (created): the scene text, its source, and an
+// attribute for every key of scene_parameters() that names one.
+void write_scene_attributes(h5::File& file, const std::string& group_path, const Scene& scene);
 // One run -> its own file; several runs -> /runs/<name>/... in one file. Atomic.
 void write_result_file(const std::filesystem::path& path, const std::vector<SceneRun>& runs);
 

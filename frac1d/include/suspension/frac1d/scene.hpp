@@ -1,21 +1,9 @@
 // Reading a frac1d scene (YAML) into Params: the one place that sees YAML. Every key is
-// validated (type, range); unknown keys are errors; messages name the file, the key, the
-// bad value and the allowed range (suspension::InputError). Keys and units:
-//
-//   fracture:  {height: m, plane_strain_modulus: Pa, leakoff_coefficient: m/s^0.5 (0)}
-//   injection: rate: m^3/s (one wing)
-//              schedule: [{until: s, concentration: -, rate: m^3/s (injection.rate)}, ...]
-//   fluid:     viscosity: Pa s (mu0)
-//              closure: {model: einstein|mooney|maron-pierce|krieger-dougherty|eilers,
-//                        c_star: - , A: - (2)}   or   {file: closure.yaml}
-//   proppant:  {diameter: m (6e-4), bridging_factor: - (3; 0 = no bridging),
-//               max_concentration: - (0.6), bridging_concentration: - (half the first
-//               slurry concentration), on_screenout: continue|stop (continue)}
-//   output:    {times: [s, ...]}
-//   solver:    {cells (200), rtol (1e-6), atol (1e-10), start_time: s (1e-3 x first stage),
-//               max_steps (200000), jacobian: bordered|banded, closed_width: m (1e-7),
-//               bridging_ramp: - (0.1), proppant_scheme: front-tracking|muscl}
-//   name: a label for reports (default: the file's stem)
+// described once in frac1d::scene_parameters() (scene_parameters.hpp: name, units, default,
+// allowed values, meaning, the /scene attribute), which gives the reading here, the /scene
+// attributes of the result file (output.cpp) and the table of keys in frac1d/README.md
+// ("Scene keys"). Every key is validated (type, range); unknown keys are errors; messages
+// name the file, the key, the bad value and the allowed range (suspension::InputError).
 #pragma once
 
 #include <suspension/frac1d/params.hpp>
@@ -31,6 +19,8 @@ struct Scene {
   std::string source;  // file path, or "<embedded>"
   std::string text;    // the YAML as read (stored in the result file)
   std::string closure_source;  // "model maron-pierce c*=0.77 A=2" or the closure file path
+  double injection_rate = 0.0;  // injection.rate [m^3/s, one wing]: the rate of every stage
+                                // that gives none (Params holds each stage's rate)
 };
 
 Scene read_scene_file(const std::filesystem::path& path);
