@@ -6,7 +6,8 @@
 #
 # frac1d is a consumer of the suspension package and uses nothing else of the project: only
 # the installed targets suspension::closure (the viscosity law) and suspension::common (the
-# file conventions: errors, atomic writes, HDF5 with units, validated YAML, gnuplot PNGs).
+# file conventions: errors, atomic writes, HDF5 with units, validated YAML, gnuplot PNGs;
+# the descriptions of scene keys, suspension/engine/parameter_table.hpp).
 # Two ways to build it, the same sources and targets:
 #   - inside the project (add_subdirectory from the top-level CMakeLists.txt): those two
 #     targets are the project's own;

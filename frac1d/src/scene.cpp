@@ -73,7 +73,9 @@ ClosureChoice read_closure(yaml::Reader& fluid, const std::filesystem::path& bas
 
 // One key of scene_parameters() from `reader` (its group's map), named `name` there; absent:
 // the value the scene already holds (the default). The reader's errors name file, key,
-// value and allowed range. Structured entries are read by the code below.
+// value and allowed range. Structured entries are read by the code below. (The engine's
+// engine::read_parameter, scene_keys.hpp, does the same for PD and SPH; it is not installed:
+// its header is the engine's. This one takes only the types frac1d's table uses.)
 void read_entry(yaml::Reader& reader, const std::string& name, const engine::Parameter<Scene>& e,
                 Scene& scene) {
   using engine::ParameterType;

@@ -28,9 +28,11 @@ inline std::string read_text(const std::string& path) {
 
 // The README's generated section for `table_name` must equal `expected`; with
 // SUSPENSION_UPDATE_README set, the section is rewritten instead.
-// `test_file`: the test that generates and checks it (named in the marker line).
+// `test_file`: the test that generates and checks it (named in the marker line);
+// `test_binary`: its executable (named in the failure message).
 inline void check_readme(const std::string& readme, const std::string& table_name, const std::string& expected,
-                         const std::string& test_file = "tests/channel/test_parameter_tables.cpp") {
+                         const std::string& test_file = "tests/channel/test_parameter_tables.cpp",
+                         const std::string& test_binary = "parameter_table_tests") {
   const std::string path = std::string(SUSPENSION_SOURCE_DIR) + "/" + readme;
   std::string text = read_text(path);
   const std::string begin_line = begin_marker + table_name + " by " + test_file + " -->\n";
@@ -46,7 +48,7 @@ inline void check_readme(const std::string& readme, const std::string& table_nam
   }
   EXPECT_EQ(text.substr(body, end - body), expected)
       << path << ": the table differs from " << table_name
-      << "; regenerate it with SUSPENSION_UPDATE_README=1 build/bin/parameter_table_tests";
+      << "; regenerate it with SUSPENSION_UPDATE_README=1 build/bin/" << test_binary;
 }
 
 // Every table: each key and each attribute described once, every entry has a meaning, and

@@ -11,6 +11,16 @@ suspension_add_test(frac1d_tests
   TIMEOUT 300)
 target_include_directories(frac1d_tests PRIVATE ${PROJECT_SOURCE_DIR}/frac1d/src)
 
+# frac1d's scene keys, described once (frac1d/src/scene_parameters.cpp, issue 13): the
+# README's table of keys is generated from them (tests/channel/readme_table.hpp checks it;
+# SUSPENSION_UPDATE_README=1 rewrites it), and each key reads, writes and rejects as described.
+suspension_add_test(frac1d_scene_parameter_tests
+  SOURCES test_scene_parameters.cpp
+  LIBRARIES suspension::frac1d_io
+  LABELS frac1d
+  TIMEOUT 60)
+target_compile_definitions(frac1d_scene_parameter_tests PRIVATE SUSPENSION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 suspension_add_test(frac1d_extreme_tests
   SOURCES test_leakoff.cpp test_extreme.cpp test_front.cpp volume_reference.cpp
   LIBRARIES suspension::frac1d_io SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
