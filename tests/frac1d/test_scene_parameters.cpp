@@ -5,7 +5,8 @@
 // table reads, set alone to another allowed value, reads into exactly its member and is
 // written to its /scene attribute (with its units) with that value; a value outside the
 // range (or not one of the names) is an InputError naming the file, the key, the value and
-// the allowed range; the keys read by scene.cpp's own code check the range their row states.
+// the allowed range; the keys read by scene.cpp's own code check the range their row states;
+// every /scene attribute of earlier result files is still written.
 //
 // To regenerate the README table after changing a description:
 //   SUSPENSION_UPDATE_README=1 build/bin/frac1d_scene_parameter_tests
@@ -268,4 +269,40 @@ TEST(Frac1dSceneParameters, DefaultsThatFollowOtherKeys) {
   EXPECT_THROW(read({{"proppant.bridging_concentration", "0.6"}}), InputError);  // [0, max_concentration)
   EXPECT_THROW(read({{"solver.start_time", "50"}}), InputError);                 // [0, first until)
   EXPECT_NO_THROW(read({{"solver.start_time", "49.5"}}));
+}
+
+// The /scene attributes that result files have always carried (users' scripts read them by
+// name): every one is still written, with its type (a double, a list of doubles, a string).
+TEST(Frac1dSceneParameters, TheSceneAttributesOfEarlierResultFilesAreAllWritten) {
+  const Scene s = read();
+  test_support::TempDir dir("frac1d-scene-attributes");
+  auto file = h5::File::create(dir / "scene.h5");
+  write_scene_attributes(file, "/scene", s);
+  for (const char* name :
+       {"fluid.viscosity", "fracture.height", "fracture.leakoff_coefficient", "fracture.plane_strain_modulus",
+        "proppant.bridging_concentration", "proppant.bridging_factor", "proppant.diameter",
+        "proppant.max_concentration", "solver.atol", "solver.bridging_ramp", "solver.cells", "solver.closed_width",
+        "solver.max_steps", "solver.rtol", "solver.start_time"}) {
+    SCOPED_TRACE(name);
+    EXPECT_EQ(file.attribute_double("/scene", name), scene_parameter(name).get(s));
+    EXPECT_FALSE(file.attribute_string("/scene", std::string(name) + ".units").empty());
+  }
+  EXPECT_EQ(file.attribute_string("/scene", "solver.cells.units"), "1");
+  EXPECT_EQ(file.attribute_string("/scene", "fracture.leakoff_coefficient.units"), "m s^-1/2");
+  EXPECT_EQ(file.attribute_string("/scene", "name"), "keys");
+  EXPECT_EQ(file.attribute_string("/scene", "source"), file_name);
+  EXPECT_EQ(file.attribute_string("/scene", "fluid.closure"), "model maron-pierce c*=0.77");
+  EXPECT_EQ(file.attribute_string("/scene", "proppant.on_screenout"), "continue");
+  EXPECT_EQ(file.attribute_string("/scene", "solver.jacobian"), "bordered");
+  EXPECT_EQ(file.attribute_string("/scene", "solver.proppant_scheme"), "front-tracking");
+  for (const char* name : {"injection.schedule.until", "injection.schedule.concentration", "injection.schedule.rate",
+                           "output.times"}) {
+    EXPECT_TRUE(file.has_attribute("/scene", name)) << name;
+  }
+  EXPECT_EQ(file.attribute_string("/scene", "injection.schedule.until.units"), "s");
+  EXPECT_EQ(file.attribute_string("/scene", "injection.schedule.rate.units"), "m^3/s (one wing)");
+  EXPECT_EQ(file.attribute_string("/scene", "output.times.units"), "s");
+  EXPECT_FALSE(file.has_attribute("/scene", "injection.schedule.concentration.units"));
+  EXPECT_EQ(file.read_string("/scene/yaml"), s.text);
+  file.discard();
 }
