@@ -95,9 +95,11 @@ struct FluidView {
 };
 
 // ------------------------------------------------------------- four pairs per evaluation
-// The two hot passes in the channel (fluid-fluid density and forces) evaluate four pairs
-// of a row at once (particles::Double4 lanes) and then add the four results one by one in
-// list order, exactly as the scalar loops do: every lane does the scalar loop's IEEE
+// The hot passes in the channel (fluid-fluid density and forces, the fluid-only density
+// over the lists with solid particles; solid_boundary.hpp: the no-slip boundary sums and
+// forces) evaluate four pairs of a row at once (particles::Double4 lanes) and then add
+// the four results one by one in list order, exactly as the scalar loops do: every lane
+// does the scalar loop's IEEE
 // operations in the scalar loop's order (correctly rounded +, -, *, /, sqrt; minimum
 // image by the same comparisons; selections are bitwise), neither build enables FMA, so
 // the sums are the scalar loops' bits (channel_engine_identity_tests). Compiled with AVX2
@@ -212,6 +214,54 @@ template <class Unused = void>
   }
 }
 
+// rho += m w(r) over rows [first, last) of a list with solid particles (fluid-wall,
+// fluid-member): add_density_team's DensitySides::fluid_only. The row's sum takes every
+// pair (as the scalar loop's), a neighbour only if it is fluid: for a solid neighbour the
+// addend is replaced by +0 (bitwise), and x + (+0) is x for every x but -0, which no
+// buffer ever holds (the buffers start at +0 and a sum is -0 only if both addends are).
+// So the buffers get the scalar loop's bits, without its branch on the kind.
+template <class Unused = void>
+[[gnu::always_inline]] inline void density_fluid_only_rows4(const particles::PairList& list, std::size_t first,
+                                                            std::size_t last, double length,
+                                                            const double* __restrict px, const double* __restrict py,
+                                                            const particles::Kind* __restrict kind,
+                                                            const SmoothingKernel& kernel, double mass,
+                                                            double* __restrict rho) {
+  const std::size_t* offsets = list.offsets.data();
+  const std::int32_t* neighbours = list.neighbours.data();
+  const DensityLanes<> lane(kernel, mass);
+  for (std::size_t i = first; i < last; ++i) {
+    const Double4 xi = splat(px[i]), yi = splat(py[i]);
+    double sum_i = 0.0;
+    std::size_t k = offsets[i];
+    const std::size_t end = offsets[i + 1];
+    auto fluid = [kind](const Quad& q) __attribute__((always_inline)) {
+      return Mask4{kind[q.j[0]] == particles::Kind::fluid ? -1 : 0, kind[q.j[1]] == particles::Kind::fluid ? -1 : 0,
+                   kind[q.j[2]] == particles::Kind::fluid ? -1 : 0, kind[q.j[3]] == particles::Kind::fluid ? -1 : 0};
+    };
+    for (; k + 4 <= end; k += 4) {
+      const Quad q = full_quad(neighbours, k);
+      const Double4 w = lane.weight(minimum_image(xi - gather(px, q), length), yi - gather(py, q));
+      const Double4 wj = blend(fluid(q), w, splat(0.0));
+      for (int m = 0; m < 4; ++m) {
+        sum_i += w[m];
+        rho[q.j[m]] += wj[m];
+      }
+    }
+    if (k < end) {
+      const std::size_t used = end - k;
+      const Quad q = tail_quad(neighbours, k, used, i);
+      const Double4 w = lane.weight(minimum_image(xi - gather(px, q), length), yi - gather(py, q));
+      const Double4 wj = blend(fluid(q), w, splat(0.0));
+      for (std::size_t m = 0; m < used; ++m) {
+        sum_i += w[m];
+        rho[q.j[m]] += wj[m];
+      }
+    }
+    if (kind[i] == particles::Kind::fluid) rho[i] += sum_i;
+  }
+}
+
 // The force pass's constants and SphPairLaw::force_over_r lane by lane: the kernel
 // gradient (SmoothingKernel::gradient_over_r of sqrt(r2)), MonaghanViscosity::term,
 // CorePotential::force_over_r, in their operations' order.
@@ -310,6 +360,14 @@ __attribute__((target("avx2"))) void density_rows4_avx2(const particles::PairLis
   density_rows4(list, first, last, length, px, py, kernel, mass, rho);
 }
 template <class Unused = void>
+__attribute__((target("avx2"))) void density_fluid_only_rows4_avx2(const particles::PairList& list, std::size_t first,
+                                                                   std::size_t last, double length, const double* px,
+                                                                   const double* py, const particles::Kind* kind,
+                                                                   const SmoothingKernel& kernel, double mass,
+                                                                   double* rho) {
+  density_fluid_only_rows4(list, first, last, length, px, py, kind, kernel, mass, rho);
+}
+template <class Unused = void>
 __attribute__((target("avx2"))) void fluid_force_rows4_avx2(const particles::PairList& list, std::size_t first,
                                                             std::size_t last, double length, const FluidView& v,
                                                             const SphPairLaw& law, double* fx, double* fy) {
@@ -341,9 +399,13 @@ void add_density_team(const particles::PairList& list, const Image& image, const
     const double* __restrict py = y;
     const auto [first, last] = list.chunk(t, chunks);
 #ifdef SUSPENSION_SPH_LANES
-    if constexpr (sides == DensitySides::both && std::is_same_v<Image, ChannelImage>) {
+    if constexpr (std::is_same_v<Image, ChannelImage>) {
       if (lanes::has_avx2()) {
-        lanes::density_rows4_avx2(list, first, last, image.box.length, px, py, kernel, mass, rho);
+        if constexpr (sides == DensitySides::both) {
+          lanes::density_rows4_avx2(list, first, last, image.box.length, px, py, kernel, mass, rho);
+        } else {
+          lanes::density_fluid_only_rows4_avx2(list, first, last, image.box.length, px, py, kind, kernel, mass, rho);
+        }
         continue;
       }
     }
