@@ -26,6 +26,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <type_traits>
 
 namespace suspension::sph {
 
@@ -40,6 +41,245 @@ enum BoundaryField : int {
   boundary_fields = 6
 };
 
+// What the boundary force pass reads: the fluid view (positions, the velocities of S_ij,
+// rho, P = p/rho^2, with the boundary particles' extrapolated rho_b, P_b) and the ghost
+// velocities u^_b of the boundary particles.
+struct BoundaryView {
+  FluidView fluid;
+  const double* ghost_x = nullptr;
+  const double* ghost_y = nullptr;
+};
+
+// ------------------------------------------------------------- four pairs per evaluation
+// The boundary sums and forces in the channel, four pairs of a row per AVX2 evaluation, as
+// pair_loops.hpp's lanes (the same rules: every lane does the scalar pair function's IEEE
+// operations in its order, no FMA; chosen at run time; the periodic test box and machines
+// without AVX2 run the scalar pair functions). What a row is decides the pairs' roles: a
+// fluid row i (f = i, every neighbour a solid b) or a solid row (b = i, the neighbours
+// fluid f, or solid: a wall-member pair). Each lane computes its pair's values with the
+// scalar function's sign convention (x_b - x_f in the sums, x_f - x_b in the forces) for
+// that role; then the results are added one pair after another in list order. Where the
+// scalar function returns early (r^2 >= h^2, or no fluid end in the sums) the lane's
+// addends are +0 (bitwise selections), and x + (+0) = x, x - (+0) = x for every x but
+// x = -0 in the first, which no buffer ever holds (they start at +0; a rounded sum is -0
+// only if both addends are -0): the buffers get the scalar function's bits. The row's own
+// buffer entries are held in registers over the row (its neighbours are other particles)
+// and stored once. A wall-member lane of the force pass (rare) is evaluated by the scalar
+// contact law in its place in the order.
+namespace lanes {
+
+template <class Unused = void>
+[[gnu::always_inline]] inline Mask4 fluid_mask(const particles::Kind* kind, const Quad& q) noexcept {
+  return Mask4{kind[q.j[0]] == particles::Kind::fluid ? -1 : 0, kind[q.j[1]] == particles::Kind::fluid ? -1 : 0,
+               kind[q.j[2]] == particles::Kind::fluid ? -1 : 0, kind[q.j[3]] == particles::Kind::fluid ? -1 : 0};
+}
+
+// SmoothingKernel::value(sqrt(r2)) lane by lane: scale * W(q), W = 0 for q >= 1.
+template <class V>
+  requires std::same_as<V, Double4>
+[[gnu::always_inline]] inline V kernel_value(V r2, V inv_h, V scale) noexcept {
+  const V one = splat(1.0), three = splat(3.0);
+  const V q = sqrt4(r2) * inv_h;
+  const V t = one - q;
+  const V w = (one + three * q) * t * t * t;
+  return blend(q >= one, splat(0.0), scale * w);
+}
+
+// add_boundary_sums_team's pair function over rows [first, last) (the channel image).
+template <class Unused = void>
+[[gnu::always_inline]] inline void boundary_sum_rows4(const particles::PairList& list, std::size_t first,
+                                                      std::size_t last, double length, const double* __restrict x,
+                                                      const double* __restrict y,
+                                                      const particles::Kind* __restrict kind,
+                                                      const double* __restrict pressure,
+                                                      const double* __restrict density, const double* __restrict ux,
+                                                      const double* __restrict uy, const SmoothingKernel& kernel,
+                                                      double* __restrict sw, double* __restrict sp,
+                                                      double* __restrict srx, double* __restrict sry,
+                                                      double* __restrict sux, double* __restrict suy) {
+  const std::size_t* offsets = list.offsets.data();
+  const std::int32_t* neighbours = list.neighbours.data();
+  const Double4 h2 = splat(kernel.support2()), inv_h = splat(kernel.inv_support()), scale = splat(kernel.value_scale());
+  const Double4 zero = splat(0.0);
+  for (std::size_t i = first; i < last; ++i) {
+    std::size_t k = offsets[i];
+    const std::size_t end = offsets[i + 1];
+    if (k == end) continue;
+    const Double4 xi = splat(x[i]), yi = splat(y[i]);
+    if (kind[i] == particles::Kind::fluid) {
+      // f = i, b = j: x_b - x_f = x_j - x_i.
+      const Double4 rho_f = splat(density[i]), p_f = splat(pressure[i]), ux_f = splat(ux[i]), uy_f = splat(uy[i]);
+      auto add = [&](const Quad& q, std::size_t used) __attribute__((always_inline)) {
+        const Double4 dx = minimum_image(gather(x, q) - xi, length), dy = gather(y, q) - yi;
+        const Double4 r2 = dx * dx + dy * dy;
+        const Mask4 take = (r2 < h2) & ~fluid_mask(kind, q);
+        const Double4 w = kernel_value(r2, inv_h, scale);
+        const Double4 rw = rho_f * w;
+        const Double4 aw = blend(take, w, zero), ap = blend(take, p_f * w, zero);
+        const Double4 arx = blend(take, rw * dx, zero), ary = blend(take, rw * dy, zero);
+        const Double4 aux = blend(take, ux_f * w, zero), auy = blend(take, uy_f * w, zero);
+        for (std::size_t m = 0; m < used; ++m) {
+          const std::size_t b = q.j[m];
+          sw[b] += aw[m];
+          sp[b] += ap[m];
+          srx[b] += arx[m];
+          sry[b] += ary[m];
+          sux[b] += aux[m];
+          suy[b] += auy[m];
+        }
+      };
+      for (; k + 4 <= end; k += 4) add(full_quad(neighbours, k), 4);
+      if (k < end) add(tail_quad(neighbours, k, end - k, i), end - k);
+    } else {
+      // b = i, f = j: x_b - x_f = x_i - x_j.
+      double bw = sw[i], bp = sp[i], brx = srx[i], bry = sry[i], bux = sux[i], buy = suy[i];
+      auto add = [&](const Quad& q, std::size_t used) __attribute__((always_inline)) {
+        const Double4 dx = minimum_image(xi - gather(x, q), length), dy = yi - gather(y, q);
+        const Double4 r2 = dx * dx + dy * dy;
+        const Mask4 take = (r2 < h2) & fluid_mask(kind, q);
+        const Double4 w = kernel_value(r2, inv_h, scale);
+        const Double4 rw = gather(density, q) * w;
+        const Double4 aw = blend(take, w, zero), ap = blend(take, gather(pressure, q) * w, zero);
+        const Double4 arx = blend(take, rw * dx, zero), ary = blend(take, rw * dy, zero);
+        const Double4 aux = blend(take, gather(ux, q) * w, zero), auy = blend(take, gather(uy, q) * w, zero);
+        for (std::size_t m = 0; m < used; ++m) {
+          bw += aw[m];
+          bp += ap[m];
+          brx += arx[m];
+          bry += ary[m];
+          bux += aux[m];
+          buy += auy[m];
+        }
+      };
+      for (; k + 4 <= end; k += 4) add(full_quad(neighbours, k), 4);
+      if (k < end) add(tail_quad(neighbours, k, end - k, i), end - k);
+      sw[i] = bw;
+      sp[i] = bp;
+      srx[i] = brx;
+      sry[i] = bry;
+      sux[i] = bux;
+      suy[i] = buy;
+    }
+  }
+}
+
+// add_boundary_forces_team's pair function over rows [first, last) (the channel image).
+template <class Unused = void>
+[[gnu::always_inline]] inline void boundary_force_rows4(const particles::PairList& list, std::size_t first,
+                                                        std::size_t last, const particles::ChannelBox& box,
+                                                        const BoundaryView& v, const particles::Kind* __restrict kind,
+                                                        const SphPairLaw& law,
+                                                        const interactions::RepulsivePair& contact,
+                                                        double* __restrict fx, double* __restrict fy) {
+  const std::size_t* offsets = list.offsets.data();
+  const std::int32_t* neighbours = list.neighbours.data();
+  const double* __restrict px = v.fluid.x;
+  const double* __restrict py = v.fluid.y;
+  const double* __restrict pvx = v.fluid.vx;
+  const double* __restrict pvy = v.fluid.vy;
+  const double* __restrict gvx = v.ghost_x;
+  const double* __restrict gvy = v.ghost_y;
+  const double* __restrict prho = v.fluid.density;
+  const double* __restrict pp = v.fluid.pressure_term;
+  const double length = box.length;
+  const ForceLanes<> lane(law);
+  const Double4 h2 = splat(law.kernel.support2()), zero = splat(0.0);
+  for (std::size_t i = first; i < last; ++i) {
+    std::size_t k = offsets[i];
+    const std::size_t end = offsets[i + 1];
+    if (k == end) continue;
+    const Double4 xi = splat(px[i]), yi = splat(py[i]), rho_i = splat(prho[i]), p_i = splat(pp[i]);
+    const bool i_fluid = kind[i] == particles::Kind::fluid;
+    double fxi = fx[i], fyi = fy[i];
+    // The contact law of a pair without a fluid end (dx = x_i - x_j), in its place.
+    auto contact_pair = [&](std::size_t j) __attribute__((always_inline)) {
+      const double cdx = box.minimum_image(px[i] - px[j]), cdy = py[i] - py[j];
+      const double s = contact.force_over_r(cdx * cdx + cdy * cdy);
+      fxi += s * cdx;
+      fyi += s * cdy;
+      fx[j] -= s * cdx;
+      fy[j] -= s * cdy;
+    };
+    if (i_fluid) {
+      // f = i, b = j: x_f - x_b = x_i - x_j, v_f - u^_b = u_i - u^_j.
+      const Double4 vxi = splat(pvx[i]), vyi = splat(pvy[i]);
+      auto add = [&](const Quad& q, std::size_t used) __attribute__((always_inline)) {
+        const Mask4 solid = ~fluid_mask(kind, q);
+        const Double4 dx = minimum_image(xi - gather(px, q), length), dy = yi - gather(py, q);
+        const Double4 r2 = dx * dx + dy * dy;
+        const Double4 v_dot_r = (vxi - gather(gvx, q)) * dx + (vyi - gather(gvy, q)) * dy;
+        const Double4 s = lane.force_over_r(r2, rho_i + gather(prho, q), p_i + gather(pp, q), v_dot_r);
+        const Mask4 take = r2 < h2;
+        const Double4 gx = blend(take, s * dx, zero), gy = blend(take, s * dy, zero);
+        for (std::size_t m = 0; m < used; ++m) {
+          const std::size_t j = q.j[m];
+          if (!solid[m]) [[unlikely]] {
+            contact_pair(j);
+            continue;
+          }
+          fxi += gx[m];
+          fyi += gy[m];
+          fx[j] -= gx[m];
+          fy[j] -= gy[m];
+        }
+      };
+      for (; k + 4 <= end; k += 4) add(full_quad(neighbours, k), 4);
+      if (k < end) add(tail_quad(neighbours, k, end - k, i), end - k);
+    } else {
+      // b = i, f = j: x_f - x_b = x_j - x_i, v_f - u^_b = u_j - u^_i.
+      const Double4 gxi = splat(gvx[i]), gyi = splat(gvy[i]);
+      auto add = [&](const Quad& q, std::size_t used) __attribute__((always_inline)) {
+        const Mask4 fluid = fluid_mask(kind, q);
+        const Double4 dx = minimum_image(gather(px, q) - xi, length), dy = gather(py, q) - yi;
+        const Double4 r2 = dx * dx + dy * dy;
+        const Double4 v_dot_r = (gather(pvx, q) - gxi) * dx + (gather(pvy, q) - gyi) * dy;
+        const Double4 s = lane.force_over_r(r2, gather(prho, q) + rho_i, gather(pp, q) + p_i, v_dot_r);
+        const Mask4 take = r2 < h2;
+        const Double4 gx = blend(take, s * dx, zero), gy = blend(take, s * dy, zero);
+        for (std::size_t m = 0; m < used; ++m) {
+          const std::size_t j = q.j[m];
+          if (!fluid[m]) [[unlikely]] {
+            contact_pair(j);
+            continue;
+          }
+          fx[j] += gx[m];
+          fy[j] += gy[m];
+          fxi -= gx[m];
+          fyi -= gy[m];
+        }
+      };
+      for (; k + 4 <= end; k += 4) add(full_quad(neighbours, k), 4);
+      if (k < end) add(tail_quad(neighbours, k, end - k, i), end - k);
+    }
+    fx[i] = fxi;
+    fy[i] = fyi;
+  }
+}
+
+#ifdef SUSPENSION_SPH_LANES
+template <class Unused = void>
+__attribute__((target("avx2"))) void boundary_sum_rows4_avx2(const particles::PairList& list, std::size_t first,
+                                                             std::size_t last, double length, const double* x,
+                                                             const double* y, const particles::Kind* kind,
+                                                             const double* pressure, const double* density,
+                                                             const double* ux, const double* uy,
+                                                             const SmoothingKernel& kernel, double* sw, double* sp,
+                                                             double* srx, double* sry, double* sux, double* suy) {
+  boundary_sum_rows4(list, first, last, length, x, y, kind, pressure, density, ux, uy, kernel, sw, sp, srx, sry, sux,
+                     suy);
+}
+template <class Unused = void>
+__attribute__((target("avx2"))) void boundary_force_rows4_avx2(const particles::PairList& list, std::size_t first,
+                                                               std::size_t last, const particles::ChannelBox& box,
+                                                               const BoundaryView& v, const particles::Kind* kind,
+                                                               const SphPairLaw& law,
+                                                               const interactions::RepulsivePair& contact, double* fx,
+                                                               double* fy) {
+  boundary_force_rows4(list, first, last, box, v, kind, law, contact, fx, fy);
+}
+#endif
+}  // namespace lanes
+
 // The boundary sums over the pairs of `list` that have exactly one fluid end (fluid-wall,
 // fluid-member; wall-member pairs are skipped). `ux`, `uy`: the velocities of S_ij.
 template <class Image>
@@ -48,6 +288,21 @@ void add_boundary_sums_team(const particles::PairList& list, const Image& image,
                             const double* ux, const double* uy, const SmoothingKernel& kernel,
                             ScalarAccumulator& acc) {
   if (list.pair_count() == 0) return;
+#ifdef SUSPENSION_SPH_LANES
+  if constexpr (std::is_same_v<Image, ChannelImage>) {
+    if (lanes::has_avx2()) {
+      const int chunks = acc.chunks();
+      for (int t = omp_get_thread_num(); t < chunks; t += omp_get_num_threads()) {
+        const auto [first, last] = list.chunk(t, chunks);
+        lanes::boundary_sum_rows4_avx2(list, first, last, image.box.length, x, y, kind, pressure, density, ux, uy,
+                                       kernel, acc.data(t, bnd_weight), acc.data(t, bnd_pressure),
+                                       acc.data(t, bnd_rho_rx), acc.data(t, bnd_rho_ry), acc.data(t, bnd_ux),
+                                       acc.data(t, bnd_uy));
+      }
+      return;
+    }
+  }
+#endif
   const double h2 = kernel.support2();
   for_own_chunk_pairs(list, acc.chunks(), [&](int t) {
     double* sw = acc.data(t, bnd_weight);
@@ -75,15 +330,6 @@ void add_boundary_sums_team(const particles::PairList& list, const Image& image,
   });
 }
 
-// What the boundary force pass reads: the fluid view (positions, the velocities of S_ij,
-// rho, P = p/rho^2, with the boundary particles' extrapolated rho_b, P_b) and the ghost
-// velocities u^_b of the boundary particles.
-struct BoundaryView {
-  FluidView fluid;
-  const double* ghost_x = nullptr;
-  const double* ghost_y = nullptr;
-};
-
 // Fluid-boundary forces (one fluid end): the SPH pair law with the ghost velocity, both
 // ends receive (F_b = -F_f to the last bit). Pairs without a fluid end (wall-member):
 // `contact` (eq. 6 truncated at r = a), both ends.
@@ -92,6 +338,18 @@ void add_boundary_forces_team(const particles::PairList& list, const Image& imag
                               const particles::Kind* kind, const SphPairLaw& law, const interactions::RepulsivePair& contact,
                               particles::ForceAccumulator& acc) {
   if (list.pair_count() == 0) return;
+#ifdef SUSPENSION_SPH_LANES
+  if constexpr (std::is_same_v<Image, ChannelImage>) {
+    if (lanes::has_avx2()) {
+      const int chunks = acc.chunks();
+      for (int t = omp_get_thread_num(); t < chunks; t += omp_get_num_threads()) {
+        const auto [first, last] = list.chunk(t, chunks);
+        lanes::boundary_force_rows4_avx2(list, first, last, image.box, v, kind, law, contact, acc.fx(t), acc.fy(t));
+      }
+      return;
+    }
+  }
+#endif
   const double h2 = law.kernel.support2();
   const FluidView& u = v.fluid;
   for_own_chunk_pairs(list, acc.chunks(), [&](int t) {
