@@ -201,8 +201,10 @@ void SphSimulation::fields_team(double g) {
   const Kind* kind = p.kind.data();
   particles::for_own_chunks(chunks, [&](int t) {
     std::fill_n(density_acc_.data(t, 0), n, 0.0);
-    std::fill_n(wall_acc_.data(t, 0), n, 0.0);
-    std::fill_n(wall_acc_.data(t, 1), n, 0.0);
+    if (!no_slip_) {  // the wall sums of 3 (no-slip: boundary_acc_, zeroed there)
+      std::fill_n(wall_acc_.data(t, 0), n, 0.0);
+      std::fill_n(wall_acc_.data(t, 1), n, 0.0);
+    }
   });
   // 1. Density by summation (self term included): fluid-fluid both ends; fluid-wall and
   //    fluid-member: the fluid end (walls get theirs in 3; members have none).
@@ -278,6 +280,10 @@ void SphSimulation::boundary_fields_team(double g) {
   }
   particles::team_barrier();
   const rigid::RigidDiscs* discs = system_.discs ? &*system_.discs : nullptr;
+  // rho(0), for the boundary particles without fluid pressure (no fluid neighbour, or
+  // p_b clamped at 0): the same function of the same argument (-0 and +0 give 1 + p/B =
+  // 1 alike), evaluated once instead of one pow per such particle.
+  const double density_at_zero = eos_.density(0.0);
   particles::for_own_chunks(chunks, [&](int c) {
     const auto [first, last] = particles::chunk_range(n, c, chunks);
     double sum[boundary_fields];
@@ -311,7 +317,7 @@ void SphSimulation::boundary_fields_team(double g) {
         gvy_[i] = uy_[i];
       }
       pressure_[i] = pb;
-      density_[i] = eos_.density(pb);
+      density_[i] = pb == 0.0 ? density_at_zero : eos_.density(pb);
       pressure_term_[i] = pb / (density_[i] * density_[i]);
     }
   });
