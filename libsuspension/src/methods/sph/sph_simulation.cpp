@@ -148,7 +148,7 @@ void SphSimulation::ensure_buffers() {
   ux_.resize(n);
   uy_.resize(n);
   if (no_slip_) {
-    if (boundary_acc_.chunks() != chunks || boundary_acc_.size() != n) boundary_acc_.reset(n, boundary_fields, chunks);
+    if (boundary_acc_.chunks() != chunks || boundary_acc_.size() != n) boundary_acc_.reset(n, chunks);
     gvx_.resize(n);
     gvy_.resize(n);
   }
@@ -270,9 +270,7 @@ void SphSimulation::boundary_fields_team(double g) {
   const int chunks = thread_count(params_);
   const ChannelImage image{system_.box};
   const Kind* kind = p.kind.data();
-  particles::for_own_chunks(chunks, [&](int t) {
-    for (int field = 0; field < boundary_fields; ++field) std::fill_n(boundary_acc_.data(t, field), n, 0.0);
-  });
+  particles::for_own_chunks(chunks, [&](int t) { boundary_acc_.zero(t); });
   particles::team_barrier();
   for (const int cls : {int(fluid_wall), int(with_member)}) {
     add_boundary_sums_team(system_.list.pairs(cls), image, p.x.data(), p.y.data(), kind, pressure_.data(),
@@ -294,8 +292,8 @@ void SphSimulation::boundary_fields_team(double g) {
         continue;
       }
       for (int field = 0; field < boundary_fields; ++field) {
-        sum[field] = boundary_acc_.data(0, field)[i];
-        for (int t = 1; t < chunks; ++t) sum[field] += boundary_acc_.data(t, field)[i];
+        sum[field] = boundary_acc_.row(0, i)[field];
+        for (int t = 1; t < chunks; ++t) sum[field] += boundary_acc_.row(t, i)[field];
       }
       double ax = 0.0, ay = 0.0;  // the solid's acceleration at b (walls: at rest)
       if (kind[i] == Kind::member && discs && !fixed_) {  // a held disc does not accelerate

@@ -25,12 +25,15 @@
 #include <omp.h>
 
 #include <cmath>
+#include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <type_traits>
+#include <vector>
 
 namespace suspension::sph {
 
-// The fields of the boundary sums (ScalarAccumulator with boundary_fields fields).
+// The fields of the boundary sums (BoundarySums).
 enum BoundaryField : int {
   bnd_weight = 0,     // sum_f W_bf
   bnd_pressure = 1,   // sum_f p_f W_bf
@@ -39,6 +42,36 @@ enum BoundaryField : int {
   bnd_ux = 4,         // sum_f u_f,x W_bf
   bnd_uy = 5,         // sum_f u_f,y W_bf
   boundary_fields = 6
+};
+
+// The boundary sums, one buffer per chunk as ScalarAccumulator, but interleaved: the six
+// fields of particle i are row(t, i)[field], rows of 8 doubles aligned to 64 bytes (the
+// last two unused), so that a pair adds to one cache line, and fields 0-3 and 4-5 can be
+// added as one 4-lane and one 2-lane vector (lane by lane the same IEEE adds in the same
+// order as six scalar ones).
+class BoundarySums {
+ public:
+  static constexpr std::size_t stride = 8;
+  // n rows per chunk, `chunks` chunks; all zero.
+  void reset(std::size_t n, int chunks) {
+    n_ = n;
+    buffers_.assign(static_cast<std::size_t>(chunks), std::vector<double>(n * stride + stride, 0.0));
+  }
+  int chunks() const { return static_cast<int>(buffers_.size()); }
+  std::size_t size() const { return n_; }
+  double* rows(int chunk) { return aligned(buffers_[static_cast<std::size_t>(chunk)].data()); }
+  double* row(int chunk, std::size_t i) { return rows(chunk) + i * stride; }
+  void zero(int chunk) { std::fill_n(rows(chunk), n_ * stride, 0.0); }
+
+ private:
+  // The first 64-byte boundary in a buffer (its stride spare doubles make room).
+  static double* aligned(double* p) {
+    const std::size_t line = stride * sizeof(double);
+    const auto misaligned = reinterpret_cast<std::uintptr_t>(p) % line;
+    return misaligned == 0 ? p : p + (line - misaligned) / sizeof(double);
+  }
+  std::size_t n_ = 0;
+  std::vector<std::vector<double>> buffers_;
 };
 
 // What the boundary force pass reads: the fluid view (positions, the velocities of S_ij,
@@ -85,7 +118,8 @@ template <class V>
   return blend(q >= one, splat(0.0), scale * w);
 }
 
-// add_boundary_sums_team's pair function over rows [first, last) (the channel image).
+// add_boundary_sums_team's pair function over rows [first, last) (the channel image), into
+// the interleaved rows of BoundarySums (`sums` = rows(t)).
 template <class Unused = void>
 [[gnu::always_inline]] inline void boundary_sum_rows4(const particles::PairList& list, std::size_t first,
                                                       std::size_t last, double length, const double* __restrict x,
@@ -94,13 +128,33 @@ template <class Unused = void>
                                                       const double* __restrict pressure,
                                                       const double* __restrict density, const double* __restrict ux,
                                                       const double* __restrict uy, const SmoothingKernel& kernel,
-                                                      double* __restrict sw, double* __restrict sp,
-                                                      double* __restrict srx, double* __restrict sry,
-                                                      double* __restrict sux, double* __restrict suy) {
+                                                      double* __restrict sums) {
+  using particles::Double2;
+  constexpr std::size_t stride = BoundarySums::stride;
   const std::size_t* offsets = list.offsets.data();
   const std::int32_t* neighbours = list.neighbours.data();
   const Double4 h2 = splat(kernel.support2()), inv_h = splat(kernel.inv_support()), scale = splat(kernel.value_scale());
   const Double4 zero = splat(0.0);
+  // The addends of the four pairs, per field (aw .. auy, lane m = pair m), regrouped per
+  // pair: field4[m] = fields 0-3 of pair m, field2[m] = fields 4-5 (a 4 x 4 transpose;
+  // the values are only moved).
+  Double4 field4[4];
+  Double2 field2[4];
+  auto regroup = [&](Double4 aw, Double4 ap, Double4 arx, Double4 ary, Double4 aux,
+                     Double4 auy) __attribute__((always_inline)) {
+    const Double4 t0 = __builtin_shuffle(aw, ap, Mask4{0, 4, 2, 6}), t1 = __builtin_shuffle(aw, ap, Mask4{1, 5, 3, 7});
+    const Double4 t2 = __builtin_shuffle(arx, ary, Mask4{0, 4, 2, 6});
+    const Double4 t3 = __builtin_shuffle(arx, ary, Mask4{1, 5, 3, 7});
+    field4[0] = __builtin_shuffle(t0, t2, Mask4{0, 1, 4, 5});
+    field4[1] = __builtin_shuffle(t1, t3, Mask4{0, 1, 4, 5});
+    field4[2] = __builtin_shuffle(t0, t2, Mask4{2, 3, 6, 7});
+    field4[3] = __builtin_shuffle(t1, t3, Mask4{2, 3, 6, 7});
+    const Double4 u0 = __builtin_shuffle(aux, auy, Mask4{0, 4, 2, 6}), u1 = __builtin_shuffle(aux, auy, Mask4{1, 5, 3, 7});
+    field2[0] = Double2{u0[0], u0[1]};
+    field2[1] = Double2{u1[0], u1[1]};
+    field2[2] = Double2{u0[2], u0[3]};
+    field2[3] = Double2{u1[2], u1[3]};
+  };
   for (std::size_t i = first; i < last; ++i) {
     std::size_t k = offsets[i];
     const std::size_t end = offsets[i + 1];
@@ -115,50 +169,43 @@ template <class Unused = void>
         const Mask4 take = (r2 < h2) & ~fluid_mask(kind, q);
         const Double4 w = kernel_value(r2, inv_h, scale);
         const Double4 rw = rho_f * w;
-        const Double4 aw = blend(take, w, zero), ap = blend(take, p_f * w, zero);
-        const Double4 arx = blend(take, rw * dx, zero), ary = blend(take, rw * dy, zero);
-        const Double4 aux = blend(take, ux_f * w, zero), auy = blend(take, uy_f * w, zero);
+        regroup(blend(take, w, zero), blend(take, p_f * w, zero), blend(take, rw * dx, zero),
+                blend(take, rw * dy, zero), blend(take, ux_f * w, zero), blend(take, uy_f * w, zero));
         for (std::size_t m = 0; m < used; ++m) {
-          const std::size_t b = q.j[m];
-          sw[b] += aw[m];
-          sp[b] += ap[m];
-          srx[b] += arx[m];
-          sry[b] += ary[m];
-          sux[b] += aux[m];
-          suy[b] += auy[m];
+          double* s = sums + q.j[m] * stride;
+          particles::store2(s + 4, particles::load2(s + 4) + field2[m]);
+          Double4 a;
+          __builtin_memcpy(&a, s, sizeof a);
+          a += field4[m];
+          __builtin_memcpy(s, &a, sizeof a);
         }
       };
       for (; k + 4 <= end; k += 4) add(full_quad(neighbours, k), 4);
       if (k < end) add(tail_quad(neighbours, k, end - k, i), end - k);
     } else {
       // b = i, f = j: x_b - x_f = x_i - x_j.
-      double bw = sw[i], bp = sp[i], brx = srx[i], bry = sry[i], bux = sux[i], buy = suy[i];
+      double* s = sums + i * stride;
+      Double4 acc4;
+      __builtin_memcpy(&acc4, s, sizeof acc4);
+      Double2 acc2 = particles::load2(s + 4);
       auto add = [&](const Quad& q, std::size_t used) __attribute__((always_inline)) {
         const Double4 dx = minimum_image(xi - gather(x, q), length), dy = yi - gather(y, q);
         const Double4 r2 = dx * dx + dy * dy;
         const Mask4 take = (r2 < h2) & fluid_mask(kind, q);
         const Double4 w = kernel_value(r2, inv_h, scale);
         const Double4 rw = gather(density, q) * w;
-        const Double4 aw = blend(take, w, zero), ap = blend(take, gather(pressure, q) * w, zero);
-        const Double4 arx = blend(take, rw * dx, zero), ary = blend(take, rw * dy, zero);
-        const Double4 aux = blend(take, gather(ux, q) * w, zero), auy = blend(take, gather(uy, q) * w, zero);
+        regroup(blend(take, w, zero), blend(take, gather(pressure, q) * w, zero), blend(take, rw * dx, zero),
+                blend(take, rw * dy, zero), blend(take, gather(ux, q) * w, zero),
+                blend(take, gather(uy, q) * w, zero));
         for (std::size_t m = 0; m < used; ++m) {
-          bw += aw[m];
-          bp += ap[m];
-          brx += arx[m];
-          bry += ary[m];
-          bux += aux[m];
-          buy += auy[m];
+          acc4 += field4[m];
+          acc2 += field2[m];
         }
       };
       for (; k + 4 <= end; k += 4) add(full_quad(neighbours, k), 4);
       if (k < end) add(tail_quad(neighbours, k, end - k, i), end - k);
-      sw[i] = bw;
-      sp[i] = bp;
-      srx[i] = brx;
-      sry[i] = bry;
-      sux[i] = bux;
-      suy[i] = buy;
+      __builtin_memcpy(s, &acc4, sizeof acc4);
+      particles::store2(s + 4, acc2);
     }
   }
 }
@@ -263,10 +310,8 @@ __attribute__((target("avx2"))) void boundary_sum_rows4_avx2(const particles::Pa
                                                              const double* y, const particles::Kind* kind,
                                                              const double* pressure, const double* density,
                                                              const double* ux, const double* uy,
-                                                             const SmoothingKernel& kernel, double* sw, double* sp,
-                                                             double* srx, double* sry, double* sux, double* suy) {
-  boundary_sum_rows4(list, first, last, length, x, y, kind, pressure, density, ux, uy, kernel, sw, sp, srx, sry, sux,
-                     suy);
+                                                             const SmoothingKernel& kernel, double* sums) {
+  boundary_sum_rows4(list, first, last, length, x, y, kind, pressure, density, ux, uy, kernel, sums);
 }
 template <class Unused = void>
 __attribute__((target("avx2"))) void boundary_force_rows4_avx2(const particles::PairList& list, std::size_t first,
@@ -286,7 +331,7 @@ template <class Image>
 void add_boundary_sums_team(const particles::PairList& list, const Image& image, const double* x, const double* y,
                             const particles::Kind* kind, const double* pressure, const double* density,
                             const double* ux, const double* uy, const SmoothingKernel& kernel,
-                            ScalarAccumulator& acc) {
+                            BoundarySums& acc) {
   if (list.pair_count() == 0) return;
 #ifdef SUSPENSION_SPH_LANES
   if constexpr (std::is_same_v<Image, ChannelImage>) {
@@ -295,9 +340,7 @@ void add_boundary_sums_team(const particles::PairList& list, const Image& image,
       for (int t = omp_get_thread_num(); t < chunks; t += omp_get_num_threads()) {
         const auto [first, last] = list.chunk(t, chunks);
         lanes::boundary_sum_rows4_avx2(list, first, last, image.box.length, x, y, kind, pressure, density, ux, uy,
-                                       kernel, acc.data(t, bnd_weight), acc.data(t, bnd_pressure),
-                                       acc.data(t, bnd_rho_rx), acc.data(t, bnd_rho_ry), acc.data(t, bnd_ux),
-                                       acc.data(t, bnd_uy));
+                                       kernel, acc.rows(t));
       }
       return;
     }
@@ -305,12 +348,7 @@ void add_boundary_sums_team(const particles::PairList& list, const Image& image,
 #endif
   const double h2 = kernel.support2();
   for_own_chunk_pairs(list, acc.chunks(), [&](int t) {
-    double* sw = acc.data(t, bnd_weight);
-    double* sp = acc.data(t, bnd_pressure);
-    double* srx = acc.data(t, bnd_rho_rx);
-    double* sry = acc.data(t, bnd_rho_ry);
-    double* sux = acc.data(t, bnd_ux);
-    double* suy = acc.data(t, bnd_uy);
+    double* sums = acc.rows(t);
     return [=, &image, &kernel](std::size_t i, std::size_t j) {
       const bool i_fluid = kind[i] == particles::Kind::fluid, j_fluid = kind[j] == particles::Kind::fluid;
       if (i_fluid == j_fluid) return;  // wall-member (fluid-fluid pairs are not in these lists)
@@ -320,12 +358,13 @@ void add_boundary_sums_team(const particles::PairList& list, const Image& image,
       if (r2 >= h2) return;
       const double w = kernel.value(std::sqrt(r2));
       const double rw = density[f] * w;
-      sw[b] += w;
-      sp[b] += pressure[f] * w;
-      srx[b] += rw * dx;
-      sry[b] += rw * dy;
-      sux[b] += ux[f] * w;
-      suy[b] += uy[f] * w;
+      double* sb = sums + b * BoundarySums::stride;
+      sb[bnd_weight] += w;
+      sb[bnd_pressure] += pressure[f] * w;
+      sb[bnd_rho_rx] += rw * dx;
+      sb[bnd_rho_ry] += rw * dy;
+      sb[bnd_ux] += ux[f] * w;
+      sb[bnd_uy] += uy[f] * w;
     };
   });
 }
