@@ -154,7 +154,7 @@ class SphSimulation final : public engine::ChannelMethod {
   ScalarAccumulator density_acc_, wall_acc_;
   std::vector<double> density_, pressure_, pressure_term_, ux_, uy_;
   bool no_slip_ = false;           // solid_boundary: no-slip
-  BoundarySums boundary_acc_; // its boundary sums (solid_boundary.hpp)
+  BoundarySums boundary_acc_;      // its boundary sums (solid_boundary.hpp)
   std::vector<double> gvx_, gvy_;  // its ghost velocities (fluid: ux_, uy_)
   std::optional<FixedDiscRecord> fixed_;  // fixed_discs: true (with discs only)
   std::optional<particles::TeamBarrier> barrier_;  // the barriers of every region (in_team)
