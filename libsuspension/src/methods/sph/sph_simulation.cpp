@@ -148,7 +148,7 @@ void SphSimulation::ensure_buffers() {
   ux_.resize(n);
   uy_.resize(n);
   if (no_slip_) {
-    if (boundary_acc_.chunks() != chunks || boundary_acc_.size() != n) boundary_acc_.reset(n, boundary_fields, chunks);
+    if (boundary_acc_.chunks() != chunks || boundary_acc_.size() != n) boundary_acc_.reset(n, chunks);
     gvx_.resize(n);
     gvy_.resize(n);
   }
@@ -201,8 +201,10 @@ void SphSimulation::fields_team(double g) {
   const Kind* kind = p.kind.data();
   particles::for_own_chunks(chunks, [&](int t) {
     std::fill_n(density_acc_.data(t, 0), n, 0.0);
-    std::fill_n(wall_acc_.data(t, 0), n, 0.0);
-    std::fill_n(wall_acc_.data(t, 1), n, 0.0);
+    if (!no_slip_) {  // the wall sums of 3 (no-slip: boundary_acc_, zeroed there)
+      std::fill_n(wall_acc_.data(t, 0), n, 0.0);
+      std::fill_n(wall_acc_.data(t, 1), n, 0.0);
+    }
   });
   // 1. Density by summation (self term included): fluid-fluid both ends; fluid-wall and
   //    fluid-member: the fluid end (walls get theirs in 3; members have none).
@@ -268,9 +270,7 @@ void SphSimulation::boundary_fields_team(double g) {
   const int chunks = thread_count(params_);
   const ChannelImage image{system_.box};
   const Kind* kind = p.kind.data();
-  particles::for_own_chunks(chunks, [&](int t) {
-    for (int field = 0; field < boundary_fields; ++field) std::fill_n(boundary_acc_.data(t, field), n, 0.0);
-  });
+  particles::for_own_chunks(chunks, [&](int t) { boundary_acc_.zero(t); });
   particles::team_barrier();
   for (const int cls : {int(fluid_wall), int(with_member)}) {
     add_boundary_sums_team(system_.list.pairs(cls), image, p.x.data(), p.y.data(), kind, pressure_.data(),
@@ -278,6 +278,10 @@ void SphSimulation::boundary_fields_team(double g) {
   }
   particles::team_barrier();
   const rigid::RigidDiscs* discs = system_.discs ? &*system_.discs : nullptr;
+  // rho(0), for the boundary particles without fluid pressure (no fluid neighbour, or
+  // p_b clamped at 0): the same function of the same argument (-0 and +0 give 1 + p/B =
+  // 1 alike), evaluated once instead of one pow per such particle.
+  const double density_at_zero = eos_.density(0.0);
   particles::for_own_chunks(chunks, [&](int c) {
     const auto [first, last] = particles::chunk_range(n, c, chunks);
     double sum[boundary_fields];
@@ -288,8 +292,8 @@ void SphSimulation::boundary_fields_team(double g) {
         continue;
       }
       for (int field = 0; field < boundary_fields; ++field) {
-        sum[field] = boundary_acc_.data(0, field)[i];
-        for (int t = 1; t < chunks; ++t) sum[field] += boundary_acc_.data(t, field)[i];
+        sum[field] = boundary_acc_.row(0, i)[field];
+        for (int t = 1; t < chunks; ++t) sum[field] += boundary_acc_.row(t, i)[field];
       }
       double ax = 0.0, ay = 0.0;  // the solid's acceleration at b (walls: at rest)
       if (kind[i] == Kind::member && discs && !fixed_) {  // a held disc does not accelerate
@@ -311,7 +315,7 @@ void SphSimulation::boundary_fields_team(double g) {
         gvy_[i] = uy_[i];
       }
       pressure_[i] = pb;
-      density_[i] = eos_.density(pb);
+      density_[i] = pb == 0.0 ? density_at_zero : eos_.density(pb);
       pressure_term_[i] = pb / (density_[i] * density_[i]);
     }
   });
