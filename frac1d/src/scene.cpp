@@ -3,6 +3,7 @@
 #include <suspension/io/yaml_reader.hpp>
 #include <suspension/frac1d/scene.hpp>
 #include <suspension/frac1d/scene_parameters.hpp>
+#include <suspension/engine/parameter_reader.hpp>
 
 #include <cmath>
 #include <fstream>
@@ -71,42 +72,6 @@ ClosureChoice read_closure(yaml::Reader& fluid, const std::filesystem::path& bas
   return out;
 }
 
-// One key of scene_parameters() from `reader` (its group's map), named `name` there; absent:
-// the value the scene already holds (the default). The reader's errors name file, key,
-// value and allowed range. Structured entries are read by the code below. (The engine's
-// engine::read_parameter, scene_keys.hpp, does the same for PD and SPH; it is not installed:
-// its header is the engine's. This one takes only the types frac1d's table uses.)
-void read_entry(yaml::Reader& reader, const std::string& name, const engine::Parameter<Scene>& e,
-                Scene& scene) {
-  using engine::ParameterType;
-  switch (e.type) {
-    case ParameterType::number:
-      e.set(scene, reader.number(name, e.get(scene), e.range_of ? e.range_of(scene) : e.range));
-      return;
-    case ParameterType::integer:
-      e.set_integer(scene, reader.integer(name, e.get_integer(scene), e.low, e.high));
-      return;
-    case ParameterType::choice: {
-      const std::vector<std::string> names(e.choices.begin(), e.choices.end());
-      const std::string value =
-          reader.choice(name, names.at(static_cast<std::size_t>(e.get(scene))), names);
-      std::size_t index = 0;
-      while (names[index] != value) ++index;
-      e.set(scene, static_cast<double>(index));
-      return;
-    }
-    case ParameterType::text:
-      e.set_text(scene, reader.string(name, e.get_text(scene)));
-      return;
-    case ParameterType::structured:
-      return;
-    case ParameterType::flag:
-    case ParameterType::named_flag:
-      break;
-  }
-  throw Error("frac1d: scene key '" + std::string(e.key) + "': no reader for its type");
-}
-
 // Every described key of `group` ("" for the keys of the root map) in table order; the
 // group's map itself is finished by the caller (after its structured keys).
 void read_group(yaml::Reader& reader, const std::string& group, Scene& scene) {
@@ -117,7 +82,7 @@ void read_group(yaml::Reader& reader, const std::string& group, Scene& scene) {
     if (in != group) continue;
     const std::string name = dot == std::string::npos ? key : key.substr(dot + 1);
     if (name.find_first_of(".[") != std::string::npos) continue;  // a key of a sub-map or list
-    read_entry(reader, name, e, scene);
+    engine::read_parameter(reader, name, e, scene);  // the reader PD and SPH use (parameter_reader.hpp)
   }
 }
 

@@ -8,8 +8,9 @@
 #    file of a folder includes headers of its own folder and of lower layers only, never
 #    of its own layer or above, so there is no include circle; and no code of the project
 #    includes the forwarding headers suspension/common/*.hpp (installed for users only).
-#    One header of engine/, parameter_table.hpp, is filed in core: it includes core only and is
-#    installed with the component common (frac1d describes its scene keys with it).
+#    Two headers of engine/ are filed lower: parameter_table.hpp in core (it includes core only)
+#    and its reader parameter_reader.hpp in io (core and io only); both are installed with the
+#    component common (frac1d describes and reads its scene keys with them).
 set -euo pipefail
 root="$1"
 status=0
@@ -43,6 +44,7 @@ header_folder() {
     closure.h | closure.hpp | closure_export.h | fit.hpp) REPLY=closure ;;
     version.hpp) REPLY=core ;;  # generated (cmake/version.hpp.in): includes nothing
     engine/parameter_table.hpp) REPLY=core ;;  # installed with common (frac1d uses it): on core only
+    engine/parameter_reader.hpp) REPLY=io ;;   # its reader, installed with it: on core and io only
     common/*) REPLY=common ;;   # the forwarding headers of the old installed paths
     methods/*/*) p=${p#methods/}; REPLY="methods/${p%%/*}" ;;
     */*) REPLY="${p%%/*}" ;;

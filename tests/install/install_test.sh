@@ -31,6 +31,7 @@ for f in include/suspension/closure.h include/suspension/closure.hpp include/sus
          include/suspension/core/temp_dir.hpp include/suspension/io/hdf5.hpp \
          include/suspension/io/yaml_reader.hpp include/suspension/io/plot.hpp \
          include/suspension/io/atomic_file.hpp include/suspension/engine/parameter_table.hpp \
+         include/suspension/engine/parameter_reader.hpp \
          include/suspension/version.hpp bin/suspension bin/frac1d; do
   [[ -e "$prefix/$f" ]] || { echo "not installed: $f" >&2; exit 1; }
 done

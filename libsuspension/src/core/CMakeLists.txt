@@ -44,6 +44,9 @@ if(SUSPENSION_INSTALL)
   # (tests/common/source_rules.sh files the header in core): installed at the same path, so
   # that a consumer describes its scene keys the same way. frac1d does
   # (frac1d/src/scene_parameters.cpp).
+  # Its reader (parameter_reader.hpp: core and io only, filed in io) goes with it: frac1d reads
+  # its keys with the same function as PD and SPH.
   install(FILES ${SUSPENSION_INCLUDE_DIR}/suspension/engine/parameter_table.hpp
+    ${SUSPENSION_INCLUDE_DIR}/suspension/engine/parameter_reader.hpp
     DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/suspension/engine)
 endif()
