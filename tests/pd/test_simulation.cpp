@@ -464,3 +464,48 @@ TEST(PdSimulation, InitialStateAndChannelConstants) {
   EXPECT_NEAR(s.v_av, px / mass, 1e-13 * std::abs(s.v_av));  // summation order differs
   EXPECT_NEAR(mass / (c3.length * c3.length), c3.density, 1e-12);
 }
+
+// `disc_wall: repulsive` (tables/README.md "Session 10": discs at the walls) changes only the
+// pairs of disc members with wall particles, to the disc-disc law: the repulsive branch of
+// (6), zero force beyond a. So (exact comparisons: the same operations on the same state)
+// - the construction is the same (placement and fluid relaxation do not use those pairs):
+//   every position equal at step 0;
+// - every fluid particle's force is the same (fluid rows never see the class);
+// - where members sit within the cut-off of wall particles, the pair energy differs: the
+//   repulsive law has no well, so the potential energy is strictly higher;
+// - a pure fluid has no such pairs: the two runs stay equal bit for bit.
+TEST(PdSimulation, DiscWallRepulsiveChangesOnlyTheMemberWallPairs) {
+  pd::Parameters p;
+  p.fluid_particles = 3600;
+  p.concentration = 0.3;
+  p.wall_clearance = 1.0;  // outer rings 1 a from the wall row: member-wall pairs in (a, a_cut)
+  p.placement = rigid::Placement::packed;
+  pd::Parameters q = p;
+  q.disc_wall = pd::Parameters::DiscWall::repulsive;
+  pd::ParticleDynamics paper(p), repulsive(q);
+  const auto& a = paper.particles();
+  const auto& b = repulsive.particles();
+  ASSERT_EQ(a.size(), b.size());
+  std::size_t near_wall_members = 0;
+  const double cut = p.cutoff_ratio * paper.derived().distance;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a.x[i], b.x[i]) << i;
+    ASSERT_EQ(a.y[i], b.y[i]) << i;
+    if (a.kind[i] == Kind::fluid) {
+      EXPECT_EQ(a.fx[i], b.fx[i]) << i;
+      EXPECT_EQ(a.fy[i], b.fy[i]) << i;
+    }
+    if (a.kind[i] == Kind::member && (a.y[i] < cut || a.y[i] > paper.derived().length - cut)) ++near_wall_members;
+  }
+  ASSERT_GT(near_wall_members, 0u) << "the placement put no disc near a wall: the test would check nothing";
+  EXPECT_GT(repulsive.potential_energy(), paper.potential_energy());
+
+  p.concentration = q.concentration = 0.0;
+  pd::ParticleDynamics fluid_a(p), fluid_b(q);
+  fluid_a.advance(50);
+  fluid_b.advance(50);
+  for (std::size_t i = 0; i < fluid_a.particles().size(); ++i) {
+    ASSERT_EQ(fluid_a.particles().x[i], fluid_b.particles().x[i]) << i;
+    ASSERT_EQ(fluid_a.particles().vx[i], fluid_b.particles().vx[i]) << i;
+  }
+}

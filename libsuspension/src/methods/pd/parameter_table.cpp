@@ -7,6 +7,7 @@
 namespace suspension::pd {
 
 const std::vector<engine::Parameter<Parameters>>& parameter_table() {
+  using engine::choice;
   using engine::flag;
   using engine::number;
   using P = Parameters;
@@ -22,6 +23,10 @@ const std::vector<engine::Parameter<Parameters>>& parameter_table() {
       number<P, &P::fluid_exclusion>("fluid_exclusion", "fluid_exclusion",
                                      "a0 (disc displaces the fluid of pi (R_r + this a0)^2)", {0.0, 2.0, false, false},
                                      "a disc displaces the fluid sites of its effective area pi (R_r + this a0)^2"),
+      choice<P, &P::disc_wall>("disc_wall", "disc_wall", {"paper", "repulsive"},
+                               "the law between disc members and wall particles: the full eq. (6), as the "
+                               "paper's disc-fluid pairs (the wall rows are frozen fluid), or its repulsive "
+                               "branch only, the disc-disc law (no adhesion of discs to the walls; README)"),
       flag<P, &P::thermostat_on>("thermostat.enabled", "thermostat",
                                  "the Berendsen strip thermostat; false: NVE-like runs"),
       number<P, &P::strip_width>("thermostat.strip_width", "thermostat_strip_width", "a", {0.0, 1e6, true, false},

@@ -26,14 +26,20 @@ int thread_count(const Parameters& p) { return p.threads < 1 ? 1 : p.threads; }
 
 std::string step_text(std::int64_t step) { return "step " + std::to_string(step); }
 
-// Pair classes: 0 = eq. (6) (fluid with anything, disc member with wall), 1 = the
-// repulsive disc-disc law; frozen pairs (wall-wall) and same-disc pairs do not interact.
+// Pair classes: 0 = eq. (6) (fluid with anything, disc member with wall unless
+// `disc_wall: repulsive`), 1 = the repulsive disc-disc law (and disc member with wall under
+// `disc_wall: repulsive`); frozen pairs (wall-wall) and same-disc pairs do not interact.
 struct PairClasses {
   const Kind* kind;
   const std::int32_t* body;
+  bool wall_repulsive = false;
   int operator()(std::size_t i, std::size_t j) const {
     if (kind[i] == Kind::wall && kind[j] == Kind::wall) return -1;
     if (kind[i] == Kind::member && kind[j] == Kind::member) return body[i] == body[j] ? -1 : 1;
+    if (wall_repulsive && ((kind[i] == Kind::member && kind[j] == Kind::wall) ||
+                           (kind[i] == Kind::wall && kind[j] == Kind::member))) {
+      return 1;
+    }
     return 0;
   }
   // A fluid particle's pairs are all of class 0.
@@ -234,7 +240,7 @@ void ParticleDynamics::rebuild_team(bool sort) {
       pack_positions(first, last);  // read by the pair loop after the list build's barrier
     });
   }
-  const PairClasses classify{p.kind.data(), p.body.data()};
+  const PairClasses classify{p.kind.data(), p.body.data(), params_.disc_wall == Parameters::DiscWall::repulsive};
   // After the sort the particles are in the cell order of system_.sort_grid: its bins are reused.
   system_.list.build_team(system_.box, p.x, p.y, classify, chunks, sort ? &system_.sort_grid : nullptr);
   // The strip particles until the next rebuild are among those within skin/2 of it now.

@@ -57,6 +57,11 @@ struct Parameters {
   double wall_clearance = 1.0;     // (a): minimum gap between a disc's outer ring and the innermost wall row
   double fluid_exclusion = 0.5;    // (a0): a disc displaces the fluid of pi (R_r + this a0)^2 (README)
   double ring_offset = 0.0;        // (a): the outer ring at R_r = R + ring_offset (issue 12; paper: 0)
+  // The law between disc members and wall particles (scene key `disc_wall`): the full eq. (6),
+  // as the paper's disc-fluid pairs (the wall rows are frozen fluid), or its repulsive branch
+  // only, the disc-disc law (no adhesion of non-cohesive proppant to the walls). README.
+  enum class DiscWall { paper, repulsive };
+  DiscWall disc_wall = DiscWall::paper;
 
   std::uint64_t seed = 1;
   int threads = 1;
