@@ -49,7 +49,6 @@ class H5mdWriter {
   };
   std::filesystem::path file_;
   std::int64_t committed_ = 0;
-  bool file_checked_ = false;  // the file on disk was cut back / verified at the first flush
   std::vector<Frame> buffer_;
 };
 

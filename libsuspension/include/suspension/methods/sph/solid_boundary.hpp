@@ -142,14 +142,14 @@ template <class Unused = void>
   Double2 field2[4];
   auto regroup = [&](Double4 aw, Double4 ap, Double4 arx, Double4 ary, Double4 aux,
                      Double4 auy) __attribute__((always_inline)) {
-    const Double4 t0 = __builtin_shuffle(aw, ap, Mask4{0, 4, 2, 6}), t1 = __builtin_shuffle(aw, ap, Mask4{1, 5, 3, 7});
-    const Double4 t2 = __builtin_shuffle(arx, ary, Mask4{0, 4, 2, 6});
-    const Double4 t3 = __builtin_shuffle(arx, ary, Mask4{1, 5, 3, 7});
-    field4[0] = __builtin_shuffle(t0, t2, Mask4{0, 1, 4, 5});
-    field4[1] = __builtin_shuffle(t1, t3, Mask4{0, 1, 4, 5});
-    field4[2] = __builtin_shuffle(t0, t2, Mask4{2, 3, 6, 7});
-    field4[3] = __builtin_shuffle(t1, t3, Mask4{2, 3, 6, 7});
-    const Double4 u0 = __builtin_shuffle(aux, auy, Mask4{0, 4, 2, 6}), u1 = __builtin_shuffle(aux, auy, Mask4{1, 5, 3, 7});
+    const Double4 t0 = __builtin_shufflevector(aw, ap, 0, 4, 2, 6), t1 = __builtin_shufflevector(aw, ap, 1, 5, 3, 7);
+    const Double4 t2 = __builtin_shufflevector(arx, ary, 0, 4, 2, 6);
+    const Double4 t3 = __builtin_shufflevector(arx, ary, 1, 5, 3, 7);
+    field4[0] = __builtin_shufflevector(t0, t2, 0, 1, 4, 5);
+    field4[1] = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
+    field4[2] = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
+    field4[3] = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
+    const Double4 u0 = __builtin_shufflevector(aux, auy, 0, 4, 2, 6), u1 = __builtin_shufflevector(aux, auy, 1, 5, 3, 7);
     field2[0] = Double2{u0[0], u0[1]};
     field2[1] = Double2{u1[0], u1[1]};
     field2[2] = Double2{u0[2], u0[3]};
