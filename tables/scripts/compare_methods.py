@@ -1,0 +1,106 @@
+#!/usr/bin/python3
+"""PD against SPH on one table and one plot (issue 16): mu_r(c) of several campaign files side by side.
+
+    compare_methods.py OUT REFERENCE SET [SET ...]
+
+Each SET (and REFERENCE) is LABEL=FILE.h5:METHOD, a campaign file (`suspension campaign`'s NAME.h5)
+and the method whose table to take (/methods/METHOD/table). Writes
+  OUT.csv   one row per c and set: c, set, runs, accepted, mu_r, mu_r_stderr, and against REFERENCE
+            (same c): the difference, its combined standard error sqrt(se^2 + se_ref^2) and z (their
+            ratio); a set from before the acceptance rules (no `accepted` column) counts every run;
+  OUT.gp    the gnuplot script that draws OUT.png from OUT.csv (run here when gnuplot is installed).
+mu_r_stderr is the campaign table's (the error of the mean over the accepted placements, mu0's error
+propagated); a row with fewer than 2 accepted runs has no placement spread and its stderr is the one
+run's own error, which understates the placement scatter: such rows are marked (accepted < 2) and
+left out of the agreement count.
+Files are written to a temporary name and renamed into place. Needs h5py and numpy.
+"""
+import math
+import os
+import shutil
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+
+
+def load(spec):
+    label, rest = spec.split("=", 1)
+    path, method = rest.rsplit(":", 1)
+    with h5py.File(path, "r") as f:
+        t = f[f"/methods/{method}/table"]
+        c = t["c"][()]
+        n = len(c)
+        accepted = t["accepted"][()] if "accepted" in t else t["count"][()]
+        finished = t["finished"][()] if "finished" in t else t["count"][()]
+        rows = {round(float(c[i]), 3): dict(runs=int(finished[i]), accepted=int(accepted[i]),
+                                            mu_r=float(t["mu_r"][i]), se=float(t["mu_r_stderr"][i]))
+                for i in range(n)}
+        rules = "acceptance" if "accepted" in t else "no acceptance (older rules)"
+    return label, rows, rules, path
+
+
+def write(path, text):
+    with open(path + ".tmp", "w") as f:
+        f.write(text)
+    os.replace(path + ".tmp", path)  # nothing half-written
+
+
+def main():
+    if len(sys.argv) < 4:
+        sys.exit(__doc__)
+    out = sys.argv[1]
+    sets = [load(s) for s in sys.argv[2:]]
+    ref_label, ref, _, _ = sets[0]
+    lines = ["# mu_r = mu_s/mu0 per c of several campaigns; made by tables/scripts/compare_methods.py " +
+             " ".join(sys.argv[2:]),
+             "# " + "; ".join(f"{lab}: {path} ({rules})" for lab, _, rules, path in sets),
+             f"# diff, diff_stderr, z: against {ref_label} at the same c (combined standard error); "
+             "marked = 1 where either side has fewer than 2 accepted runs",
+             "c,set,runs,accepted,mu_r,mu_r_stderr,diff,diff_stderr,z,marked"]
+    agree = {}
+    for label, rows, _, _ in sets:
+        for c in sorted(rows):
+            r = rows[c]
+            d = ds = z = math.nan
+            marked = int(r["accepted"] < 2)
+            if label != ref_label and c in ref and c > 0:
+                d = r["mu_r"] - ref[c]["mu_r"]
+                ds = math.hypot(r["se"], ref[c]["se"])
+                z = d / ds if ds > 0 else math.nan
+                marked = int(r["accepted"] < 2 or ref[c]["accepted"] < 2)
+                if not marked and c <= 0.4 and math.isfinite(z):
+                    agree.setdefault(label, []).append((c, abs(z) <= 2.0))
+            lines.append(f"{c:g},{label},{r['runs']},{r['accepted']},{r['mu_r']:.5g},{r['se']:.4g},"
+                         f"{d:.4g},{ds:.4g},{z:.3g},{marked}")
+    for label, results in agree.items():
+        ok = [c for c, good in results if good]
+        lines.append(f"# {label} against {ref_label}, c <= 0.4 with >= 2 accepted runs each: |z| <= 2 at "
+                     f"{len(ok)} of {len(results)} c ({', '.join(f'{c:g}' for c in ok)})")
+    write(out + ".csv", "\n".join(lines) + "\n")
+    png = out + ".png"
+    plots = []
+    for k, (label, _, _, _) in enumerate(sets):
+        shift = 0.004 * (k - (len(sets) - 1) / 2)  # spread the error bars a little along c
+        plots.append(f"csv using ($1+{shift}):(sel('{label}', 5)):(sel('{label}', 6)) with yerrorlines "
+                     f"pt {5 + 2 * k} lw 1.5 title '{label}'")
+    gp = "\n".join([
+        f"# {png} from {out}.csv (tables/scripts/compare_methods.py):  gnuplot {out}.gp",
+        "set terminal pngcairo size 900,650 enhanced font 'DejaVu Sans,11'",
+        f"set output '{png}'",
+        f"csv = '{out}.csv'",
+        "set datafile separator ','",
+        "set title 'PD against SPH: {/Symbol m}_r(c), N = 10^4, error bars: standard error of the mean over placements'",
+        "set xlabel 'c (nominal area fraction, {/Symbol p}R^2 N_p / L^2)'",
+        "set ylabel '{/Symbol m}_s / {/Symbol m}_0'",
+        "set logscale y", "set key top left", "set grid", "set xrange [-0.02:0.62]",
+        "sel(name, col) = (strcol(2) eq name) ? column(col) : 1/0",
+        "plot " + ", \\\n     ".join(plots), ""])
+    write(out + ".gp", gp)
+    if shutil.which("gnuplot"):
+        subprocess.run(["gnuplot", out + ".gp"], check=True)
+
+
+if __name__ == "__main__":
+    main()
