@@ -16,12 +16,11 @@ set -uo pipefail
 bin="${1:?usage: run-campaigns.sh BINARY pd|sph}"
 lane="${2:?usage: run-campaigns.sh BINARY pd|sph}"
 tables="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-# The lanes share no campaign (each campaign holds its lock). The PD lane starts with the two short
-# disc-wall campaigns of session 11 (c = 0.1, snapshots; a finished campaign is a no-op when run again). The SPH lane's one campaign ends
+# The lanes share no campaign (each campaign holds its lock). The SPH lane's one campaign ends
 # long before the PD production, so it goes on with the PD resolution campaigns (the costliest:
 # one N = 4e4 run is ~8 N = 1e4 runs), so that both cores stay busy to the end.
 case "$lane" in
-  pd) campaigns=(disc-wall-repulsive-c0.1 disc-wall-paper-c0.1 production production-ring-offset production-shear-x0.5 production-shear-x2
+  pd) campaigns=(production production-ring-offset production-shear-x0.5 production-shear-x2
                  production-lattice) ;;
   sph) campaigns=(production-sph-no-slip production-N40000 production-N40000-ring-offset) ;;
   *) echo "run-campaigns.sh: lane '$lane' is not one of pd, sph" >&2; exit 2 ;;
