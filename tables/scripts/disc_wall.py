@@ -14,7 +14,10 @@ python3-h5py) and writes two CSV files:
                    accepted (steady_state_reliable and the window >= 20 tau_int), at_wall (the
                    fraction of disc-frames with gap < GAP_AT_WALL a), longest (the longest
                    uninterrupted stay of one disc at a wall, model time), v_rel_wall and v_rel_bulk
-                   (mean v_rel of the disc-frames at a wall and away from it, 1).
+                   (mean v_rel of the disc-frames at a wall and away from it, 1), window_tau (the
+                   steady window in tau_int of v_av), shear_weight (<w> of the steady frames,
+                   libsuspension/src/run/README.md "Where the discs are"), c_eff and einstein_mu_r
+                   (1 + 2 c_eff <w>: the 2D Einstein limit at these discs).
 
 GAP_AT_WALL = 2 a: a disc's outer ring sits at R, the wall row at the plane, so gap < 2 a means the
 ring is within the first fluid layers of the wall (the ring-wall distance at the minimum of eq. (6)
@@ -49,6 +52,8 @@ def analyse(run):
         window = float(f["/series/time"][-1]) - start  # the steady window, model time
         tau = scalar(f, "/result/correlation_time")
         prof_y, prof_vx = f["/profile/y"][()], f["/profile/vx"][()]
+        ring = float(f["/disc_density"].attrs["ring_radius"]) * length / np.sqrt(particles)
+        c_eff = scalar(f, "/result/effective_concentration")
     with h5py.File(run + ".h5md", "r") as g:
         pos = g["/particles/discs/position/value"][()]
         times = g["/particles/discs/position/time"][()]
@@ -80,11 +85,16 @@ def analyse(run):
             run_length = run_length + 1 if w else 0
             best = max(best, run_length)
         longest = max(longest, best * step)
+    # the shear weight <w> of the steady frames (libsuspension/src/run/README.md "Where the discs are")
+    # with the ring radius of the run, and the 2D Einstein limit 1 + 2 c_eff <w>
+    u = (y[:-1][keep] - 0.5 * length) / length
+    shear_weight = float(np.mean(12.0 * (u * u + 0.25 * (ring / length) ** 2))) if u.size else np.nan
     accepted = steady == 1 and (window / tau >= 20.0 if np.isfinite(window) and tau > 0 else False)
     summary = (f"{os.path.basename(run)},{y.shape[1]},{int(keep.sum())},{mu:.5f},{mu_err:.5f},{int(accepted)},"
                f"{wall.mean() if wall.size else np.nan:.4f},{longest:.0f},"
                f"{v_steady[wall].mean() if wall.any() else np.nan:.4f},"
-               f"{v_steady[~wall].mean() if (~wall).any() else np.nan:.4f},{window / tau if tau > 0 else np.nan:.1f}")
+               f"{v_steady[~wall].mean() if (~wall).any() else np.nan:.4f},{window / tau if tau > 0 else np.nan:.1f},"
+               f"{shear_weight:.4f},{c_eff:.4f},{1 + 2 * c_eff * shear_weight:.4f}")
     return rows, summary
 
 
@@ -102,7 +112,8 @@ def main():
               "run,t,disc,y,gap_a,v_rel"]
     summary = ["# per run: discs at the walls and their lag; made by tables/scripts/disc_wall.py (gap < "
                f"{GAP_AT_WALL} a = at a wall; v_rel in units of v_av; longest in model time)",
-               "run,discs,frames,mu_s,mu_s_stderr,accepted,at_wall,longest,v_rel_wall,v_rel_bulk,window_tau"]
+               "run,discs,frames,mu_s,mu_s_stderr,accepted,at_wall,longest,v_rel_wall,v_rel_bulk,window_tau,"
+               "shear_weight,c_eff,einstein_mu_r"]
     for run in runs:
         rows, line = analyse(run)
         frames += rows

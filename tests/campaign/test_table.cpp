@@ -276,6 +276,42 @@ TEST(CampaignTable, ProductsAreReadableByTheClosureLibrary) {
   EXPECT_EQ(from_csv.c.size(), 26u);
 }
 
+// The dilute-limit check (run/disc_density.hpp): per row the mean shear weight <w> of the runs
+// that recorded it, its error, and 1 + 2 c_eff <w>, by hand; runs without it (files of an older
+// binary: NaN) are left out of <w> but not of mu_r; the CSV and the report carry them.
+TEST(CampaignTable, ShearWeightAndTheEinsteinLimitByHand) {
+  auto scene = scene_for({"pd"}, {0.0, 0.1}, 3);
+  std::vector<campaign::RunRecord> records = {record("pd", 0.0, 1, 1.0, 0.01), record("pd", 0.0, 2, 1.0, 0.01),
+                                              record("pd", 0.0, 3, 1.0, 0.01), record("pd", 0.1, 1, 1.20, 0.02),
+                                              record("pd", 0.1, 2, 1.24, 0.02), record("pd", 0.1, 3, 1.22, 0.02)};
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (auto& r : records) {
+    r.shear_weight = r.shear_weight_stderr = nan;
+    r.effective_concentration = r.concentration > 0 ? 0.12 : 0.0;
+    r.effective_concentration_stderr = 0.0;
+  }
+  records[3].shear_weight = 0.6;
+  records[3].shear_weight_stderr = 0.01;
+  records[4].shear_weight = 0.8;
+  records[4].shear_weight_stderr = 0.02;  // records[5]: an older file, NaN
+  const auto table = campaign::build_table(scene, records, 6);
+  const auto& row = table.methods[0].rows[1];
+  EXPECT_EQ(row.accepted, 3u);
+  EXPECT_NEAR(row.mu_s.mean, 1.22, 1e-14);  // all three runs in mu_r
+  EXPECT_EQ(row.shear_weight_runs, 2u);
+  EXPECT_NEAR(row.shear_weight, 0.7, 1e-14);
+  // two runs: their std / sqrt(2) = 0.1, above the own errors combined sqrt(0.01^2 + 0.02^2) / 2
+  EXPECT_NEAR(row.shear_weight_stderr, 0.1, 1e-14);
+  EXPECT_NEAR(row.einstein_mu_r, 1.0 + 2.0 * 0.12 * 0.7, 1e-14);
+  EXPECT_TRUE(std::isnan(table.methods[0].rows[0].shear_weight));  // c = 0: no discs
+  const auto csv = campaign::table_csv(scene, table);
+  EXPECT_NE(csv.find(",c_fit,c_fit_stderr,shear_weight,shear_weight_stderr,einstein_mu_r\n"), std::string::npos);
+  EXPECT_NE(csv.find(",0.7,0.1,1.168\n"), std::string::npos) << csv;
+  const auto report = campaign::table_report(scene, table);
+  EXPECT_NE(report.find("dilute limit: mu_r against 1 + 2 c_eff <w>"), std::string::npos) << report;
+  EXPECT_NE(report.find("1.168"), std::string::npos) << report;
+}
+
 }  // namespace
 
 // The hydrodynamic floor of tau_int (record.hpp): rho_s L^2 / (12 mu_s). A run whose own

@@ -134,6 +134,118 @@ TEST(DiscDensity, CheckpointRoundTripIsExact) {
   EXPECT_EQ(h1.radius, h2.radius);
   EXPECT_EQ(h1.radius_stderr, h2.radius_stderr);
   EXPECT_EQ(h1.g, h2.g);
+  EXPECT_EQ(h1.shear_weight, h2.shear_weight);
+  EXPECT_EQ(h1.shear_weight_stderr, h2.shear_weight_stderr);
+  EXPECT_EQ(h1.centre_density, h2.centre_density);
+}
+
+// Where the discs are (disc_density.hpp): the shear weight <w> of the header in exact
+// arithmetic (every w(y_c) is a rational of the centres chosen here, so the only error is
+// rounding: 1e-14), the histogram of the centres, and the jackknife error of <w>.
+TEST(DiscDensity, ShearWeightAndCentreHistogramOfKnownCentres) {
+  const auto g = geometry();  // L = 60, ring radius R_r = 2.9
+  channel::DiscDensityAccumulator acc(g, 1, 10);
+  particles::Random random(13);
+  // Discs at y = 30 (the centre line: w = 3 R_r^2 / L^2) and y = 6 (w = 12 (24^2 + R_r^2/4) / L^2);
+  // for the first 100 samples both discs, then only the one at the centre line.
+  const std::vector<double> x2{15.0, 45.0}, y2{30.0, 6.0}, x1{15.0}, y1{30.0};
+  for (std::int64_t k = 0; k < 200; ++k) {
+    acc.add(k, k < 100 ? gas_without_discs(random, x2, y2, radius) : gas_without_discs(random, x1, y1, radius));
+  }
+  const double r2 = g.ring_radius * g.ring_radius, l2 = length * length;
+  const double w_centre = 3.0 * r2 / l2, w_low = 12.0 * (24.0 * 24.0 + 0.25 * r2) / l2;
+  const auto all = acc.estimate(0);
+  // 100 x 2 + 100 x 1 centres: 200 at the centre line, 100 at y = 6.
+  EXPECT_EQ(all.centre_measurements, 300);
+  EXPECT_NEAR(all.shear_weight, (200 * w_centre + 100 * w_low) / 300, 1e-14);
+  // The window of the last 100 samples sees the centre-line disc only: <w> exact, no spread.
+  const auto late = acc.estimate(100);
+  EXPECT_NEAR(late.shear_weight, w_centre, 1e-15);
+  EXPECT_NEAR(late.shear_weight_stderr, 0.0, 1e-15);
+  // The whole window's groups differ (the first half has the disc at y = 6): a positive error.
+  EXPECT_GT(all.shear_weight_stderr, 0.01 * all.shear_weight);
+  // Histogram: 50 bins of L/50 = 1.2; y = 30 falls in bin 25, y = 6 in bin 5; density integrates to 1.
+  ASSERT_EQ(all.centre_density.size(), 50u);
+  const double width = length / 50;
+  EXPECT_NEAR(all.centre_density[25] * width, 2.0 / 3.0, 1e-14);
+  EXPECT_NEAR(all.centre_density[5] * width, 1.0 / 3.0, 1e-14);
+  EXPECT_NEAR(all.centre_y[25], 25.5 * width, 1e-12);
+  double total = 0;
+  for (double d : all.centre_density) total += d * width;
+  EXPECT_NEAR(total, 1.0, 1e-14);
+}
+
+// Discs spread evenly over the channel give <w> = 1 (the normalisation of w), to the
+// sampling error: 20 discs at random heights per measurement, 400 measurements (the
+// standard deviation of w for a uniform y_c is 0.8 (w = 12 u^2, u uniform in [-1/2, 1/2]:
+// var = 144 (1/80 - 1/144) = 0.8), so sigma(<w>) = 0.8 / sqrt(8000) = 0.009;
+// tolerance 4 sigma) plus the ring term 3 R_r^2 / L^2 = 0.007 and the discs' exclusion from
+// a strip of R_r at each wall, which is ignored here by drawing centres over all of [0, L].
+TEST(DiscDensity, EvenlySpreadDiscsHaveShearWeightOne) {
+  channel::DiscDensityAccumulator acc(geometry(), 1, 10);
+  particles::Random random(17);
+  for (std::int64_t k = 0; k < 400; ++k) {
+    channel::Snapshot s;
+    s.length = length;
+    for (int d = 0; d < 20; ++d) {
+      s.disc_x.push_back(random.uniform(0.0, length));
+      s.disc_y.push_back(random.uniform(0.0, length));
+    }
+    // a little fluid so that the density part has points
+    for (int p = 0; p < 200; ++p) {
+      s.x.push_back(random.uniform(0.0, length));
+      s.y.push_back(random.uniform(0.0, length));
+      s.kind.push_back(0);
+    }
+    acc.add(k, s);
+  }
+  const double ring = 3.0 * geometry().ring_radius * geometry().ring_radius / (length * length);
+  const auto h = acc.estimate(0);
+  EXPECT_NEAR(h.shear_weight, 1.0 + ring, 4 * 0.009);
+  EXPECT_GT(h.shear_weight_stderr, 0.0);
+  EXPECT_LT(h.shear_weight_stderr, 3 * 0.009);
+}
+
+// A checkpoint written before the disc-centre record (no /centre, /weight): it reads, its
+// blocks count no centres, and measurements after the resume do.
+TEST(DiscDensity, CheckpointWithoutCentresReadsAndCountsOnlyNewMeasurements) {
+  TempDirectory dir;
+  channel::DiscDensityAccumulator acc(geometry(), 1, 10);
+  particles::Random random(19);
+  for (std::int64_t k = 0; k < 30; ++k) acc.add(k, gas_without_discs(random, centre_x, centre_y, radius));
+  {
+    auto f = h5::File::create(dir / "d.h5");
+    acc.write(f, "/d");
+  }
+  {
+    // Strip the new datasets, as a file of the older binary has none.
+    auto f = h5::File::create(dir / "old.h5");
+    const auto in = h5::File::open_read(dir / "d.h5");
+    f.create_group("/d");
+    for (const char* name : {"length", "distance", "ring_radius", "window", "average_from", "wall_band", "bin_width",
+                             "ghost_spacing"}) {
+      f.set_attribute("/d", name, in.attribute_double("/d", name));
+    }
+    f.set_attribute("/d", "interval", in.attribute_int("/d", "interval"));
+    f.set_attribute("/d", "block_samples", in.attribute_int("/d", "block_samples"));
+    f.write("/d/block_index", in.read_ints("/d/block_index"));
+    f.write("/d/fluid", in.read_doubles("/d/fluid"));
+    f.write("/d/ghost", in.read_doubles("/d/ghost"));
+    f.write("/d/scalars", in.read_doubles("/d/scalars"));
+  }
+  auto back = channel::DiscDensityAccumulator::read(h5::File::open_read(dir / "old.h5"), "/d");
+  EXPECT_EQ(back.estimate(0).radius, acc.estimate(0).radius);  // the density part unchanged
+  EXPECT_TRUE(std::isnan(back.estimate(0).shear_weight));
+  EXPECT_EQ(back.estimate(0).centre_measurements, 0);
+  for (std::int64_t k = 30; k < 40; ++k) back.add(k, gas_without_discs(random, centre_x, centre_y, radius));
+  const auto h = back.estimate(0);
+  EXPECT_EQ(h.centre_measurements, 10 * static_cast<std::int64_t>(centre_x.size()));
+  double w = 0;
+  for (double y : centre_y) {
+    const double u = y - 0.5 * length;
+    w += 12.0 * (u * u + 0.25 * geometry().ring_radius * geometry().ring_radius) / (length * length);
+  }
+  EXPECT_NEAR(h.shear_weight, w / static_cast<double>(centre_y.size()), 1e-14);
 }
 
 }  // namespace

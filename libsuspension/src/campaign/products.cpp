@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <limits>
 #include <sstream>
 
 #include "products_detail.hpp"
@@ -241,6 +242,11 @@ void write_method_table(h5::File& f, const MethodTable& mt) {
           "1 (mu_r |half_difference| / 2: drift left in the windows)");
   f.write(t + "/syst_total", column(mt, [](const auto& r) { return r.syst_total; }),
           "1 (quadrature sum of every systematic of the row: definition, window and fit.systematics)");
+  f.write(t + "/shear_weight", column(mt, [](const auto& r) { return r.shear_weight; }),
+          "1 (<w>: mean over the discs of 12 ((y_c - L/2)^2 + R_r^2/4) / L^2; 1 for discs spread evenly)");
+  f.write(t + "/shear_weight_stderr", column(mt, [](const auto& r) { return r.shear_weight_stderr; }), "1");
+  f.write(t + "/einstein_mu_r", column(mt, [](const auto& r) { return r.einstein_mu_r; }),
+          "1 (dilute limit of eq. 5 at the runs' disc distribution: 1 + 2 c_eff <w>)");
   f.set_attribute("/methods/" + mt.method, "mu0", mt.mu0);
   f.set_attribute("/methods/" + mt.method, "mu0_stderr", mt.mu0_stderr);
   f.set_attribute("/methods/" + mt.method, "mu0_units", viscosity_units);
@@ -367,7 +373,7 @@ std::string table_csv(const CampaignScene& scene, const CampaignTable& table) {
          "half_difference,half_difference_stderr,syst_definition,syst_window,";
   const auto kinds = systematic_kinds(scene);
   for (std::size_t k = 2; k < kinds.size(); ++k) out << "syst_" << kinds[k] << ",";
-  out << "syst_total,c_fit,c_fit_stderr\n";
+  out << "syst_total,c_fit,c_fit_stderr,shear_weight,shear_weight_stderr,einstein_mu_r\n";
   for (const auto& mt : table.methods) {
     for (const auto& r : mt.rows) {
       char line[1024];
@@ -386,7 +392,8 @@ std::string table_csv(const CampaignScene& scene, const CampaignTable& table) {
         std::snprintf(line, sizeof line, "%.4g,", shift);
         out << line;
       }
-      std::snprintf(line, sizeof line, "%.4g,%.6g,%.4g\n", r.syst_total, r.axis_c, r.axis_c_stderr);
+      std::snprintf(line, sizeof line, "%.4g,%.6g,%.4g,%.5g,%.3g,%.5g\n", r.syst_total, r.axis_c, r.axis_c_stderr,
+                    r.shear_weight, r.shear_weight_stderr, r.einstein_mu_r);
       out << line;
     }
   }
@@ -440,6 +447,35 @@ void write_closure_file(const CampaignScene& scene, const CampaignTable& table, 
   closure::save(file, path);
 }
 
+// The dilute limit (2D Einstein at the measured disc distribution, run/disc_density.hpp) against
+// the measured mu_r, per c up to 0.25: a check of the table against an analytic target, not a fit.
+static std::string dilute_report(const CampaignTable& table) {
+  std::ostringstream out;
+  bool any = false;
+  for (const auto& mt : table.methods) {
+    for (const auto& r : mt.rows) any = any || (r.concentration > 0 && std::isfinite(r.einstein_mu_r));
+  }
+  if (!any) return "";
+  out << "\ndilute limit: mu_r against 1 + 2 c_eff <w> (2D Einstein, [mu] = 2, at the runs' disc distribution across\n"
+         "the channel; <w> = 1 for discs spread evenly; O(c^2) terms not included, so only the smallest c test it)\n";
+  char line[512];
+  std::snprintf(line, sizeof line, "  %-6s %6s %7s %9s %9s %8s %7s %10s %9s %7s\n", "method", "c", "c_eff", "mu_r",
+                "stderr", "<w>", "stderr", "einstein", "diff", "z");
+  out << line;
+  for (const auto& mt : table.methods) {
+    for (const auto& r : mt.rows) {
+      if (!(r.concentration > 0 && r.concentration <= 0.25 + 1e-9) || !std::isfinite(r.einstein_mu_r)) continue;
+      const double diff = r.mu_r - r.einstein_mu_r;
+      std::snprintf(line, sizeof line, "  %-6s %6.3f %7.4f %9.4g %9.3g %8.4f %7.2g %10.4g %+9.3g %+7.2g\n",
+                    mt.method.c_str(), r.concentration, r.effective_concentration, r.mu_r, r.mu_r_stderr,
+                    r.shear_weight, r.shear_weight_stderr, r.einstein_mu_r, diff,
+                    r.mu_r_stderr > 0 ? diff / r.mu_r_stderr : std::numeric_limits<double>::quiet_NaN());
+      out << line;
+    }
+  }
+  return out.str();
+}
+
 std::string table_report(const CampaignScene& scene, const CampaignTable& table) {
   std::ostringstream out;
   out << "campaign " << scene.name << ": " << table.runs_finished << " of " << table.runs_planned << " runs finished";
@@ -481,6 +517,7 @@ std::string table_report(const CampaignScene& scene, const CampaignTable& table)
       out << "\n";
     }
   }
+  out << dilute_report(table);
   out << budget_report(table);
   return out.str();
 }

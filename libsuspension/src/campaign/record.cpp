@@ -42,6 +42,9 @@ const std::pair<double RunRecord::*, const char*> result_scalars[] = {
     {&RunRecord::effective_concentration_stderr, "effective_concentration_stderr"},
     {&RunRecord::hydrodynamic_radius, "hydrodynamic_radius"},
     {&RunRecord::hydrodynamic_radius_stderr, "hydrodynamic_radius_stderr"},
+    {&RunRecord::shear_weight, "shear_weight"},
+    {&RunRecord::shear_weight_stderr, "shear_weight_stderr"},
+    {&RunRecord::einstein_mu_r, "einstein_mu_r"},
 };
 
 void check_format(const h5::File& f, const std::filesystem::path& result) {

@@ -63,6 +63,25 @@ ConcentrationRow make_row(double c, const std::vector<std::size_t>& runs, const 
   row.half_difference_stderr = halves ? std::sqrt(half_err2) / static_cast<double>(halves) : nan;
   row.effective_concentration = ceffs ? ceff / static_cast<double>(ceffs) : nan;
   row.effective_concentration_stderr = ceffs ? std::sqrt(ceff_err2) / static_cast<double>(ceffs) : nan;
+  // Where the discs are: <w> over the runs that recorded it.
+  std::vector<double> weights, weight_errors;
+  for (auto i : runs) {
+    const auto& r = records[i];
+    if (std::isfinite(r.shear_weight)) {
+      weights.push_back(r.shear_weight);
+      weight_errors.push_back(std::isfinite(r.shear_weight_stderr) ? r.shear_weight_stderr : 0.0);
+    }
+  }
+  row.shear_weight_runs = weights.size();
+  row.shear_weight = row.shear_weight_stderr = row.einstein_mu_r = nan;
+  if (!weights.empty()) {
+    const auto w = analysis::ensemble_statistics(weights, weight_errors);
+    row.shear_weight = w.mean;
+    row.shear_weight_stderr =
+        weights.size() == 1 ? w.within_run_error : std::max(w.standard_error, w.within_run_error);
+    const double cx = std::isfinite(row.effective_concentration) ? row.effective_concentration : c;
+    row.einstein_mu_r = 1.0 + 2.0 * cx * row.shear_weight;
+  }
   const double n = static_cast<double>(runs.size());
   row.reynolds = reynolds / n;
   row.temperature = temperature / n;

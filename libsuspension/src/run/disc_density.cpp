@@ -85,11 +85,15 @@ void DiscDensityAccumulator::Sums::add(const Sums& o) {
   if (fluid.empty()) {
     fluid.assign(o.fluid.size(), 0.0);
     ghost.assign(o.ghost.size(), 0.0);
+    centre.assign(o.centre.size(), 0.0);
   }
   for (std::size_t k = 0; k < fluid.size(); ++k) {
     fluid[k] += o.fluid[k];
     ghost[k] += o.ghost[k];
   }
+  for (std::size_t k = 0; k < centre.size(); ++k) centre[k] += o.centre[k];
+  weight += o.weight;
+  centres += o.centres;
   far_fluid += o.far_fluid;
   far_ghost += o.far_ghost;
   core_fluid += o.core_fluid;
@@ -102,7 +106,8 @@ DiscDensityAccumulator::DiscDensityAccumulator(const DiscDensityGeometry& geomet
     : geometry_(geometry), interval_(interval), block_samples_(block_samples) {
   const double a = geometry.distance;
   if (!(a > 0) || !(geometry.length > 0) || !(geometry.ring_radius > a) || !(geometry.bin_width > 0) ||
-      !(geometry.window > 0) || !(geometry.ghost_spacing > 0) || interval < 1 || block_samples < 1) {
+      !(geometry.window > 0) || !(geometry.ghost_spacing > 0) || geometry.centre_bins < 1 || interval < 1 ||
+      block_samples < 1) {
     throw Error("disc density: invalid geometry (a = " + std::to_string(a) + ", L = " +
                 std::to_string(geometry.length) + ", ring radius = " + std::to_string(geometry.ring_radius) + ")");
   }
@@ -120,6 +125,8 @@ void DiscDensityAccumulator::add(std::int64_t sample_index, const Snapshot& s) {
     fluid_.resize(fluid_.size() + n, 0.0);
     ghost_.resize(ghost_.size() + n, 0.0);
     scalars_.resize(scalars_.size() + scalar_count, 0.0);
+    centre_.resize(centre_.size() + static_cast<std::size_t>(geometry_.centre_bins), 0.0);
+    weight_.resize(weight_.size() + 2, 0.0);
   }
   double* fluid = &fluid_[fluid_.size() - n];
   double* ghost = &ghost_[ghost_.size() - n];
@@ -162,6 +169,18 @@ void DiscDensityAccumulator::add(std::int64_t sample_index, const Snapshot& s) {
   }
   scalars[3] += static_cast<double>(s.disc_x.size());
   scalars[4] += 1.0;
+  // Where the discs are: their centres' y, and the shear weight w(y_c) (header).
+  const auto cb = static_cast<std::size_t>(geometry_.centre_bins);
+  double* centre = &centre_[centre_.size() - cb];
+  double* weight = &weight_[weight_.size() - 2];
+  const double ring2 = geometry_.ring_radius * geometry_.ring_radius;
+  for (double yc : s.disc_y) {
+    const double u = yc - 0.5 * length;
+    weight[0] += 12.0 * (u * u + 0.25 * ring2) / (length * length);
+    weight[1] += 1.0;
+    const double bin = std::floor(yc / length * static_cast<double>(cb));
+    centre[static_cast<std::size_t>(std::clamp(bin, 0.0, static_cast<double>(cb - 1)))] += 1.0;
+  }
 }
 
 DiscDensityAccumulator::Sums DiscDensityAccumulator::block_sums(std::size_t b) const {
@@ -177,6 +196,11 @@ DiscDensityAccumulator::Sums DiscDensityAccumulator::block_sums(std::size_t b) c
   s.core_fluid = v[2];
   s.disc_measurements = v[3];
   s.measurements = v[4];
+  const auto cb = static_cast<std::size_t>(geometry_.centre_bins);
+  s.centre.assign(centre_.begin() + static_cast<std::ptrdiff_t>(b * cb),
+                  centre_.begin() + static_cast<std::ptrdiff_t>((b + 1) * cb));
+  s.weight = weight_[2 * b];
+  s.centres = weight_[2 * b + 1];
   return s;
 }
 
@@ -254,14 +278,26 @@ HydrodynamicRadius DiscDensityAccumulator::estimate(std::int64_t first_sample) c
                         ? total.fluid[kk] / (out.bulk_density * total.ghost[kk] * cell)
                         : nan);
   }
+  // Where the discs are.
+  out.centre_measurements = static_cast<std::int64_t>(total.centres);
+  out.shear_weight = total.centres > 0 ? total.weight / total.centres : nan;
+  out.shear_weight_stderr = nan;
+  if (total.centres > 0) {
+    const double width_y = geometry_.length / static_cast<double>(geometry_.centre_bins);
+    for (int k = 0; k < geometry_.centre_bins; ++k) {
+      out.centre_y.push_back((k + 0.5) * width_y);
+      out.centre_density.push_back(total.centre[static_cast<std::size_t>(k)] / (total.centres * width_y));
+    }
+  }
   // Jackknife over G groups of consecutive blocks.
   const std::size_t groups = std::min<std::size_t>(16, used.size());
   out.groups = static_cast<std::int64_t>(groups);
   if (groups >= 2) {
     std::vector<Sums> group(groups);
     for (std::size_t u = 0; u < used.size(); ++u) group[u * groups / used.size()].add(block_sums(used[u]));
-    std::vector<double> leave_out(groups);
-    double mean = 0;
+    std::vector<double> leave_out(groups), leave_out_w(groups);
+    double mean = 0, mean_w = 0;
+    bool weights = true;  // every leave-one-out set has centres
     for (std::size_t g = 0; g < groups; ++g) {
       Sums rest;
       for (std::size_t o = 0; o < groups; ++o) {
@@ -269,10 +305,16 @@ HydrodynamicRadius DiscDensityAccumulator::estimate(std::int64_t first_sample) c
       }
       leave_out[g] = radius_from(rest);
       mean += leave_out[g] / static_cast<double>(groups);
+      weights = weights && rest.centres > 0;
+      leave_out_w[g] = rest.centres > 0 ? rest.weight / rest.centres : nan;
+      mean_w += leave_out_w[g] / static_cast<double>(groups);
     }
-    double var = 0;
+    const double factor = static_cast<double>(groups - 1) / static_cast<double>(groups);
+    double var = 0, var_w = 0;
     for (double v : leave_out) var += (v - mean) * (v - mean);
-    out.radius_stderr = std::sqrt(var * static_cast<double>(groups - 1) / static_cast<double>(groups));
+    for (double v : leave_out_w) var_w += (v - mean_w) * (v - mean_w);
+    out.radius_stderr = std::sqrt(var * factor);
+    if (weights) out.shear_weight_stderr = std::sqrt(var_w * factor);
   }
   if (!(total.far_ghost > 0)) {
     out.note = "no bulk region (every point lies within r_max of a disc or in a wall band)";
@@ -296,12 +338,15 @@ void DiscDensityAccumulator::write(h5::File& file, const std::string& group) con
   file.set_attribute(group, "wall_band", g.wall_band);
   file.set_attribute(group, "bin_width", g.bin_width);
   file.set_attribute(group, "ghost_spacing", g.ghost_spacing);
+  file.set_attribute(group, "centre_bins", static_cast<std::int64_t>(g.centre_bins));
   file.set_attribute(group, "interval", interval_);
   file.set_attribute(group, "block_samples", block_samples_);
   file.write(group + "/block_index", block_index_);
   file.write(group + "/fluid", fluid_);
   file.write(group + "/ghost", ghost_);
   file.write(group + "/scalars", scalars_);
+  file.write(group + "/centre", centre_);
+  file.write(group + "/weight", weight_);
 }
 
 DiscDensityAccumulator DiscDensityAccumulator::read(const h5::File& file, const std::string& group) {
@@ -314,13 +359,26 @@ DiscDensityAccumulator DiscDensityAccumulator::read(const h5::File& file, const 
   g.wall_band = file.attribute_double(group, "wall_band");
   g.bin_width = file.attribute_double(group, "bin_width");
   g.ghost_spacing = file.attribute_double(group, "ghost_spacing");
+  // A checkpoint of a binary before the disc-centre record: the default bins, and its
+  // blocks hold no centres (they count nothing in <w> and the histogram).
+  const bool centres = file.exists(group + "/centre");
+  if (centres) g.centre_bins = static_cast<int>(file.attribute_int(group, "centre_bins"));
   DiscDensityAccumulator d(g, file.attribute_int(group, "interval"), file.attribute_int(group, "block_samples"));
   d.block_index_ = file.read_ints(group + "/block_index");
   d.fluid_ = file.read_doubles(group + "/fluid");
   d.ghost_ = file.read_doubles(group + "/ghost");
   d.scalars_ = file.read_doubles(group + "/scalars");
   const auto blocks = d.block_index_.size(), n = static_cast<std::size_t>(d.bins_);
-  if (d.fluid_.size() != blocks * n || d.ghost_.size() != blocks * n || d.scalars_.size() != blocks * scalar_count) {
+  const auto cb = static_cast<std::size_t>(g.centre_bins);
+  if (centres) {
+    d.centre_ = file.read_doubles(group + "/centre");
+    d.weight_ = file.read_doubles(group + "/weight");
+  } else {
+    d.centre_.assign(blocks * cb, 0.0);
+    d.weight_.assign(blocks * 2, 0.0);
+  }
+  if (d.fluid_.size() != blocks * n || d.ghost_.size() != blocks * n || d.scalars_.size() != blocks * scalar_count ||
+      d.centre_.size() != blocks * cb || d.weight_.size() != blocks * 2) {
     throw Error(file.path().string() + ": the disc-density checkpoint in " + group + " is inconsistent");
   }
   return d;

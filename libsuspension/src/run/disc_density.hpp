@@ -32,6 +32,18 @@
 // Standard error: delete-one-group jackknife over up to 16 groups of consecutive blocks of
 // the steady window (blocks of `block_samples` samples), so the nonlinear estimator's
 // error includes the correlation in time of both n(r) and n_b.
+//
+// The same measurements record where the discs are across the channel (issue 12: the
+// dilute limit, discs held at the walls): a histogram of the disc centres' y, and the
+// shear weight of the discs
+//     <w> = mean over discs and measurements of w(y_c),  w(y_c) = 12 ((y_c - L/2)^2 + R_r^2/4) / L^2,
+// the mean over a disc of radius R_r (the ring) centred at y_c of 12 (y - L/2)^2 / L^2. For a
+// body-force channel a small local change of viscosity mu0 delta(y) changes the flux by
+// dQ/Q = -integral delta(y) w(y) dy / L with that w (the shear stress is linear in y, and
+// the flux weights a layer by its squared distance from the centre line; w = 1 on average
+// over the channel), so the dilute limit of eq. (5) with discs of intrinsic viscosity 2
+// (Einstein, 2D) is mu_r = 1 + 2 c <w>: <w> = 1 for discs spread evenly, less when they
+// gather at the centre line, more at the walls. Jackknife error as for R_h.
 #pragma once
 
 #include <suspension/engine/simulation.hpp>
@@ -52,6 +64,7 @@ struct DiscDensityGeometry {
   double wall_band = 3;    // (a): points closer than this to a wall plane are left out
   double bin_width = 0.1;  // (a): radial bins of g(r)
   double ghost_spacing = 0.5;  // (a): spacing h of the ghost grid
+  int centre_bins = 50;        // bins of the disc-centre histogram across the channel, [0, L]
 };
 
 // The time-averaged result over a window of samples.
@@ -64,6 +77,13 @@ struct HydrodynamicRadius {
   bool reliable = false;                 // a bulk exists and >= 8 groups
   std::string note;                      // why not reliable
   std::vector<double> r, g;              // bin centres (model length) and g(r) = n(r)/n_b
+  // Where the discs are (header): the shear weight <w> (1) and its jackknife error, the
+  // disc-centre probability density across the channel (1/model length; integrates to 1)
+  // at the bin centres centre_y (model length). NaN / empty when no measurement recorded
+  // the centres (a checkpoint of a binary before them holds only older blocks).
+  double shear_weight = 0, shear_weight_stderr = 0;
+  std::int64_t centre_measurements = 0;  // disc centres counted (discs x measurements)
+  std::vector<double> centre_y, centre_density;
 };
 
 class DiscDensityAccumulator {
@@ -93,8 +113,9 @@ class DiscDensityAccumulator {
  private:
   // One block's sums: per bin the fluid and ghost counts; the far region's; the core's.
   struct Sums {
-    std::vector<double> fluid, ghost;
+    std::vector<double> fluid, ghost, centre;
     double far_fluid = 0, far_ghost = 0, core_fluid = 0, disc_measurements = 0, measurements = 0;
+    double weight = 0, centres = 0;  // sum of w(y_c) and the number of centres in it
     void add(const Sums& o);
   };
   Sums block_sums(std::size_t b) const;
@@ -109,6 +130,8 @@ class DiscDensityAccumulator {
   std::vector<std::int64_t> block_index_;
   std::vector<double> fluid_, ghost_;  // blocks x bins
   std::vector<double> scalars_;        // blocks x 5: far_fluid, far_ghost, core_fluid, disc_measurements, measurements
+  std::vector<double> centre_;         // blocks x centre_bins: disc centres per bin of y
+  std::vector<double> weight_;         // blocks x 2: sum of w(y_c), centres counted
 };
 
 }  // namespace suspension::channel

@@ -107,8 +107,20 @@ void write_hydrodynamic(h5::File& f, const ResultContent& c) {
   f.write_scalar(r + "/effective_concentration_stderr", 2.0 * ceff * h.radius_stderr / h.radius, "1");
   f.set_attribute(r, "hydrodynamic_radius_reliable", static_cast<std::int64_t>(h.reliable));
   f.set_attribute(r, "hydrodynamic_radius_note", h.note);
+  // Where the discs are, and the dilute limit at this run's distribution (disc_density.hpp).
+  f.write_scalar(r + "/shear_weight", h.shear_weight,
+                 "1 (<w>: mean over discs of 12 ((y_c - L/2)^2 + R_r^2/4) / L^2; 1 for discs spread evenly)");
+  f.write_scalar(r + "/shear_weight_stderr", h.shear_weight_stderr, "1 (jackknife over blocks)");
+  f.write_scalar(r + "/einstein_mu_r", 1.0 + 2.0 * ceff * h.shear_weight,
+                 "1 (dilute limit of eq. 5 at this run's discs: 1 + 2 c_eff <w>, 2D Einstein [mu] = 2)");
   const std::string d = "/disc_density";
   f.create_group(d);
+  if (!h.centre_y.empty()) {
+    f.write(d + "/centre_y", h.centre_y, "model length (bin centre across the channel; walls at 0 and L)");
+    f.write(d + "/centre_density", h.centre_density,
+            "1/model length (probability density of the disc centres over the window; integrates to 1)");
+  }
+  parameter(f, d, "centre_measurements", h.centre_measurements, "disc centres counted (discs x measurements)");
   std::vector<double> r_in_a(h.r.size());
   for (std::size_t i = 0; i < h.r.size(); ++i) r_in_a[i] = h.r[i] / a;
   f.write(d + "/r", r_in_a, "a (distance from a disc centre, bin centre)");

@@ -59,6 +59,9 @@ struct RunRecord {
   // "What c means": nominal and effective concentration (NaN when not measured).
   double nominal_concentration = 0, effective_concentration = 0, effective_concentration_stderr = 0;
   double hydrodynamic_radius = 0, hydrodynamic_radius_stderr = 0;
+  // Where the discs are: the shear weight <w> (1 for discs spread evenly; run/disc_density.hpp)
+  // and the dilute limit 1 + 2 c_eff <w> at this run's discs (NaN for files before them).
+  double shear_weight = 0, shear_weight_stderr = 0, einstein_mu_r = 0;
 };
 
 // The integrated autocorrelation time of v_av cannot be shorter than that of the channel's

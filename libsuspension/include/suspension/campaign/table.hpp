@@ -43,6 +43,12 @@ struct ConcentrationRow {
   double half_difference = 0, half_difference_stderr = 0;
   // "What c means": mean effective concentration of the accepted runs and its error.
   double effective_concentration = 0, effective_concentration_stderr = 0;
+  // Where the discs are (run/disc_density.hpp): the mean shear weight <w> of the accepted runs
+  // that recorded it, its error of the mean (the runs' spread / sqrt(n), at least their own
+  // errors combined; one run: its own), how many runs, and the dilute limit of eq. (5) at that
+  // distribution, 1 + 2 c_eff <w> (2D Einstein, [mu] = 2), to hold mu_r against at small c.
+  double shear_weight = 0, shear_weight_stderr = 0, einstein_mu_r = 0;
+  std::size_t shear_weight_runs = 0;
   // The error budget of mu_r (issue 12), each systematic measured in this campaign's own runs:
   //   definition: |mu_r(profile curvature) - mu_r(eq. 5)|, mu_r(profile) = mu_s_profile /
   //               mu0_profile (both estimates from the same windows; README "error budget");
