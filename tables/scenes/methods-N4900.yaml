@@ -19,7 +19,7 @@ base:
   sample_interval: 70
   placement: packed
 per_method:
-  pd: {profile_interval: 7}
+  pd: {profile_interval: 7, disc_wall: repulsive}   # the production's law from session 11
   sph: {wall_clearance: 0.5, solid_boundary: no-slip}
 output_directory: ..
 fit:

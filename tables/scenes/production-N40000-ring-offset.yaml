@@ -18,6 +18,7 @@ base:
   profile_interval: 20     # the profile every 20 steps (0.15 model time, as 10 at N = 1e4)
   placement: packed
   ring_offset: -0.5
+  disc_wall: repulsive    # session 11: as the production (tables/README.md "Session 11")
 output_directory: ..
 fit:
   bootstrap_samples: 200

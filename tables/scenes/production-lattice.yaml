@@ -15,6 +15,7 @@ base:
   sample_interval: 100     # steps between samples of the series (1.5 model time; tau_int >= 300): see tables/README.md "Session 9"
   profile_interval: 10     # the profile every 10 steps: its noise is the bins' fast thermal noise (tables/README.md "Session 9")
   placement: lattice
+  disc_wall: repulsive    # session 11: as the production (tables/README.md "Session 11")
 output_directory: ..
 fit:
   bootstrap_samples: 200

@@ -16,6 +16,7 @@ base:
   profile_interval: 10     # the profile every 10 steps: its noise is the bins' fast thermal noise (tables/README.md "Session 9")
   placement: packed
   body_force: 1.29e-05
+  disc_wall: repulsive    # session 11: as the production (tables/README.md "Session 11")
 output_directory: ..
 fit:
   bootstrap_samples: 200

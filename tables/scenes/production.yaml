@@ -1,4 +1,5 @@
-# The production table of issue 12 (PD): N = 1e4 (100 x 100, R = L/20 = 4.9 a), c = 0, 0.05, ..., 0.6,
+# The production table of issue 12 (PD), from session 11 with disc_wall: repulsive (the paper's law, which holds
+# discs at the walls, is production-disc-wall-paper.yaml): N = 1e4 (100 x 100, R = L/20 = 4.9 a), c = 0, 0.05, ..., 0.6,
 # ten placements per c, every placement `packed` (random dense configurations by compression and
 # hard-disc Monte Carlo, libsuspension/src/rigid/README.md): one placement rule at every c, an
 # equilibrium hard-disc ensemble (random sequential addition is not one above c ~ 0.3), and ten
@@ -26,6 +27,8 @@ base:
   sample_interval: 100     # steps between samples of the series (1.5 model time; tau_int >= 300): see tables/README.md "Session 9"
   profile_interval: 10     # the profile every 10 steps: its noise is the bins' fast thermal noise (tables/README.md "Session 9")
   placement: packed
+  # the disc-wall law (tables/README.md "Session 11"): member-wall pairs by the disc-disc law, repulsive only
+  disc_wall: repulsive
 output_directory: ..
 fit:
   bootstrap_samples: 1000
@@ -41,3 +44,4 @@ fit:
   comparisons:
     lattice: [production-lattice]
     resolution_ring_offset: [production-N40000-ring-offset]
+    disc_wall: [production-disc-wall-paper]

@@ -13,7 +13,9 @@ mu_r_stderr is the campaign table's (the error of the mean over the accepted pla
 propagated); a row with fewer than 2 accepted runs has no placement spread and its stderr is the one
 run's own error, which understates the placement scatter: such rows are marked (accepted < 2) and
 left out of the agreement count. Each set's dilute limit (the CSV's last lines): mu_r - 1 = k x + b x^2
-fitted over its rows with x = c_eff <= 0.25, against the 2D Einstein coefficient k = 2 of a rigid disc.
+fitted over its rows with x = c_eff <= 0.25, against the 2D Einstein coefficient of a rigid disc, 2, times the
+shear weight <w> of discs spread evenly (eq. (5) weighs a disc by its height; the walls keep the centres out of the
+strips where that weight is largest): k = 2 <w> = 1.57.
 Files are written to a temporary name and renamed into place. Needs h5py and numpy.
 """
 import math
@@ -26,10 +28,13 @@ import h5py
 import numpy as np
 
 DILUTE_MAX = 0.25  # the rows of the dilute-limit fit: c_eff <= 0.25
+# <w> of disc centres spread evenly over [R_r + a, L - R_r - a] at N = 1e4 (R_r = L/20, a = L/100):
+# 4 (0.441)^2 + 3 (0.049)^2 (libsuspension/src/run/README.md "Where the discs are"); 0.75 at N = 2500
+EVEN_WEIGHT = 0.785
 
 
 def load(spec):
-    label, rest = spec.split("=", 1)
+    label, rest = spec.rsplit("=", 1)  # the label may hold "=" (N = 1e4), the path not
     path, method = rest.rsplit(":", 1)
     with h5py.File(path, "r") as f:
         t = f[f"/methods/{method}/table"]
@@ -113,7 +118,8 @@ def main():
             continue
         k, sk, b, sb, chi2, n, axis = fit
         lines.append(f"# {label}: dilute limit mu_r - 1 = k x + b x^2 over {n} rows with 0 < x = {axis} <= {DILUTE_MAX}: "
-                     f"k = {k:.3g} +- {sk:.2g} (2D Einstein: 2; z = {(k - 2) / sk:.2g}), b = {b:.3g} +- {sb:.2g}, "
+                     f"k = {k:.3g} +- {sk:.2g} (2D Einstein, discs spread evenly over the strip their centres can reach: "
+                     f"2 <w> = {2 * EVEN_WEIGHT:.3g}, z = {(k - 2 * EVEN_WEIGHT) / sk:.2g}), b = {b:.3g} +- {sb:.2g}, "
                      f"chi2/dof = {chi2:.3g}")
     write(out + ".csv", "\n".join(lines) + "\n")
     png = out + ".png"

@@ -17,12 +17,15 @@ bin="${1:?usage: run-campaigns.sh BINARY pd|sph}"
 lane="${2:?usage: run-campaigns.sh BINARY pd|sph}"
 tables="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 # The lanes share no campaign (each campaign holds its lock). The SPH lane's one campaign ends
-# long before the PD production, so it goes on with the PD resolution campaigns (the costliest:
-# one N = 4e4 run is ~8 N = 1e4 runs), so that both cores stay busy to the end.
+# long before the PD production, so it goes on with the paper-law PD campaign's last runs, the small
+# resolution and PD-against-SPH campaigns of session 11 (N = 2500, 4900) and the PD N = 4e4 campaigns
+# (the costliest: one N = 4e4 run is ~8 N = 1e4 runs), so that both cores stay busy to the end. A
+# finished campaign is a no-op when run again.
 case "$lane" in
   pd) campaigns=(production production-ring-offset production-shear-x0.5 production-shear-x2
                  production-lattice) ;;
-  sph) campaigns=(production-sph-no-slip production-N40000 production-N40000-ring-offset) ;;
+  sph) campaigns=(production-sph-no-slip production-disc-wall-paper methods-N2500 methods-N4900 resolution-pd-N2500
+                  production-N40000 production-N40000-ring-offset) ;;
   *) echo "run-campaigns.sh: lane '$lane' is not one of pd, sph" >&2; exit 2 ;;
 esac
 log="$tables/campaign-$lane.log"
