@@ -19,6 +19,9 @@
 // the bits of the potential-energy series (<= 1e-15 relative) of PD and of SPH with discs;
 // the trajectories, the other series, the profile and the final states are the bits of 46380e3
 // (checked by comparing result files of ac1b630 and the new build, PD and SPH, 1 and 2 threads).
+// Since issue 14 (session 11) U has its own checksum: the trajectory checksums (everything
+// else) and the energy checksums were recorded from 8f5a759, whose combined checksums were
+// those above.
 //
 // To record new values after a deliberate change of the physics:
 //   SUSPENSION_PRINT_CHECKSUMS=1 ./channel_engine_identity_tests
@@ -64,10 +67,12 @@ struct Checksum {
   }
 };
 
-void add_sample(Checksum& sum, const channel::Sample& s) {
-  for (double x : {s.time, s.v_av, s.kinetic_energy, s.potential_energy, s.temperature, s.momentum_x, s.momentum_y}) {
-    sum.add(x);
-  }
+// The potential energy goes to its own checksum: it is a diagnostic of the series that
+// no step reads, and its evaluation may change in the last bits (issue 14) while the
+// trajectory must not.
+void add_sample(Checksum& sum, Checksum& energy, const channel::Sample& s) {
+  for (double x : {s.time, s.v_av, s.kinetic_energy, s.temperature, s.momentum_x, s.momentum_y}) sum.add(x);
+  energy.add(s.potential_energy);
 }
 
 void add_state(Checksum& sum, const particles::ParticleArrays& p, const rigid::RigidDiscs* discs) {
@@ -114,18 +119,23 @@ const rigid::RigidDiscs* discs(const channel::Simulation& sim) {
 // Steps of the runs: PD at dt = 0.01 t*, SPH at its own dt; a few list rebuilds each.
 constexpr std::int64_t segment = 10, segments = 200;  // 2000 steps, a sample every 10
 
+struct Checksums {
+  std::uint64_t trajectory = 0, energy = 0;
+};
+
 // The run: 2000 steps, sampled every 10 (series and profile), a checkpoint at step 1000
-// read into a fresh simulation that finishes the run; the checksum covers the series, the
-// profile sums, the constants, the final state and a snapshot.
-std::uint64_t run_checksum(const std::string& method, double concentration, int threads) {
-  Checksum sum;
+// read into a fresh simulation that finishes the run; the trajectory checksum covers the
+// series but U, the profile sums, the constants, the final state and a snapshot, the
+// energy checksum the series of U.
+Checksums run_checksum(const std::string& method, double concentration, int threads) {
+  Checksum sum, energy;
   auto sim = build(method, concentration, threads);
   channel::ProfileBins bins;
   bins.length = sim->constants().length;
   bins.bins = 20;
   bins.count.assign(20, 0.0);
   bins.sum_vx = bins.sum_vx2 = bins.sum_thermal = bins.count;
-  add_sample(sum, sim->sample());
+  add_sample(sum, energy, sim->sample());
   const auto dir = std::filesystem::temp_directory_path() /
                    ("suspension-engine-identity-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
@@ -143,7 +153,7 @@ std::uint64_t run_checksum(const std::string& method, double concentration, int 
     }
     sim->advance(segment);
     sim->check_health();
-    add_sample(sum, sim->sample());
+    add_sample(sum, energy, sim->sample());
     sim->add_to_profile(bins);
   }
   std::filesystem::remove_all(dir);
@@ -166,36 +176,44 @@ std::uint64_t run_checksum(const std::string& method, double concentration, int 
   sum.add(snap.y);
   sum.add(snap.disc_angle);
   for (auto id : snap.id) sum.add(static_cast<std::int64_t>(id));
-  return sum.value;
+  return {sum.value, energy.value};
 }
 
 struct Case {
   const char* method;
   double concentration;
   int threads;
-  std::uint64_t expected;  // recorded from commit 46380e3 (U re-recorded by issue 14, above)
+  std::uint64_t trajectory;  // recorded from commit 46380e3 (without U: from 8f5a759, which had its bits)
+  std::uint64_t energy;      // the series of U (last recorded: issue 14, above)
 };
 
 class EngineIdentity : public ::testing::TestWithParam<Case> {};
 
 TEST_P(EngineIdentity, SameBitsAsBeforeTheEngine) {
   const Case& c = GetParam();
-  const std::uint64_t got = run_checksum(c.method, c.concentration, c.threads);
+  const Checksums got = run_checksum(c.method, c.concentration, c.threads);
   if (std::getenv("SUSPENSION_PRINT_CHECKSUMS")) {
-    std::printf("  {\"%s\", %.1f, %d, 0x%016" PRIx64 "ull},\n", c.method, c.concentration, c.threads, got);
+    std::printf("  {\"%s\", %.1f, %d, 0x%016" PRIx64 "ull, 0x%016" PRIx64 "ull},\n", c.method, c.concentration,
+                c.threads, got.trajectory, got.energy);
   }
 #if !defined(__x86_64__)
-  GTEST_SKIP() << "the recorded checksums are x86-64 bits (see the file comment); got " << got;
+  GTEST_SKIP() << "the recorded checksums are x86-64 bits (see the file comment); got " << got.trajectory;
 #endif
-  EXPECT_EQ(got, c.expected) << c.method << " c = " << c.concentration << ", " << c.threads
-                             << " threads: the state differs from commit 46380e3 (a change of the physics or "
-                                "of the order of a sum); if deliberate, record new values (file comment)";
+  EXPECT_EQ(got.trajectory, c.trajectory) << c.method << " c = " << c.concentration << ", " << c.threads
+                                          << " threads: the state differs from commit 46380e3 (a change of the "
+                                             "physics or of the order of a sum); if deliberate, record new values "
+                                             "(file comment)";
+  EXPECT_EQ(got.energy, c.energy) << c.method << " c = " << c.concentration << ", " << c.threads
+                                  << " threads: the series of the potential energy changed; if deliberate (its "
+                                     "evaluation or summation order), record the new energy value (file comment)";
 }
 
 // Two equal runs agree (the precondition of the comparison above; it would fail, e.g.,
 // with an uninitialised buffer).
 TEST(EngineIdentity, RepeatedRunIsIdentical) {
-  EXPECT_EQ(run_checksum("pd", 0.3, 2), run_checksum("pd", 0.3, 2));
+  const Checksums a = run_checksum("pd", 0.3, 2), b = run_checksum("pd", 0.3, 2);
+  EXPECT_EQ(a.trajectory, b.trajectory);
+  EXPECT_EQ(a.energy, b.energy);
 }
 
 // The one checkpoint reader (engine/state_file.hpp) checks every particle kind for both
@@ -230,10 +248,14 @@ TEST(EngineCheckpoint, AnInvalidParticleKindIsRejectedByPdAndSph) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Runs, EngineIdentity,
-                         ::testing::Values(Case{"pd", 0.0, 1, 0x0adb2cfafc35a0cbull}, Case{"pd", 0.0, 2, 0x635d6290a4607250ull},
-                                           Case{"pd", 0.3, 1, 0x97b2b129cd7b9dabull}, Case{"pd", 0.3, 2, 0x6a50709e1d9de804ull},
-                                           Case{"sph", 0.0, 1, 0x6f0035ad983bffd4ull}, Case{"sph", 0.0, 2, 0xa4ddb9acd310dc0aull},
-                                           Case{"sph", 0.3, 1, 0xd9e8469eb9e66b34ull}, Case{"sph", 0.3, 2, 0xe799d117885425bcull}),
+                         ::testing::Values(Case{"pd", 0.0, 1, 0x3c9ff1a1da3a573cull, 0x3e6d0948c56d6508ull},
+                                           Case{"pd", 0.0, 2, 0x761b8dff9fb164cbull, 0x4bde9ec3e9e291a4ull},
+                                           Case{"pd", 0.3, 1, 0x1b8a58baa69a9e94ull, 0x63da159399c43cdcull},
+                                           Case{"pd", 0.3, 2, 0xeb8ca7b56b4d73baull, 0x7e9ac02bee22fa4dull},
+                                           Case{"sph", 0.0, 1, 0x99a4d665d155d009ull, 0xfd1b1de846b2663aull},
+                                           Case{"sph", 0.0, 2, 0x1485d851fb1672f6ull, 0x4c730e9b1603be23ull},
+                                           Case{"sph", 0.3, 1, 0xaa21fa98912146d7ull, 0xaca3d96afe7769acull},
+                                           Case{"sph", 0.3, 2, 0xe8db89dea2af5f84ull, 0x0f8d5b330420b897ull}),
                          [](const ::testing::TestParamInfo<Case>& param_info) {
                            return std::string(param_info.param.method) + (param_info.param.concentration > 0 ? "_c03" : "_c0") +
                                   "_" + std::to_string(param_info.param.threads) + "threads";
