@@ -20,8 +20,10 @@
 // the trajectories, the other series, the profile and the final states are the bits of 46380e3
 // (checked by comparing result files of ac1b630 and the new build, PD and SPH, 1 and 2 threads).
 // Since issue 14 (session 11) U has its own checksum: the trajectory checksums (everything
-// else) and the energy checksums were recorded from 8f5a759, whose combined checksums were
-// those above.
+// else) were recorded from 8f5a759, whose combined checksums were those above, and PD's
+// energy checksums after its pair energies were summed by branch in lane sums (the same
+// pair energies, another order: <= 5.1e-14 relative in the series of bench/README
+// "Session 11"); SPH's are 8f5a759's.
 //
 // To record new values after a deliberate change of the physics:
 //   SUSPENSION_PRINT_CHECKSUMS=1 ./channel_engine_identity_tests
@@ -248,10 +250,10 @@ TEST(EngineCheckpoint, AnInvalidParticleKindIsRejectedByPdAndSph) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Runs, EngineIdentity,
-                         ::testing::Values(Case{"pd", 0.0, 1, 0x3c9ff1a1da3a573cull, 0x3e6d0948c56d6508ull},
-                                           Case{"pd", 0.0, 2, 0x761b8dff9fb164cbull, 0x4bde9ec3e9e291a4ull},
-                                           Case{"pd", 0.3, 1, 0x1b8a58baa69a9e94ull, 0x63da159399c43cdcull},
-                                           Case{"pd", 0.3, 2, 0xeb8ca7b56b4d73baull, 0x7e9ac02bee22fa4dull},
+                         ::testing::Values(Case{"pd", 0.0, 1, 0x3c9ff1a1da3a573cull, 0xdbf3dd40fbd25e2full},
+                                           Case{"pd", 0.0, 2, 0x761b8dff9fb164cbull, 0x018f65fcd70b182cull},
+                                           Case{"pd", 0.3, 1, 0x1b8a58baa69a9e94ull, 0x578b9d94b41c4ab0ull},
+                                           Case{"pd", 0.3, 2, 0xeb8ca7b56b4d73baull, 0xa6a8226f4f02c593ull},
                                            Case{"sph", 0.0, 1, 0x99a4d665d155d009ull, 0xfd1b1de846b2663aull},
                                            Case{"sph", 0.0, 2, 0x1485d851fb1672f6ull, 0x4c730e9b1603be23ull},
                                            Case{"sph", 0.3, 1, 0xaa21fa98912146d7ull, 0xaca3d96afe7769acull},

@@ -398,12 +398,24 @@ TEST(PairForces, PackedTeamLoopMatchesTheSoaLoop) {
 #endif
 }
 
+// |U| of a law, for the bound on a sum's rounding below.
+template <class Law>
+struct AbsoluteEnergy {
+  Law law;
+  double energy(double r2) const { return std::fabs(law.energy(r2)); }
+};
+
 // The potential energy summed by the pair loop of the step before a sample
-// (compute_packed_forces_team with PairEnergySums, issue 14) is pair_energy's total bit
-// for bit: the same r^2 of the same pairs, the same energy per pair (energy4 lane by lane
-// = energy), added in the same order. Exact equality is the claim (the series of a run
-// and the PD checksums of channel_engine_identity_tests rest on it). Pairs from 0.7 a to
-// beyond the cut-off (both branches of U, the skin), two classes, 1-3 chunks.
+// (compute_packed_forces_team with PairEnergySums, issue 14) is the separate pass
+// step_pair_energy bit for bit: the same r^2 of the same pairs, the same energy per pair
+// (each branch's energy4_inner / energy4_outer = energy), added in the same order (eq. 6
+// by branch in eight lane sums, the repulsive law one by one in list order:
+// pair_energy_sum). Exact equality is the claim (a sample's U is either one, PD's
+// potential_energy() is the separate pass). Against pair_energy (list order, one sum)
+// the lanes reorder the sum: the two differ by at most
+// pairs x 2^-52 x sum |U| (each of the <= pairs additions rounds by <= 2^-53 of a partial
+// sum, itself <= sum |U|; a factor 2 of margin). Pairs from 0.7 a to beyond the cut-off
+// (both branches of U, the skin), two classes, 1-3 chunks.
 TEST(PairEnergy, FusedWithTheForceLoopEqualsTheSeparatePassBitForBit) {
   const TwoLawLattice system(23, 0.15, 29);
   const auto& [spline, repulsive] = std::tie(system.spline, system.repulsive);
@@ -414,8 +426,18 @@ TEST(PairEnergy, FusedWithTheForceLoopEqualsTheSeparatePassBitForBit) {
   for (int chunks : {1, 2, 3}) {
     VerletList list = TwoLawLattice::empty_list();
     system.build(list, chunks);
-    const double separate = pair_energy(list, 0, c.box, c.x, c.y, spline, chunks) +
-                            pair_energy(list, 1, c.box, c.x, c.y, repulsive, chunks);
+    const double separate = step_pair_energy(list, 0, c.box, c.x, c.y, spline, chunks) +
+                            step_pair_energy(list, 1, c.box, c.x, c.y, repulsive, chunks);
+    const double list_order = pair_energy(list, 0, c.box, c.x, c.y, spline, chunks) +
+                              pair_energy(list, 1, c.box, c.x, c.y, repulsive, chunks);
+    const AbsoluteEnergy<std::decay_t<decltype(spline)>> spline_abs{spline};
+    const AbsoluteEnergy<std::decay_t<decltype(repulsive)>> repulsive_abs{repulsive};
+    const double magnitude = pair_energy(list, 0, c.box, c.x, c.y, spline_abs, chunks) +
+                             pair_energy(list, 1, c.box, c.x, c.y, repulsive_abs, chunks);
+    const auto pairs = static_cast<double>(list.pairs(0).pair_count() + list.pairs(1).pair_count());
+    EXPECT_NEAR(separate, list_order, pairs * 0x1.0p-52 * magnitude) << chunks << " chunks";
+    EXPECT_EQ(step_pair_energy(list, 1, c.box, c.x, c.y, repulsive, chunks),
+              pair_energy(list, 1, c.box, c.x, c.y, repulsive, chunks));  // one formula: list order
     PackedForces with, without;
     with.reset(n, chunks);
     without.reset(n, chunks);
@@ -443,6 +465,27 @@ TEST(PairEnergy, FusedWithTheForceLoopEqualsTheSeparatePassBitForBit) {
                             spline.energy(r2 * 1.2)};
     for (int m = 0; m < 4; ++m) {
       EXPECT_EQ(std::bit_cast<std::uint64_t>(e[m]), std::bit_cast<std::uint64_t>(want[m])) << "r/a = " << r / a;
+    }
+  }
+  // Each branch alone is energy() on its side of energy_branch2(), the inner one +0 beyond
+  // it, the outer one +0 beyond the cut-off; also at the doubles next to the split.
+  const double split = spline.energy_branch2();
+  EXPECT_NEAR(split, spline.params().b2, 1e-15 * split);
+  std::vector<double> probes = {std::nextafter(split, 0.0), split, std::nextafter(split, 1e300),
+                                std::nextafter(spline.cutoff2(), 0.0), spline.cutoff2(), 4.0 * spline.cutoff2()};
+  for (int k = 0; k < 400; ++k) probes.push_back(std::pow((0.7 + 1.5 * k / 400.0) * a, 2));
+  for (std::size_t k = 0; k < probes.size(); k += 4) {
+    Double4 r2 = {probes[0], probes[0], probes[0], probes[0]};
+    for (std::size_t m = 0; m < 4 && k + m < probes.size(); ++m) r2[m] = probes[k + m];
+    const Double4 inner = spline.energy4_inner(r2), outer = spline.energy4_outer(r2);
+    for (int m = 0; m < 4; ++m) {
+      const bool is_inner = r2[m] < split;
+      const double want = spline.energy(r2[m]);
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(is_inner ? inner[m] : outer[m]), std::bit_cast<std::uint64_t>(want))
+          << "r^2 = " << r2[m];
+      if (!is_inner) {
+        EXPECT_EQ(std::bit_cast<std::uint64_t>(inner[m]), std::bit_cast<std::uint64_t>(0.0)) << "r^2 = " << r2[m];
+      }
     }
   }
 }

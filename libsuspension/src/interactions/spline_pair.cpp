@@ -3,6 +3,7 @@
 #include <suspension/interactions/spline_pair.hpp>
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace suspension::interactions {
@@ -52,6 +53,13 @@ SplinePair::Params SplinePair::make(double distance, double force, double cutoff
   auto primitive_at = [&](double r2) { return SplinePair::primitive(p, p.a2 / r2, r2 / p.a2); };
   p.primitive_at_cutoff = primitive_at(p.cutoff2);
   p.energy_at_b = 0.5 * (p.primitive_at_cutoff - primitive_at(p.b2));
+  // energy() takes the spline branch where fl(r^2 / a^2) >= tau_b, a rounded quotient that
+  // grows monotonically with r^2: the branch is r^2 >= the least such double, found by
+  // stepping from b^2 (within an ulp or two of it).
+  double t = p.b2;
+  while (!(t / p.a2 >= p.tau_b)) t = std::nextafter(t, std::numeric_limits<double>::infinity());
+  while (std::nextafter(t, 0.0) / p.a2 >= p.tau_b) t = std::nextafter(t, 0.0);
+  p.spline_branch2 = t;
   return p;
 }
 

@@ -106,6 +106,7 @@ class SplinePair {
     double primitive_at_cutoff = 0;  // P(tau_c), a constant of every U(r) on the spline branch
     double half_fa = 0.5, fa = 1;  // f a / 2, f a
     double b3 = 1, b6 = 1;         // tau_b^-3, tau_b^-6
+    double spline_branch2 = 1;     // the least r^2 with r^2 / a^2 >= tau_b: energy's spline branch is r^2 >= this
   };
   // a > 0, f > 0, cutoff_ratio > (13/7)^(1/6).
   static Params make(double distance, double force, double cutoff_ratio = 2.1);
@@ -145,11 +146,29 @@ class SplinePair {
     poly = poly * s + p.power[1];
     return poly * s + (p.tau_coefficient * tau + p.log_coefficient * detail::log_positive(tau));
   }
-  // energy() of four distances (particles::ordered_energy_sum looks for this name).
+  // energy() of four distances.
   template <class V>
     requires std::same_as<V, particles::Double4>
   [[gnu::always_inline]] V energy4(V r2) const noexcept {
     return energy(r2);
+  }
+  // The two branches of energy() alone, for a sum that sorts its pairs by branch
+  // (particles::pair_energy_sum looks for these names): energy4_inner is the k = 1 branch
+  // for r^2 < energy_branch2() and +0 beyond; energy4_outer the spline branch for r^2 <
+  // a_cut^2 and +0 beyond. On its side of energy_branch2() each is energy() bit for bit
+  // (the same operations).
+  double energy_branch2() const noexcept { return p_.spline_branch2; }
+  template <class V>
+    requires std::same_as<V, particles::Double4>
+  [[gnu::always_inline]] V energy4_inner(V r2) const noexcept {
+    const V s = p_.a2 / r2;
+    return detail::pick(r2 < p_.spline_branch2, inner_energy(s), V{});
+  }
+  template <class V>
+    requires std::same_as<V, particles::Double4>
+  [[gnu::always_inline]] V energy4_outer(V r2) const noexcept {
+    const V s = p_.a2 / r2, tau = r2 / p_.a2;
+    return detail::pick(r2 < p_.cutoff2, outer_energy(s, tau), V{});
   }
 
   // clamp(x, 0, 1) = (|x| - |x - 1| + 1)/2 without a branch (fabs is a bit mask): about
@@ -165,16 +184,26 @@ class SplinePair {
   [[gnu::always_inline]] static Real square(Real x) noexcept { return x * x; }
 
  private:
+  // U on the spline branch from s = a^2/r^2 and tau = r^2/a^2.
+  template <class Real>
+  [[gnu::always_inline]] Real outer_energy(Real s, Real tau) const noexcept {
+    return p_.half_fa * (p_.primitive_at_cutoff - primitive(p_, s, tau));
+  }
+  // U on the k = 1 branch from s: (1/2) int_tau^tau_b (t^-7 - t^-4) dt + U(b)
+  // = (t^-6 - tb^-6)/12 - (t^-3 - tb^-3)/6 + U(b).
+  template <class Real>
+  [[gnu::always_inline]] Real inner_energy(Real s) const noexcept {
+    const Real s3 = s * s * s;
+    return p_.fa * (p_.energy_at_b + (s3 * s3 - p_.b6) * (1.0 / 12.0) - (s3 - p_.b3) * (1.0 / 6.0));
+  }
   Params p_;
 };
 
 template <class Real>
 [[gnu::always_inline]] inline Real SplinePair::energy(Real r2) const noexcept {
   const Real s = p_.a2 / r2, tau = r2 / p_.a2;
-  const Real outer = p_.half_fa * (p_.primitive_at_cutoff - primitive(p_, s, tau));
-  // k = 1 on [tau, tau_b]: (1/2) int (t^-7 - t^-4) dt = (t^-6 - tb^-6)/12 - (t^-3 - tb^-3)/6.
-  const Real s3 = s * s * s;
-  const Real inner = p_.fa * (p_.energy_at_b + (s3 * s3 - p_.b6) * (1.0 / 12.0) - (s3 - p_.b3) * (1.0 / 6.0));
+  const Real outer = outer_energy(s, tau);
+  const Real inner = inner_energy(s);
   const Real zero{};
   return detail::pick(r2 < p_.cutoff2, detail::pick(tau >= p_.tau_b, outer, inner), zero);
 }

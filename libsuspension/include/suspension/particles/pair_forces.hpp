@@ -21,6 +21,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <concepts>
 #include <cstddef>
 #include <type_traits>
 #include <vector>
@@ -223,11 +224,12 @@ class PackedForces {
 
 // The potential energy of the pairs of a force evaluation (the step before a sample):
 // the pair loop stores r^2 of every listed pair within the cut-off, in list order, into
-// its chunk's buffer; the energies are then evaluated over that contiguous buffer and
-// summed one by one in list order. That is the order of pair_energy (per chunk, then the
-// chunks in order), and the r^2 are the same numbers (the packed minimum image adds or
-// subtracts exactly what minimum_image does), so the total has pair_energy's bits; what
-// is saved is pair_energy's second walk over the list and its unpredictable branches.
+// its chunk's buffer (a law with two branches, eq. 6: into one buffer per branch); the
+// energies are then evaluated over the contiguous buffers and summed (pair_energy_sum),
+// per chunk, then the chunks in order. step_pair_energy, the separate pass, collects the
+// same r^2 (the packed minimum image adds or subtracts exactly what minimum_image does)
+// and sums them the same way, so the two have the same bits; what is saved is the second
+// walk over the list and its unpredictable branches.
 class PairEnergySums {
  public:
   // Size for `classes` pair classes and `chunks` chunks.
@@ -235,16 +237,15 @@ class PairEnergySums {
     classes_ = classes;
     chunks_ = chunks < 1 ? 1 : chunks;
     r2_.resize(static_cast<std::size_t>(chunks_));
+    outer_r2_.resize(static_cast<std::size_t>(chunks_));
     partial_.assign(static_cast<std::size_t>(classes_ * chunks_), 0.0);
   }
   int classes() const { return classes_; }
   int chunks() const { return chunks_; }
-  // Chunk t's r^2 buffer, with room for `pairs` values and a 4-value tail.
-  double* r2(int t, std::size_t pairs) {
-    auto& b = r2_[static_cast<std::size_t>(t)];
-    if (b.size() < pairs + 4) b.resize(pairs + 4);
-    return b.data();
-  }
+  // Chunk t's r^2 buffers (all pairs, or a two-branch law's inner branch; its outer
+  // branch), with room for `pairs` values and an 8-value tail (pair_energy_sum).
+  double* r2(int t, std::size_t pairs) { return sized(r2_[static_cast<std::size_t>(t)], pairs); }
+  double* outer_r2(int t, std::size_t pairs) { return sized(outer_r2_[static_cast<std::size_t>(t)], pairs); }
   double& partial(int pair_class, int t) { return partial_[static_cast<std::size_t>(pair_class * chunks_ + t)]; }
   // The sum over the classes of (the sum over the chunks in order): pair_energy's order.
   double total() const {
@@ -258,36 +259,60 @@ class PairEnergySums {
   }
 
  private:
+  static double* sized(std::vector<double>& b, std::size_t pairs) {
+    if (b.size() < pairs + 8) b.resize(pairs + 8);
+    return b.data();
+  }
   int classes_ = 1, chunks_ = 1;
-  std::vector<std::vector<double>> r2_;
+  std::vector<std::vector<double>> r2_, outer_r2_;
   std::vector<double> partial_;
 };
 
-// Sum of pair.energy over r2[0..count) in order (every r2 within the cut-off). With an
-// evaluator's `energy4` (the same IEEE operations per lane as energy(), no FMA in either
-// build) four at a time, then added one by one: the same bits as the scalar sum.
+// A pair law whose energy has two branches, evaluated four pairs at a time each
+// (interactions::SplinePair, eq. 6: the k = 1 branch and the spline branch).
 template <class Evaluator>
-[[gnu::always_inline]] inline double ordered_energy_sum(const Evaluator& pair, double* r2, std::size_t count) {
-  double sum = 0.0;
-  if constexpr (requires(const Evaluator& e, Double4 v) { e.energy4(v); }) {
-    if (count == 0) return 0.0;
-    for (std::size_t m = count; m % 4 != 0; ++m) r2[m] = r2[0];  // a valid distance in the unused lanes
-    std::size_t k = 0;
-    for (; k + 4 <= count; k += 4) {
-      const Double4 e = pair.energy4(Double4{r2[k], r2[k + 1], r2[k + 2], r2[k + 3]});
-      sum += e[0];
-      sum += e[1];
-      sum += e[2];
-      sum += e[3];
+concept TwoBranchEnergy = requires(const Evaluator& e, Double4 v) {
+  e.energy4_inner(v);
+  e.energy4_outer(v);
+  { e.energy_branch2() } -> std::convertible_to<double>;
+};
+
+// The sum of the energies of the pairs within the cut-off whose r^2 are in the buffers,
+// in a fixed order given the buffers (each has room for 8 more values).
+// A two-branch law: `inner` holds the pairs with r^2 < energy_branch2(), `outer` the rest,
+// each in list order; each branch's own formula (not both, picked per lane, as energy()
+// does) over its buffer eight at a time into eight lane sums (value k of a buffer into
+// lane k mod 8, the inner buffer first; the tails padded with 4 cut-off^2, where both
+// branches give +0), combined as (lanes 0-3 + lanes 4-7), then (0 + 1) + (2 + 3). Issue 14:
+// half the work of evaluating both branches for every pair, and no chain of one add per
+// pair (~4 cycles a pair) as in a single running sum.
+// Any other law: `inner` holds all pairs (outer unused), summed one by one in list order
+// (pair_energy's order).
+template <class Evaluator>
+[[gnu::always_inline]] inline double pair_energy_sum(const Evaluator& pair, double* inner, std::size_t inner_count,
+                                                     double* outer, std::size_t outer_count) {
+  if constexpr (TwoBranchEnergy<Evaluator>) {
+    const double far2 = 4.0 * pair.cutoff2();
+    for (std::size_t m = inner_count; m % 8 != 0; ++m) inner[m] = far2;
+    for (std::size_t m = outer_count; m % 8 != 0; ++m) outer[m] = far2;
+    Double4 low = {0.0, 0.0, 0.0, 0.0}, high = low;
+    for (std::size_t k = 0; k < inner_count; k += 8) {
+      low += pair.energy4_inner(Double4{inner[k], inner[k + 1], inner[k + 2], inner[k + 3]});
+      high += pair.energy4_inner(Double4{inner[k + 4], inner[k + 5], inner[k + 6], inner[k + 7]});
     }
-    if (k < count) {
-      const Double4 e = pair.energy4(Double4{r2[k], r2[k + 1], r2[k + 2], r2[k + 3]});
-      for (std::size_t m = 0; k + m < count; ++m) sum += e[m];
+    for (std::size_t k = 0; k < outer_count; k += 8) {
+      low += pair.energy4_outer(Double4{outer[k], outer[k + 1], outer[k + 2], outer[k + 3]});
+      high += pair.energy4_outer(Double4{outer[k + 4], outer[k + 5], outer[k + 6], outer[k + 7]});
     }
+    const Double4 lanes = low + high;
+    return (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]);
   } else {
-    for (std::size_t k = 0; k < count; ++k) sum += pair.energy(r2[k]);
+    (void)outer;
+    (void)outer_count;
+    double sum = 0.0;
+    for (std::size_t k = 0; k < inner_count; ++k) sum += pair.energy(inner[k]);
+    return sum;
   }
-  return sum;
 }
 
 // Rows [first, last), four pairs of a row per evaluation (Double4 lanes; the evaluator's
@@ -296,11 +321,13 @@ template <class Evaluator>
 // replaced by 4 cut-off^2, where every evaluator is exactly 0. The four lanes are summed
 // separately and combined as (0 + 1) + (2 + 3): the order is fixed by the list alone.
 //
-// With `energy` set (the step before a sample), r^2 of every pair within energy_cutoff2
-// (pair_energy's test: the list's cut-off) is also appended to energy->r2 in list order
-// and the chunk's energy sum stored in *energy_sum (PairEnergySums).
+// With `energy` set (the step before a sample), r^2 of every pair within energy.cutoff2
+// (pair_energy's test: the list's cut-off) is also appended in list order to energy.r2 (a
+// two-branch law: to energy.r2 or energy.outer_r2 by branch) and the chunk's energy sum
+// stored in *energy.sum (PairEnergySums, pair_energy_sum).
 struct PairEnergyOut {
   double* r2 = nullptr;       // room for the chunk's pairs (PairEnergySums::r2)
+  double* outer_r2 = nullptr; // a two-branch law's outer branch (PairEnergySums::outer_r2)
   double cutoff2 = 0.0;       // the list's cut-off^2
   double* sum = nullptr;      // the chunk's energy of this class
 };
@@ -309,9 +336,34 @@ template <class Evaluator, bool with_energy = false>
 [[gnu::always_inline]] inline void packed_rows4(const PairList& pl, std::size_t first, std::size_t last,
                                                 const ChannelBox& box, const double* xy, const Evaluator& pair,
                                                 double* f, const PairEnergyOut energy = {}) {
-  [[maybe_unused]] std::size_t stored = 0;  // r^2 values within the cut-off so far
+  [[maybe_unused]] std::size_t stored = 0, stored_outer = 0;  // r^2 values within the cut-off so far
   [[maybe_unused]] double* const r2_out = energy.r2;
+  [[maybe_unused]] double* const outer_out = energy.outer_r2;
   [[maybe_unused]] const double energy_cut2 = energy.cutoff2;
+  [[maybe_unused]] double branch2 = 0.0;  // a two-branch law: r^2 below -> energy.r2, else energy.outer_r2
+  if constexpr (TwoBranchEnergy<Evaluator>) branch2 = pair.energy_branch2();
+  [[maybe_unused]] const Double4 cut4 = {energy_cut2, energy_cut2, energy_cut2, energy_cut2};
+  [[maybe_unused]] const Double4 branch4 = {branch2, branch2, branch2, branch2};
+  // Branch-free compaction of lanes 0 .. lanes-1: every r^2 is stored, a count advances
+  // only for a pair within the cut-off (and on its branch), by the lane's compare mask
+  // (0 or -1) rather than a bool (which GCC turns into branches).
+  [[maybe_unused]] auto keep = [&](const Double4 r2, std::size_t lanes) {
+    const Mask4 within = r2 < cut4;
+    if constexpr (TwoBranchEnergy<Evaluator>) {
+      const Mask4 inner = within & (r2 < branch4), outer = within & ~(r2 < branch4);
+      for (std::size_t m = 0; m < lanes; ++m) {
+        r2_out[stored] = r2[m];
+        outer_out[stored_outer] = r2[m];
+        stored -= static_cast<std::size_t>(inner[m]);
+        stored_outer -= static_cast<std::size_t>(outer[m]);
+      }
+    } else {
+      for (std::size_t m = 0; m < lanes; ++m) {
+        r2_out[stored] = r2[m];
+        stored -= static_cast<std::size_t>(within[m]);
+      }
+    }
+  };
   const std::size_t* offsets = pl.offsets.data();
   const std::int32_t* neighbours = pl.neighbours.data();
   const Double4 length = {box.length, box.length, box.length, box.length};
@@ -334,13 +386,7 @@ template <class Evaluator, bool with_energy = false>
       dx = dx - select(dx > half, length) + select(dx < minus_half, length);  // minimum image
       const Double4 dy = yi4 - Double4{xy[2 * j0 + 1], xy[2 * j1 + 1], xy[2 * j2 + 1], xy[2 * j3 + 1]};
       const Double4 r2 = dx * dx + dy * dy;
-      if constexpr (with_energy) {
-        // Branch-free compaction: every r^2 is stored, the count advances only within the cut-off.
-        for (int m = 0; m < 4; ++m) {
-          r2_out[stored] = r2[m];
-          stored += r2[m] < energy_cut2 ? 1 : 0;
-        }
-      }
+      if constexpr (with_energy) keep(r2, 4);
       const Double4 s = pair.force_over_r(r2);
       const Double4 gx = s * dx, gy = s * dy;
       sum_x += gx;
@@ -365,12 +411,7 @@ template <class Evaluator, bool with_energy = false>
       dx = dx - select(dx > half, length) + select(dx < minus_half, length);
       const Double4 dy = yi4 - Double4{xy[2 * j0 + 1], xy[2 * j1 + 1], xy[2 * j2 + 1], yi};
       const Double4 r2 = select(used, dx * dx + dy * dy) + select(~used, far);
-      if constexpr (with_energy) {
-        for (std::size_t q = 0; q < m; ++q) {
-          r2_out[stored] = r2[q];
-          stored += r2[q] < energy_cut2 ? 1 : 0;
-        }
-      }
+      if constexpr (with_energy) keep(r2, m);
       const Double4 s = pair.force_over_r(r2);
       const Double4 gx = s * dx, gy = s * dy;  // 0 in the unused lanes (dx = dy = 0)
       sum_x += gx;
@@ -389,7 +430,7 @@ template <class Evaluator, bool with_energy = false>
     f[2 * i] += (sum_x[0] + sum_x[1]) + (sum_x[2] + sum_x[3]);
     f[2 * i + 1] += (sum_y[0] + sum_y[1]) + (sum_y[2] + sum_y[3]);
   }
-  if constexpr (with_energy) *energy.sum = ordered_energy_sum(pair, r2_out, stored);
+  if constexpr (with_energy) *energy.sum = pair_energy_sum(pair, r2_out, stored, outer_out, stored_outer);
 }
 
 // The same loop compiled twice, chosen at run time: with AVX2 (one 4-lane register per
@@ -449,8 +490,10 @@ void compute_packed_forces_team(const VerletList& list, const ChannelBox& box, c
     auto with_energy = [&](const PairList& pl, int pair_class, const auto& law) {
       const auto [first, last] = pl.chunk(t, chunks);
       const std::size_t pairs = first < last ? pl.offsets[last] - pl.offsets[first] : 0;
-      const PairEnergyOut out{energy->r2(t, pairs), cutoff2, &energy->partial(pair_class, t)};
-      add_chunk_forces_packed<std::decay_t<decltype(law)>, true>(pl, t, chunks, box, xy, law, f, out);
+      using Law = std::decay_t<decltype(law)>;
+      double* outer = TwoBranchEnergy<Law> ? energy->outer_r2(t, pairs) : nullptr;
+      const PairEnergyOut out{energy->r2(t, pairs), outer, cutoff2, &energy->partial(pair_class, t)};
+      add_chunk_forces_packed<Law, true>(pl, t, chunks, box, xy, law, f, out);
     };
     ((with_energy(list.pairs(k), k, laws), ++k), ...);
   });
@@ -517,6 +560,51 @@ double pair_energy(const VerletList& list, int pair_class, const ChannelBox& box
   double total = 0.0;
   for (double p : partial) total += p;
   return total;
+}
+
+// The separate pass with the bits of the force loop's energy (compute_packed_forces_team
+// with PairEnergySums): per chunk the r^2 of the listed pairs within the cut-off in list
+// order (a two-branch law: per branch), summed by pair_energy_sum, the chunks added in
+// order. For a law with one formula that is pair_energy's sum.
+template <class Evaluator>
+double step_pair_energy(const VerletList& list, int pair_class, const ChannelBox& box, const std::vector<double>& x,
+                        const std::vector<double>& y, const Evaluator& pair, int chunks) {
+  if constexpr (!TwoBranchEnergy<Evaluator>) {
+    return pair_energy(list, pair_class, box, x, y, pair, chunks);
+  } else {
+    const PairList& pl = list.pairs(pair_class);
+    if (pl.pair_count() == 0) return 0.0;
+    if (chunks < 1) chunks = 1;
+    std::vector<double> partial(static_cast<std::size_t>(chunks), 0.0);
+    const double cutoff2 = list.cutoff() * list.cutoff();
+    const double branch2 = pair.energy_branch2();
+#pragma omp parallel num_threads(chunks) if (chunks > 1)
+    {
+      std::vector<double> inner, outer;
+      for (int t = omp_get_thread_num(); t < chunks; t += omp_get_num_threads()) {
+        const auto [first, last] = pl.chunk(t, chunks);
+        inner.clear();
+        outer.clear();
+        for (std::size_t i = first; i < last; ++i) {
+          for (std::size_t k = pl.offsets[i]; k < pl.offsets[i + 1]; ++k) {
+            const auto j = static_cast<std::size_t>(pl.neighbours[k]);
+            const double dx = box.minimum_image(x[i] - x[j]);
+            const double dy = y[i] - y[j];
+            const double r2 = dx * dx + dy * dy;
+            if (r2 < cutoff2) (r2 < branch2 ? inner : outer).push_back(r2);
+          }
+        }
+        const std::size_t inner_count = inner.size(), outer_count = outer.size();
+        inner.resize(inner_count + 8);
+        outer.resize(outer_count + 8);
+        partial[static_cast<std::size_t>(t)] =
+            pair_energy_sum(pair, inner.data(), inner_count, outer.data(), outer_count);
+      }
+    }
+    double total = 0.0;
+    for (double p : partial) total += p;
+    return total;
+  }
 }
 
 }  // namespace suspension::particles

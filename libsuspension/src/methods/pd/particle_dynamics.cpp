@@ -366,8 +366,11 @@ void ParticleDynamics::keep_fluid_if(const std::function<bool(double, double)>& 
 
 double ParticleDynamics::potential_energy() const {
   const auto& p = system_.particles;
-  double e = particles::pair_energy(system_.list, 0, system_.box, p.x, p.y, fluid_law_, thread_count(params_));
-  if (system_.discs) e += particles::pair_energy(system_.list, 1, system_.box, p.x, p.y, contact_law_, thread_count(params_));
+  // In the order of the step's energy sum (step_pair_energy), so that both give the same bits.
+  double e = particles::step_pair_energy(system_.list, 0, system_.box, p.x, p.y, fluid_law_, thread_count(params_));
+  if (system_.discs) {
+    e += particles::step_pair_energy(system_.list, 1, system_.box, p.x, p.y, contact_law_, thread_count(params_));
+  }
   return e;
 }
 
