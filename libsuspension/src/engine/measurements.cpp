@@ -81,11 +81,32 @@ void add_to_profile(const ChannelSystem& s, channel::ProfileBins& bins) {
     unbias[b] = count[b] > 1 ? count[b] / (count[b] - 1.0) : 0.0;
   }
   const double half_mass = 0.5 * s.scale.mass;
+  if (bins.length != length || bins.bins != nb) {  // other bins than the first pass's: ProfileBins::add bins anew
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.kind[i] != Kind::fluid) continue;
+      const auto b = static_cast<std::size_t>(bin[i]);
+      const double ex = p.vx[i] - mean_x[b], ey = p.vy[i] - mean_y[b];
+      bins.add(p.y[i], p.vx[i], half_mass * (ex * ex + ey * ey) * unbias[b]);
+    }
+    return;
+  }
+  // The same L and bin count: ProfileBins::add's bin of y (floor(y / L bins), the edge bin
+  // for a y outside [0, L]) is the first pass's, so its sums are added here directly, in
+  // the same order (the same bits without its division and call per particle).
+  bins.size_on_first_use();
+  double* count_out = bins.count.data();
+  double* vx_out = bins.sum_vx.data();
+  double* vx2_out = bins.sum_vx2.data();
+  double* thermal_out = bins.sum_thermal.data();
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != Kind::fluid) continue;
     const auto b = static_cast<std::size_t>(bin[i]);
-    const double ex = p.vx[i] - mean_x[b], ey = p.vy[i] - mean_y[b];
-    bins.add(p.y[i], p.vx[i], half_mass * (ex * ex + ey * ey) * unbias[b]);
+    const double vx = p.vx[i];
+    const double ex = vx - mean_x[b], ey = p.vy[i] - mean_y[b];
+    count_out[b] += 1;
+    vx_out[b] += vx;
+    vx2_out[b] += vx * vx;
+    thermal_out[b] += half_mass * (ex * ex + ey * ey) * unbias[b];
   }
 }
 

@@ -44,6 +44,7 @@ struct ProfileBins {
   int bins = 50;
   std::vector<double> count, sum_vx, sum_vx2, sum_thermal;  // sizes = bins
   void add(double y, double vx, double thermal_kinetic);   // thermal = 0.5 m |v - <v>(y)|^2 approx
+  void size_on_first_use();  // default-constructed bins: the four arrays sized to `bins` (add does it too)
 };
 
 // What eq. (5) needs, constant over a run: mu_s = rho_s g L^2 / (12 v_av).
