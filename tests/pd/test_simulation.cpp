@@ -10,6 +10,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
+#include <limits>
 #include <numbers>
 
 using namespace suspension;
@@ -321,6 +323,49 @@ TEST(PdSimulation, ConcentrationPointSixLatticeRunsWithoutOverlap) {
     closest = std::min(closest, rigid::minimum_centre_distance(sim.box(), sim.discs()->x, sim.discs()->y));
   }
   EXPECT_GT(closest, 2 * radius);
+}
+
+// The health check's one-pass test of a healthy state (engine::check_fluid, issue 14)
+// must let through exactly what the per-particle checks let through: each fault of a
+// single fluid particle is still reported with its message, and a wall particle's state
+// is still not checked.
+TEST(PdSimulation, HealthCheckReportsEachFaultOfOneFluidParticle) {
+  pd::Parameters p;
+  p.fluid_particles = 900;
+  pd::ParticleDynamics sim(p);
+  sim.advance(2);
+  ASSERT_NO_THROW(sim.check_health());
+  const double vs = sim.derived().sound_speed, length = sim.derived().length;
+  std::size_t fluid = 0, wall = 0;
+  while (sim.particles().kind[fluid] != Kind::fluid) ++fluid;
+  while (sim.particles().kind[wall] == Kind::fluid) ++wall;
+  struct Fault {
+    const char* what;
+    std::function<void(particles::ParticleArrays&)> apply;
+  };
+  const std::vector<Fault> faults = {
+      {"non-finite", [&](particles::ParticleArrays& q) { q.x[fluid] = std::numeric_limits<double>::infinity(); }},
+      {"non-finite", [&](particles::ParticleArrays& q) { q.y[fluid] = std::nan(""); }},
+      {"non-finite", [&](particles::ParticleArrays& q) { q.vy[fluid] = std::nan(""); }},
+      {"moves at", [&](particles::ParticleArrays& q) { q.vx[fluid] = 5.01 * vs; }},
+      {"left the channel", [&](particles::ParticleArrays& q) { q.y[fluid] = 1.5 * length; }},
+      {"left the channel", [&](particles::ParticleArrays& q) { q.y[fluid] = -0.5 * length; }}};
+  for (const auto& fault : faults) {
+    const auto saved = sim.particles();
+    fault.apply(sim.mutable_particles());
+    try {
+      sim.check_health();
+      ADD_FAILURE() << fault.what << ": not detected";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(fault.what), std::string::npos) << e.what();
+    }
+    sim.mutable_particles() = saved;
+  }
+  sim.mutable_particles().vx[fluid] = 4.99 * vs;  // below the limit: healthy
+  sim.mutable_particles().vy[fluid] = 0.0;
+  EXPECT_NO_THROW(sim.check_health());
+  sim.mutable_particles().vx[wall] = std::nan("");  // a wall particle is not integrated: not checked
+  EXPECT_NO_THROW(sim.check_health());
 }
 
 TEST(PdSimulation, BlowUpsAreDetectedNamingTheStep) {
