@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 
@@ -26,38 +27,52 @@ double hashed_uniform(std::uint64_t k) {
 
 // Nearest disc centre within `reach` of a point: discs binned in square cells of side
 // >= reach (periodic in x), so the 3 x 3 neighbourhood holds every disc within reach.
+// Each cell keeps the discs of its neighbourhood in one list (built once per
+// measurement), so a point scans one contiguous list; the nearest squared distance is a
+// minimum of the same numbers in any order (issue 14: ~50 000 points per measurement).
 class DiscCells {
  public:
   DiscCells(const std::vector<double>& x, const std::vector<double>& y, double length, double reach)
-      : x_(x), y_(y), length_(length), reach2_(reach * reach) {
+      : x_(x), y_(y), length_(length), half_(0.5 * length), reach2_(reach * reach) {
     cells_ = std::max(1, static_cast<int>(std::floor(length / reach)));
     if (cells_ < 3) cells_ = 1;  // too few cells: every point checks every disc
     side_ = length / cells_;
-    bins_.assign(static_cast<std::size_t>(cells_ * cells_), {});
-    for (std::size_t n = 0; n < x.size(); ++n) bins_[cell_of(x[n], y[n])].push_back(n);
+    const auto cells = static_cast<std::size_t>(cells_ * cells_);
+    std::vector<std::vector<std::uint32_t>> bins(cells);
+    for (std::size_t n = 0; n < x.size(); ++n) bins[cell_of(x[n], y[n])].push_back(static_cast<std::uint32_t>(n));
+    start_.assign(cells + 1, 0);
+    for (int cy = 0; cy < cells_; ++cy) {
+      for (int cx = 0; cx < cells_; ++cx) {
+        auto add = [&](const std::vector<std::uint32_t>& bin) { near_.insert(near_.end(), bin.begin(), bin.end()); };
+        if (cells_ == 1) {
+          add(bins[0]);
+        } else {
+          for (int j = std::max(0, cy - 1); j <= std::min(cells_ - 1, cy + 1); ++j) {
+            for (int i = cx - 1; i <= cx + 1; ++i) add(bins[static_cast<std::size_t>(j * cells_ + (i + cells_) % cells_)]);
+          }
+        }
+        start_[static_cast<std::size_t>(cy * cells_ + cx) + 1] = near_.size();
+      }
+    }
   }
   // Squared distance to the nearest disc within reach, or +inf.
   double nearest2(double px, double py) const {
     double best = std::numeric_limits<double>::infinity();
-    auto scan = [&](const std::vector<std::size_t>& bin) {
-      for (std::size_t n : bin) {
-        double dx = px - x_[n];
-        dx -= length_ * std::round(dx / length_);  // minimum image along x
-        const double dy = py - y_[n];
-        const double d2 = dx * dx + dy * dy;
-        if (d2 < best) best = d2;
+    const std::size_t cell = cells_ == 1 ? 0 : cell_of(px, py);
+    for (std::size_t k = start_[cell]; k < start_[cell + 1]; ++k) {
+      const std::size_t n = near_[k];
+      double dx = px - x_[n];
+      if (cells_ == 1) {
+        dx -= length_ * nearest_integer(dx / length_);  // minimum image along x
+      } else {
+        // The same image without the division: it differs from the line above only for
+        // |dx| within an ulp of L/2, where both images lie >= L/2 >= 1.5 reach away (L >= 3
+        // cells of side >= reach), beyond reach either way: the result is the same.
+        dx = dx > half_ ? dx - length_ : dx < -half_ ? dx + length_ : dx;
       }
-    };
-    if (cells_ == 1) {
-      scan(bins_[0]);
-    } else {
-      const int cx = column(px), cy = row(py);
-      for (int j = std::max(0, cy - 1); j <= std::min(cells_ - 1, cy + 1); ++j) {
-        for (int i = cx - 1; i <= cx + 1; ++i) {
-          const int ii = (i + cells_) % cells_;
-          scan(bins_[static_cast<std::size_t>(j * cells_ + ii)]);
-        }
-      }
+      const double dy = py - y_[n];
+      const double d2 = dx * dx + dy * dy;
+      if (d2 < best) best = d2;
     }
     return best < reach2_ ? best : std::numeric_limits<double>::infinity();
   }
@@ -71,12 +86,19 @@ class DiscCells {
   std::size_t cell_of(double px, double py) const {
     return static_cast<std::size_t>(row(py) * cells_ + column(px));
   }
+  // std::round(q) (halves away from zero) without a libm call for |q| < 1.5, the case of
+  // wrapped positions (|q| < 1); std::round beyond.
+  static double nearest_integer(double q) {
+    if (!(std::fabs(q) < 1.5)) return std::round(q);
+    return static_cast<double>(static_cast<int>(q >= 0.5) - static_cast<int>(q <= -0.5));
+  }
   const std::vector<double>& x_;
   const std::vector<double>& y_;
-  double length_, reach2_;
+  double length_, half_, reach2_;
   int cells_ = 1;
   double side_ = 1;
-  std::vector<std::vector<std::size_t>> bins_;
+  std::vector<std::size_t> start_;    // cell c's neighbourhood: near_[start_[c], start_[c + 1])
+  std::vector<std::uint32_t> near_;   // disc indices
 };
 
 }  // namespace
