@@ -32,13 +32,17 @@ channel::Sample measure_sample(const ChannelSystem& s, double potential_energy, 
   const double m = s.scale.mass;
   channel::Sample out;
   out.time = s.time();
-  double px = 0.0, py = 0.0, fluid = 0.0;
+  // Momentum and kinetic_energy()'s sum in one pass (each sum in its own order: the same bits).
+  double px = 0.0, py = 0.0, fluid = 0.0, kinetic = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != Kind::fluid) continue;
     px += p.vx[i];
     py += p.vy[i];
     fluid += 1.0;
+    kinetic += p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i];
   }
+  kinetic *= 0.5 * m;
+  if (s.discs) kinetic += s.discs->kinetic_energy();
   px *= m;
   py *= m;
   double mass = m * fluid;
@@ -50,7 +54,7 @@ channel::Sample measure_sample(const ChannelSystem& s, double potential_energy, 
   out.momentum_x = px;
   out.momentum_y = py;
   out.v_av = mass > 0 ? px / mass : 0.0;
-  out.kinetic_energy = kinetic_energy(s);
+  out.kinetic_energy = kinetic;  // = kinetic_energy(s)
   out.potential_energy = potential_energy;
   out.temperature = channel_temperature(s, bin_width);
   return out;
