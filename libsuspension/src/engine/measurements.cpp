@@ -32,13 +32,17 @@ channel::Sample measure_sample(const ChannelSystem& s, double potential_energy, 
   const double m = s.scale.mass;
   channel::Sample out;
   out.time = s.time();
-  double px = 0.0, py = 0.0, fluid = 0.0;
+  // Momentum and kinetic_energy()'s sum in one pass (each sum in its own order: the same bits).
+  double px = 0.0, py = 0.0, fluid = 0.0, kinetic = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != Kind::fluid) continue;
     px += p.vx[i];
     py += p.vy[i];
     fluid += 1.0;
+    kinetic += p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i];
   }
+  kinetic *= 0.5 * m;
+  if (s.discs) kinetic += s.discs->kinetic_energy();
   px *= m;
   py *= m;
   double mass = m * fluid;
@@ -50,7 +54,7 @@ channel::Sample measure_sample(const ChannelSystem& s, double potential_energy, 
   out.momentum_x = px;
   out.momentum_y = py;
   out.v_av = mass > 0 ? px / mass : 0.0;
-  out.kinetic_energy = kinetic_energy(s);
+  out.kinetic_energy = kinetic;  // = kinetic_energy(s)
   out.potential_energy = potential_energy;
   out.temperature = channel_temperature(s, bin_width);
   return out;
@@ -81,11 +85,32 @@ void add_to_profile(const ChannelSystem& s, channel::ProfileBins& bins) {
     unbias[b] = count[b] > 1 ? count[b] / (count[b] - 1.0) : 0.0;
   }
   const double half_mass = 0.5 * s.scale.mass;
+  if (bins.length != length || bins.bins != nb) {  // other bins than the first pass's: ProfileBins::add bins anew
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.kind[i] != Kind::fluid) continue;
+      const auto b = static_cast<std::size_t>(bin[i]);
+      const double ex = p.vx[i] - mean_x[b], ey = p.vy[i] - mean_y[b];
+      bins.add(p.y[i], p.vx[i], half_mass * (ex * ex + ey * ey) * unbias[b]);
+    }
+    return;
+  }
+  // The same L and bin count: ProfileBins::add's bin of y (floor(y / L bins), the edge bin
+  // for a y outside [0, L]) is the first pass's, so its sums are added here directly, in
+  // the same order (the same bits without its division and call per particle).
+  bins.size_on_first_use();
+  double* count_out = bins.count.data();
+  double* vx_out = bins.sum_vx.data();
+  double* vx2_out = bins.sum_vx2.data();
+  double* thermal_out = bins.sum_thermal.data();
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != Kind::fluid) continue;
     const auto b = static_cast<std::size_t>(bin[i]);
-    const double ex = p.vx[i] - mean_x[b], ey = p.vy[i] - mean_y[b];
-    bins.add(p.y[i], p.vx[i], half_mass * (ex * ex + ey * ey) * unbias[b]);
+    const double vx = p.vx[i];
+    const double ex = vx - mean_x[b], ey = p.vy[i] - mean_y[b];
+    count_out[b] += 1;
+    vx_out[b] += vx;
+    vx2_out[b] += vx * vx;
+    thermal_out[b] += half_mass * (ex * ex + ey * ey) * unbias[b];
   }
 }
 
