@@ -35,6 +35,8 @@ EVEN_WEIGHT = 0.785
 
 def load(spec):
     label, rest = spec.rsplit("=", 1)  # the label may hold "=" (N = 1e4), the path not
+    if any(ch in label for ch in ",'_"):
+        sys.exit(f"compare_methods.py: label '{label}': no ',' (a CSV field), no quote and no '_' (gnuplot text)")
     path, method = rest.rsplit(":", 1)
     with h5py.File(path, "r") as f:
         t = f[f"/methods/{method}/table"]
@@ -134,13 +136,13 @@ def main():
         f"set output '{png}'",
         f"csv = '{out}.csv'",
         "set datafile separator ','",
-        "set title 'PD against SPH: {/Symbol m}_r(c), N = 10^4, error bars: standard error of the mean over placements'",
+        "set title '{/Symbol m}_r(c) of each set (label: method, law, N), error bars: standard error of the mean over placements'",
         "set xlabel 'c (nominal area fraction, {/Symbol p}R^2 N_p / L^2)'",
         "set ylabel '{/Symbol m}_s / {/Symbol m}_0'",
         "set logscale y", "set key top left", "set grid", "set xrange [-0.02:0.62]", "set yrange [0.8:150]",
         "sel(name, col) = (strcol(2) eq name) ? column(col) : 1/0",
         "einstein(x) = x <= 0.25 ? 1 + 2 * x : 1/0  # the 2D dilute limit of a disc, [mu] = 2",
-        "plot " + ", \\\n     ".join(plots + ["einstein(x) with lines dt 2 lc rgb 'gray40' title 'Einstein, 2D: 1 + 2c'"]), ""])
+        "plot " + ", \\\n     ".join(plots + ["einstein(x) with lines dt 2 lc rgb 'gray40' title 'Einstein, 2D, unbounded shear: 1 + 2c'"]), ""])
     write(out + ".gp", gp)
     if shutil.which("gnuplot"):
         subprocess.run(["gnuplot", out + ".gp"], check=True)

@@ -453,7 +453,9 @@ static std::string dilute_report(const CampaignTable& table) {
   std::ostringstream out;
   bool any = false;
   for (const auto& mt : table.methods) {
-    for (const auto& r : mt.rows) any = any || (r.concentration > 0 && std::isfinite(r.einstein_mu_r));
+    for (const auto& r : mt.rows) {
+      any = any || (r.concentration > 0 && r.concentration <= 0.25 + 1e-9 && std::isfinite(r.einstein_mu_r));
+    }
   }
   if (!any) return "";
   out << "\ndilute limit: mu_r against 1 + 2 c_eff <w> (2D Einstein, [mu] = 2, at the runs' disc distribution across\n"
