@@ -529,6 +529,23 @@ void add_pair_forces(const VerletList& list, int pair_class, const ChannelBox& b
   }
 }
 
+// r^2 of every listed pair of rows [first, last) within cutoff2, in list order, to visit(r2):
+// the walk that pair_energy and step_pair_energy share (scalar minimum image).
+template <class Visit>
+inline void for_each_r2_within(const PairList& pl, std::size_t first, std::size_t last, const ChannelBox& box,
+                               const std::vector<double>& x, const std::vector<double>& y, double cutoff2,
+                               Visit&& visit) {
+  for (std::size_t i = first; i < last; ++i) {
+    for (std::size_t k = pl.offsets[i]; k < pl.offsets[i + 1]; ++k) {
+      const auto j = static_cast<std::size_t>(pl.neighbours[k]);
+      const double dx = box.minimum_image(x[i] - x[j]);
+      const double dy = y[i] - y[j];
+      const double r2 = dx * dx + dy * dy;
+      if (r2 < cutoff2) visit(r2);
+    }
+  }
+}
+
 // Total pair energy of one pair class (pairs within the cut-off), summed per chunk and
 // then in chunk order (deterministic).
 template <class Evaluator>
@@ -545,15 +562,7 @@ double pair_energy(const VerletList& list, int pair_class, const ChannelBox& box
     for (int t = omp_get_thread_num(); t < chunks; t += omp_get_num_threads()) {
       const auto [first, last] = pl.chunk(t, chunks);
       double sum = 0.0;
-      for (std::size_t i = first; i < last; ++i) {
-        for (std::size_t k = pl.offsets[i]; k < pl.offsets[i + 1]; ++k) {
-          const auto j = static_cast<std::size_t>(pl.neighbours[k]);
-          const double dx = box.minimum_image(x[i] - x[j]);
-          const double dy = y[i] - y[j];
-          const double r2 = dx * dx + dy * dy;
-          if (r2 < cutoff2) sum += pair.energy(r2);
-        }
-      }
+      for_each_r2_within(pl, first, last, box, x, y, cutoff2, [&](double r2) { sum += pair.energy(r2); });
       partial[static_cast<std::size_t>(t)] = sum;
     }
   }
@@ -585,15 +594,8 @@ double step_pair_energy(const VerletList& list, int pair_class, const ChannelBox
         const auto [first, last] = pl.chunk(t, chunks);
         inner.clear();
         outer.clear();
-        for (std::size_t i = first; i < last; ++i) {
-          for (std::size_t k = pl.offsets[i]; k < pl.offsets[i + 1]; ++k) {
-            const auto j = static_cast<std::size_t>(pl.neighbours[k]);
-            const double dx = box.minimum_image(x[i] - x[j]);
-            const double dy = y[i] - y[j];
-            const double r2 = dx * dx + dy * dy;
-            if (r2 < cutoff2) (r2 < branch2 ? inner : outer).push_back(r2);
-          }
-        }
+        for_each_r2_within(pl, first, last, box, x, y, cutoff2,
+                           [&](double r2) { (r2 < branch2 ? inner : outer).push_back(r2); });
         const std::size_t inner_count = inner.size(), outer_count = outer.size();
         inner.resize(inner_count + 8);
         outer.resize(outer_count + 8);
