@@ -459,7 +459,8 @@ static std::string dilute_report(const CampaignTable& table) {
   }
   if (!any) return "";
   out << "\ndilute limit: mu_r against 1 + 2 c_eff <w> (2D Einstein, [mu] = 2, at the runs' disc distribution across\n"
-         "the channel; <w> = 1 for discs spread evenly; O(c^2) terms not included, so only the smallest c test it)\n";
+         "the channel; <w> = 1 for discs spread evenly; O(c^2) terms not included, so only the smallest c test it;\n"
+         "z = diff / sqrt(stderr(mu_r)^2 + (2 c_eff stderr(<w>))^2))\n";
   char line[512];
   std::snprintf(line, sizeof line, "  %-6s %6s %7s %9s %9s %8s %7s %10s %9s %7s\n", "method", "c", "c_eff", "mu_r",
                 "stderr", "<w>", "stderr", "einstein", "diff", "z");
@@ -468,10 +469,13 @@ static std::string dilute_report(const CampaignTable& table) {
     for (const auto& r : mt.rows) {
       if (!(r.concentration > 0 && r.concentration <= 0.25 + 1e-9) || !std::isfinite(r.einstein_mu_r)) continue;
       const double diff = r.mu_r - r.einstein_mu_r;
+      // z against both errors: mu_r's and the limit's through <w> (c_eff's is far smaller)
+      const double limit_err = 2.0 * r.effective_concentration * r.shear_weight_stderr;
+      const double err = std::hypot(r.mu_r_stderr, std::isfinite(limit_err) ? limit_err : 0.0);
       std::snprintf(line, sizeof line, "  %-6s %6.3f %7.4f %9.4g %9.3g %8.4f %7.2g %10.4g %+9.3g %+7.2g\n",
                     mt.method.c_str(), r.concentration, r.effective_concentration, r.mu_r, r.mu_r_stderr,
                     r.shear_weight, r.shear_weight_stderr, r.einstein_mu_r, diff,
-                    r.mu_r_stderr > 0 ? diff / r.mu_r_stderr : std::numeric_limits<double>::quiet_NaN());
+                    err > 0 ? diff / err : std::numeric_limits<double>::quiet_NaN());
       out << line;
     }
   }

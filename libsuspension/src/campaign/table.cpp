@@ -79,8 +79,8 @@ ConcentrationRow make_row(double c, const std::vector<std::size_t>& runs, const 
     row.shear_weight = w.mean;
     row.shear_weight_stderr =
         weights.size() == 1 ? w.within_run_error : std::max(w.standard_error, w.within_run_error);
-    const double cx = std::isfinite(row.effective_concentration) ? row.effective_concentration : c;
-    row.einstein_mu_r = 1.0 + 2.0 * cx * row.shear_weight;
+    // as the run's /result/einstein_mu_r: NaN where c_eff was not measured (no bulk fluid)
+    row.einstein_mu_r = 1.0 + 2.0 * row.effective_concentration * row.shear_weight;
   }
   const double n = static_cast<double>(runs.size());
   row.reynolds = reynolds / n;
