@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
 #include "disc_density.hpp"
@@ -58,6 +59,17 @@ channel::DiscDensityGeometry geometry() {
 
 const std::vector<double> centre_x{10.0, 17.5, 30.0, 50.0, 58.5, 5.0};
 const std::vector<double> centre_y{10.0, 10.0, 4.0, 40.0, 30.0, 55.0};
+
+// Measurements of samples [from, to) of the gas around the six discs above.
+void measure(channel::DiscDensityAccumulator& acc, particles::Random& random, std::int64_t from, std::int64_t to) {
+  for (std::int64_t k = from; k < to; ++k) acc.add(k, gas_without_discs(random, centre_x, centre_y, radius));
+}
+
+// The accumulator's checkpoint, in group /d of a new file.
+void write_checkpoint(const channel::DiscDensityAccumulator& acc, const std::filesystem::path& file) {
+  auto f = h5::File::create(file);
+  acc.write(f, "/d");
+}
 
 TEST(DiscDensity, IdealGasGivesTheCutRadius) {
   channel::DiscDensityAccumulator acc(geometry(), 1, 10);
@@ -124,11 +136,8 @@ TEST(DiscDensity, CheckpointRoundTripIsExact) {
   TempDirectory dir;
   channel::DiscDensityAccumulator acc(geometry(), 1, 10);
   particles::Random random(5);
-  for (std::int64_t k = 0; k < 35; ++k) acc.add(k, gas_without_discs(random, centre_x, centre_y, radius));
-  {
-    auto f = h5::File::create(dir / "d.h5");
-    acc.write(f, "/d");
-  }
+  measure(acc, random, 0, 35);
+  write_checkpoint(acc, dir / "d.h5");
   const auto back = channel::DiscDensityAccumulator::read(h5::File::open_read(dir / "d.h5"), "/d");
   const auto h1 = acc.estimate(0), h2 = back.estimate(0);
   EXPECT_EQ(h1.radius, h2.radius);
@@ -212,11 +221,8 @@ TEST(DiscDensity, CheckpointWithoutCentresReadsAndCountsOnlyNewMeasurements) {
   TempDirectory dir;
   channel::DiscDensityAccumulator acc(geometry(), 1, 10);
   particles::Random random(19);
-  for (std::int64_t k = 0; k < 30; ++k) acc.add(k, gas_without_discs(random, centre_x, centre_y, radius));
-  {
-    auto f = h5::File::create(dir / "d.h5");
-    acc.write(f, "/d");
-  }
+  measure(acc, random, 0, 30);
+  write_checkpoint(acc, dir / "d.h5");
   {
     // Strip the new datasets, as a file of the older binary has none.
     auto f = h5::File::create(dir / "old.h5");
@@ -237,7 +243,7 @@ TEST(DiscDensity, CheckpointWithoutCentresReadsAndCountsOnlyNewMeasurements) {
   EXPECT_EQ(back.estimate(0).radius, acc.estimate(0).radius);  // the density part unchanged
   EXPECT_TRUE(std::isnan(back.estimate(0).shear_weight));
   EXPECT_EQ(back.estimate(0).centre_measurements, 0);
-  for (std::int64_t k = 30; k < 40; ++k) back.add(k, gas_without_discs(random, centre_x, centre_y, radius));
+  measure(back, random, 30, 40);
   const auto h = back.estimate(0);
   EXPECT_EQ(h.centre_measurements, 10 * static_cast<std::int64_t>(centre_x.size()));
   double w = 0;
