@@ -318,8 +318,7 @@ HydrodynamicRadius DiscDensityAccumulator::estimate(std::int64_t first_sample) c
     std::vector<Sums> group(groups);
     for (std::size_t u = 0; u < used.size(); ++u) group[u * groups / used.size()].add(block_sums(used[u]));
     std::vector<double> leave_out(groups), leave_out_w(groups);
-    double mean = 0, mean_w = 0;
-    bool weights = true;  // every leave-one-out set has centres
+    double mean = 0, mean_w = 0;  // a leave-one-out set without centres makes <w>'s error NaN
     for (std::size_t g = 0; g < groups; ++g) {
       Sums rest;
       for (std::size_t o = 0; o < groups; ++o) {
@@ -327,7 +326,6 @@ HydrodynamicRadius DiscDensityAccumulator::estimate(std::int64_t first_sample) c
       }
       leave_out[g] = radius_from(rest);
       mean += leave_out[g] / static_cast<double>(groups);
-      weights = weights && rest.centres > 0;
       leave_out_w[g] = rest.centres > 0 ? rest.weight / rest.centres : nan;
       mean_w += leave_out_w[g] / static_cast<double>(groups);
     }
@@ -336,7 +334,7 @@ HydrodynamicRadius DiscDensityAccumulator::estimate(std::int64_t first_sample) c
     for (double v : leave_out) var += (v - mean) * (v - mean);
     for (double v : leave_out_w) var_w += (v - mean_w) * (v - mean_w);
     out.radius_stderr = std::sqrt(var * factor);
-    if (weights) out.shear_weight_stderr = std::sqrt(var_w * factor);
+    out.shear_weight_stderr = std::sqrt(var_w * factor);
   }
   if (!(total.far_ghost > 0)) {
     out.note = "no bulk region (every point lies within r_max of a disc or in a wall band)";
