@@ -2,6 +2,7 @@
 // bad scenes (file, key, value and allowed range named).
 #include <suspension/campaign/campaign.hpp>
 #include <suspension/campaign/extremes.hpp>
+#include <suspension/campaign/mu0_from.hpp>
 #include <suspension/campaign/scene.hpp>
 #include <suspension/core/error.hpp>
 #include <suspension/methods/pd/parameters.hpp>
@@ -9,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -54,6 +56,75 @@ TEST(CampaignScene, PureFluidIsAlwaysMeasured) {
   EXPECT_DOUBLE_EQ(s.concentrations[0], 0.0);
   EXPECT_DOUBLE_EQ(s.concentrations[1], 0.1);
   EXPECT_DOUBLE_EQ(s.concentrations[2], 0.3);
+}
+
+// mu0_from (issue 12): c = 0 comes from another campaign's runs, so it is not planned here, and
+// listing it as well is a contradiction the scene refuses.
+TEST(CampaignScene, Mu0FromPlansNoPureFluidRuns) {
+  const auto s = read_campaign_scene("fluid_particles: 900\nconcentrations: [0.3, 0.1]\nrealizations: 3\n"
+                                     "mu0_from: production\n",
+                                     "x.yaml");
+  EXPECT_EQ(s.mu0_from, "production");
+  ASSERT_EQ(s.concentrations.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.concentrations[0], 0.1);
+  const auto runs = campaign::plan_runs(s);
+  EXPECT_EQ(runs.size(), 6u);  // 2 c x 3 realizations, no c = 0
+  for (const auto& r : runs) EXPECT_GT(r.concentration, 0.0) << r.label;
+  // The runs it borrows instead: this campaign's own c = 0 runs, seeds by run_seed, r1..r3.
+  const auto borrowed = campaign::borrowed_runs(s);
+  ASSERT_EQ(borrowed.size(), 3u);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(borrowed[k].file, "pd-c0.000-r" + std::to_string(k + 1) + ".h5");
+    EXPECT_EQ(borrowed[k].seed, campaign::run_seed(s.seed, 0.0, k + 1));
+    EXPECT_EQ(YAML::Load(borrowed[k].scene.text)["concentration"].as<double>(), 0.0);
+  }
+  // Without concentrations, the default list without 0.
+  const auto d = read_campaign_scene("fluid_particles: 900\nmu0_from: production\n", "x.yaml");
+  ASSERT_EQ(d.concentrations.size(), 12u);
+  EXPECT_DOUBLE_EQ(d.concentrations.front(), 0.05);
+  // Without mu0_from nothing is borrowed.
+  EXPECT_TRUE(campaign::borrowed_runs(read_campaign_scene("fluid_particles: 900\n", "x.yaml")).empty());
+}
+
+TEST(CampaignScene, Mu0FromWithZeroListedIsRefused) {
+  const auto m = error_of("fluid_particles: 900\nconcentrations: [0, 0.2]\nmu0_from: production\n");
+  EXPECT_NE(m.find("bad.yaml"), std::string::npos) << m;
+  EXPECT_NE(m.find("'concentrations'"), std::string::npos) << m;
+  EXPECT_NE(m.find("mu0_from: production"), std::string::npos) << m;
+  EXPECT_NE(m.find("(0, 0.7]"), std::string::npos) << m;
+  // Not a campaign name, or this campaign itself.
+  EXPECT_NE(error_of("fluid_particles: 900\nmu0_from: ../x\n").find("'mu0_from'"), std::string::npos);
+  const auto self = error_of("name: p\nfluid_particles: 900\nmu0_from: p\n");
+  EXPECT_NE(self.find("is this campaign itself"), std::string::npos) << self;
+  // A scene of extreme cases runs its own references: the key does not apply there.
+  EXPECT_THROW(campaign::read_extreme_scene("fluid_particles: 900\nmu0_from: p\n"
+                                            "cases: [{name: a, concentration: 0.1}]\n",
+                                            "e.yaml"),
+               InputError);
+}
+
+// The comparison of a borrowed run's stored scene with this campaign's c = 0 run: key by key,
+// into nested maps, numbers by value, the ignored top-level keys left out.
+TEST(CampaignScene, RunSceneDifferenceNamesTheFirstDifferingKey) {
+  const std::vector<std::string> none;
+  const auto& disc = campaign::disc_only_run_keys();
+  EXPECT_EQ(campaign::run_scene_difference("a: 1\nb: {c: 2}\n", "b: {c: 2.0}\na: 1\n", none), "");
+  EXPECT_EQ(campaign::run_scene_difference("a: 1\nb: {c: 2}\n", "a: 1\nb: {c: 3}\n", none), "b.c: 2 against 3");
+  EXPECT_EQ(campaign::run_scene_difference("a: 1\n", "a: 1\nbody_force: 2\n", none), "body_force: (absent) against 2");
+  EXPECT_EQ(campaign::run_scene_difference("placement: packed\nring_offset: 0\n",
+                                           "placement: lattice\nring_offset: -0.5\n", disc),
+            "");
+  EXPECT_EQ(campaign::run_scene_difference("placement: packed\nsample_interval: 100\n",
+                                           "placement: lattice\nsample_interval: 50\n", disc),
+            "sample_interval: 100 against 50");
+  // Only the top level is ignored: a nested key of that name is a method's own (compared).
+  EXPECT_EQ(campaign::run_scene_difference("thermostat: {placement: 1}\n", "thermostat: {placement: 2}\n", disc),
+            "thermostat.placement: 1 against 2");
+  // The fluid's keys are not in the list.
+  for (const char* fluid : {"body_force", "sample_interval", "time_step", "thermostat", "seed", "steps",
+                            "fluid_particles", "threads", "lattice_spacing", "fill_voids"}) {
+    EXPECT_EQ(std::count(disc.begin(), disc.end(), fluid), 0) << fluid;
+  }
 }
 
 TEST(CampaignScene, StepsPerMethodOverrideStepsForThatMethodOnly) {

@@ -4,7 +4,7 @@
 # `suspension campaign` command. Runs go through the channel driver (suspension::run);
 # the methods (PD, SPH when built) register explicitly here.
 suspension_engine_library(campaign PIC
-  SOURCES scene.cpp scene_parameters.cpp lock.cpp record.cpp table.cpp budget.cpp products.cpp figure3.cpp error_vs_cost.cpp pool.cpp mpi_transport.cpp campaign.cpp worker_rank.cpp extremes.cpp demo.cpp
+  SOURCES scene.cpp scene_parameters.cpp mu0_from.cpp lock.cpp record.cpp table.cpp budget.cpp products.cpp figure3.cpp error_vs_cost.cpp pool.cpp mpi_transport.cpp campaign.cpp worker_rank.cpp extremes.cpp demo.cpp
   PUBLIC suspension::run
          suspension::analysis
          suspension::closure

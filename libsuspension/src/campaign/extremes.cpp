@@ -78,9 +78,11 @@ ExtremeScene read_extreme_scene(const std::string& text, const std::string& file
   }
   const YAML::Node cases = YAML::Clone(node["cases"]);
   node.remove("cases");
-  if (node["concentrations"] || node["realizations"]) {
-    throw InputError(file, node["concentrations"] ? "concentrations" : "realizations", "<given>",
-                     "no such key in a scene of extreme cases (each case gives its concentration)",
+  if (node["concentrations"] || node["realizations"] || node["mu0_from"]) {
+    throw InputError(file, node["concentrations"] ? "concentrations" : node["realizations"] ? "realizations" : "mu0_from",
+                     "<given>",
+                     "no such key in a scene of extreme cases (each case gives its concentration and runs its own "
+                     "pure-fluid reference)",
                      "does not apply");
   }
   YAML::Emitter rest;

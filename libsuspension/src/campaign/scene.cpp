@@ -188,10 +188,31 @@ CampaignScene read_campaign_scene(const std::string& text, const std::string& fi
   }
 
   key("fluid_particles");
-  auto concentrations = root.numbers("concentrations", default_concentrations(), yaml::closed(0.0, 0.7));
+  key("mu0_from");
+  if (!s.mu0_from.empty() &&
+      (s.mu0_from.find_first_of("/\\ \t") != std::string::npos || s.mu0_from.front() == '.' || s.mu0_from == s.name)) {
+    root.fail("mu0_from", s.mu0_from,
+              "the name of another campaign in the output directory (its runs in NAME.runs/), without '/', blanks "
+              "or a leading '.'",
+              s.mu0_from == s.name ? "is this campaign itself" : "is not a campaign name");
+  }
+  auto default_c = default_concentrations();
+  if (!s.mu0_from.empty()) default_c.erase(default_c.begin());  // c = 0 comes from mu0_from
+  auto concentrations = root.numbers("concentrations", default_c, yaml::closed(0.0, 0.7));
   if (concentrations.empty()) root.fail("concentrations", "[]", "a list of numbers in [0, 0.7]", "is empty");
-  // mu0 is measured in the same campaign, at the same N: c = 0 is always part of it.
-  concentrations.push_back(0.0);
+  if (!s.mu0_from.empty()) {
+    // mu0 is taken from campaign mu0_from's c = 0 runs: this campaign does not run c = 0 again.
+    for (double c : concentrations) {
+      if (c == 0.0) {
+        root.fail("concentrations", "0", "numbers in (0, 0.7] with mu0_from (c = 0 comes from campaign " +
+                                             s.mu0_from + "'s runs)",
+                  "lists c = 0 together with mu0_from: " + s.mu0_from + " (drop one of the two)");
+      }
+    }
+  } else {
+    // mu0 is measured in the same campaign, at the same N: c = 0 is always part of it.
+    concentrations.push_back(0.0);
+  }
   std::sort(concentrations.begin(), concentrations.end());
   for (std::size_t i = 1; i < concentrations.size(); ++i) {
     // Seeds and file names resolve c to 0.001 (run_seed, "pd-c0.300-r1.h5").
@@ -338,49 +359,51 @@ void read_scene_of(RunSpec& run, std::string text, const std::string& campaign_f
   }
 }
 
+RunSpec compose_run(const CampaignScene& scene, const std::string& method, double c, int r, std::size_t index) {
+  RunSpec run;
+  run.index = index;
+  run.group = method;
+  run.method = method;
+  run.concentration = c;
+  run.realization = r;
+  run.seed = run_seed(scene.seed, c, r);
+  run.file = method + "-c" + concentration_tag(c) + "-r" + std::to_string(r) + ".h5";
+  run.label = method + " c=" + concentration_tag(c) + " #" + std::to_string(r);
+  run.max_steps = scene.max_steps;
+  run.min_window = scene.min_window;
+  run.require_steady = scene.require_steady;
+
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "method" << YAML::Value << method;
+  out << YAML::Key << "fluid_particles" << YAML::Value << scene.fluid_particles;
+  out << YAML::Key << "concentration" << YAML::Value << number_text(c);
+  out << YAML::Key << "seed" << YAML::Value << run.seed;
+  out << YAML::Key << "steps" << YAML::Value << scene.steps_of(method);
+  if (scene.target_error > 0) {
+    out << YAML::Key << "target_error" << YAML::Value << number_text(scene.target_error);
+    out << YAML::Key << "min_steps" << YAML::Value << scene.min_steps;
+  }
+  out << YAML::Key << "threads" << YAML::Value << scene.threads_per_run;
+  out << YAML::Key << "checkpoint_interval" << YAML::Value << number_text(scene.checkpoint_interval);
+  out << YAML::Key << "plots" << YAML::Value << scene.run_plots;
+  YAML::Node method_keys(YAML::NodeType::Map);
+  if (!scene.base_yaml.empty()) merge_into(method_keys, YAML::Load(scene.base_yaml));
+  for (const auto& [m, text] : scene.per_method_yaml) {
+    if (m == method && !text.empty()) merge_into(method_keys, YAML::Load(text));
+  }
+  for (const auto& item : method_keys) out << YAML::Key << item.first << YAML::Value << item.second;
+  out << YAML::EndMap;
+  read_scene_of(run, std::string(out.c_str()) + "\n", scene.file);
+  return run;
+}
+
 std::vector<RunSpec> plan_runs(const CampaignScene& scene) {
   register_methods();
   std::vector<RunSpec> runs;
   for (int r = 1; r <= scene.realizations; ++r) {
     for (double c : scene.concentrations) {
-      for (const auto& method : scene.methods) {
-        RunSpec run;
-        run.index = runs.size();
-        run.group = method;
-        run.method = method;
-        run.concentration = c;
-        run.realization = r;
-        run.seed = run_seed(scene.seed, c, r);
-        run.file = method + "-c" + concentration_tag(c) + "-r" + std::to_string(r) + ".h5";
-        run.label = method + " c=" + concentration_tag(c) + " #" + std::to_string(r);
-        run.max_steps = scene.max_steps;
-        run.min_window = scene.min_window;
-        run.require_steady = scene.require_steady;
-
-        YAML::Emitter out;
-        out << YAML::BeginMap;
-        out << YAML::Key << "method" << YAML::Value << method;
-        out << YAML::Key << "fluid_particles" << YAML::Value << scene.fluid_particles;
-        out << YAML::Key << "concentration" << YAML::Value << number_text(c);
-        out << YAML::Key << "seed" << YAML::Value << run.seed;
-        out << YAML::Key << "steps" << YAML::Value << scene.steps_of(method);
-        if (scene.target_error > 0) {
-          out << YAML::Key << "target_error" << YAML::Value << number_text(scene.target_error);
-          out << YAML::Key << "min_steps" << YAML::Value << scene.min_steps;
-        }
-        out << YAML::Key << "threads" << YAML::Value << scene.threads_per_run;
-        out << YAML::Key << "checkpoint_interval" << YAML::Value << number_text(scene.checkpoint_interval);
-        out << YAML::Key << "plots" << YAML::Value << scene.run_plots;
-        YAML::Node method_keys(YAML::NodeType::Map);
-        if (!scene.base_yaml.empty()) merge_into(method_keys, YAML::Load(scene.base_yaml));
-        for (const auto& [m, text] : scene.per_method_yaml) {
-          if (m == method && !text.empty()) merge_into(method_keys, YAML::Load(text));
-        }
-        for (const auto& item : method_keys) out << YAML::Key << item.first << YAML::Value << item.second;
-        out << YAML::EndMap;
-        read_scene_of(run, std::string(out.c_str()) + "\n", scene.file);
-        runs.push_back(std::move(run));
-      }
+      for (const auto& method : scene.methods) runs.push_back(compose_run(scene, method, c, r, runs.size()));
     }
   }
   return runs;

@@ -28,8 +28,15 @@ const std::vector<engine::Parameter<CampaignScene>>& scene_parameters() {
           .as_required(),
       structured<S>("concentrations", "0, 0.05, ..., 0.6", "numbers in [0, 0.7], at least 0.001 apart",
                     "concentrations",
-                    "area fractions c = pi R^2 N_p / L^2; **0 is always added** (mu0 at the same N); also "
-                    "written: concentrations_units"),
+                    "area fractions c = pi R^2 N_p / L^2; **0 is always added** (mu0 at the same N), unless "
+                    "`mu0_from` (then 0 may not be listed; the default drops it); also written: "
+                    "concentrations_units"),
+      text<S, &S::mu0_from>("mu0_from", "mu0_from", {},
+                            "mu0 (the c = 0 row) from another campaign's c = 0 runs "
+                            "(`NAME.runs/<method>-c0.000-rK.h5`, K = 1 ... realizations) instead of running c = 0 "
+                            "again: the same runs by seed when the pure-fluid set-up is the same, which is checked "
+                            "(README \"mu0 from another campaign\"); the table says where mu0 came from")
+          .with_allowed_text("the name of another campaign in `output_directory`"),
       integer<S, &S::realizations>("realizations", "realizations", 1, 100,
                                    "placements per concentration (§3: five)"),
       integer<S, &S::seed>("seed", "seed", 0, max_int / 2,

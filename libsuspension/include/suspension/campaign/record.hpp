@@ -19,7 +19,10 @@ struct RunRecord {
   double concentration = 0;
   int realization = 1;
   std::uint64_t seed = 0;
-  std::string status;             // finished | failed
+  std::string status;             // finished | failed (borrowed: also "not finished")
+  // The campaign whose c = 0 run this is (mu0_from.hpp); "" for this campaign's own runs. The
+  // file is then in OUTPUT/<borrowed_from>.runs/, and its CPU is the lender's.
+  std::string borrowed_from;
   std::string message;
   // Eq. (5) and the profile curvature; within-run standard errors (blocking).
   double viscosity = 0, viscosity_stderr = 0;

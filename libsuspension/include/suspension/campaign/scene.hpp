@@ -10,6 +10,7 @@
 //   methods: [pd]                  # pd | sph | both
 //   fluid_particles: 3600          # resolution N (eq. 8 scales a, m, f, g to it)
 //   concentrations: [0, 0.2, 0.4]  # default 0, 0.05, ..., 0.6; 0 (mu0) is always added
+//   mu0_from: production           # or: mu0 (c = 0) from that campaign's runs, c = 0 not run here
 //   realizations: 5                # placements per concentration (different seeds)
 //   steps: 2000000                 # per run; or target_error (+ min_steps), steps = cap
 //   base: {thermostat: {time_constant: 1}}   # any method keys, for every run
@@ -55,7 +56,13 @@ struct CampaignScene {
   std::string name;                  // products NAME.h5, NAME.csv, NAME-closure.yaml, NAME.png
   std::vector<std::string> methods;  // "pd", "sph"
   std::int64_t fluid_particles = 0;  // N of every run
-  std::vector<double> concentrations;  // sorted, unique, starting with 0
+  std::vector<double> concentrations;  // sorted, unique, starting with 0 (without mu0_from)
+  // Another campaign whose c = 0 runs (OUTPUT/NAME.runs/<method>-c0.000-rK.h5, K = 1 ...
+  // realizations) give this campaign's mu0 (key mu0_from; "" = this campaign runs c = 0 itself).
+  // A run's seed does not depend on the campaign's name (run_seed) and a run without discs does
+  // not see the disc keys (disc_only_run_keys), so the lender's c = 0 runs are the very runs this
+  // campaign would make; with it, c = 0 is not planned (mu0_from.hpp).
+  std::string mu0_from;
   int realizations = 5;
   std::uint64_t seed = 1;            // first seed (run seeds: run_seed())
   std::int64_t steps = 2000000;      // per run (the cap when target_error > 0)
@@ -144,5 +151,9 @@ std::filesystem::path runs_directory(const CampaignScene& scene);
 
 // Keys of a run scene that the campaign owns (rejected in base / per_method).
 const std::vector<std::string>& campaign_owned_run_keys();
+
+// The run of `method` at concentration c, realization r, as plan_runs makes it (index = `index`).
+RunSpec compose_run(const CampaignScene& scene, const std::string& method, double c, int realization,
+                    std::size_t index);
 
 }  // namespace suspension::campaign
