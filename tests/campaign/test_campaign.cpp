@@ -5,6 +5,7 @@
 // again (nothing re-run, the same table).
 #include <suspension/campaign/campaign.hpp>
 #include <suspension/campaign/lock.hpp>
+#include <suspension/campaign/mu0_from.hpp>
 #include <suspension/io/atomic_file.hpp>
 #include <suspension/core/error.hpp>
 #include <suspension/io/hdf5.hpp>
@@ -238,6 +239,202 @@ TEST_F(TinyCampaign, KillMinus9ThenRestartLosesNothingAndGivesTheSameTable) {
   // The interrupted run continued from its checkpoint: a second segment.
   EXPECT_EQ(h5::File::open_read(runs_dir / interrupted).attribute_int("/performance", "segments"), 2);
   EXPECT_EQ(read_file(campaign::products_of(scene).csv), *reference_csv_);
+}
+
+// mu0_from (issue 12): a campaign that takes its c = 0 runs from the reference campaign `tiny`
+// (the same keys, c = 0.2 and 0.3 only) plans, counts and runs only its own four runs and has
+// exactly the table of `tiny`, which ran c = 0 itself: the same numbers in every column of
+// NAME.h5's per-c table and in every data row of the CSV (the c > 0 runs are the same runs by
+// seed; the c = 0 row is read from tiny's files by the same record reader). No tolerance: the
+// same inputs through the same code must give the same bits.
+TEST_F(TinyCampaign, Mu0FromGivesTheTableOfTheCampaignThatRanCZeroItself) {
+  const auto dir = reference_dir_->path();
+  std::string text = tiny_scene;
+  text.replace(text.find("name: tiny"), 10, "name: borrower\nmu0_from: tiny");
+  text.replace(text.find("concentrations: [0, 0.2, 0.3]"), 29, "concentrations: [0.2, 0.3]");
+  write_text_atomically(dir / "borrower.yaml", text);
+  const auto scene = campaign::load_campaign_scene(dir / "borrower.yaml");
+  const auto lender_runs = campaign::runs_directory(campaign::load_campaign_scene(dir / "tiny.yaml"));
+  std::map<std::string, std::string> lender_bytes;
+  for (const char* run : {"pd-c0.000-r1.h5", "pd-c0.000-r2.h5"}) lender_bytes[run] = read_file(lender_runs / run);
+
+  campaign::CampaignControl control;
+  control.cores = 2;
+  std::size_t progress_total = 0;
+  std::string progress_note = "(none)";
+  control.progress = [&](const campaign::CampaignProgress& p) {
+    progress_total = p.total;
+    progress_note = p.note;
+  };
+  const auto out = campaign::run_campaign(scene, control);
+  ASSERT_TRUE(out.complete) << campaign::summary(out);
+  EXPECT_EQ(out.runs, 4u);  // c = 0.2, 0.3 x 2: no c = 0 run planned
+  EXPECT_EQ(out.ran_now, 4u);
+  EXPECT_EQ(progress_total, 4u);
+  EXPECT_EQ(progress_note, "");
+  EXPECT_TRUE(out.mu0_note.empty()) << out.mu0_note;
+  EXPECT_FALSE(fs::exists(campaign::products_of(scene).runs / "pd-c0.000-r1.h5"));
+  for (const auto& [run, bytes] : lender_bytes) EXPECT_EQ(read_file(lender_runs / run), bytes) << run << " was touched";
+
+  const auto mine = h5::File::open_read(campaign::products_of(scene).h5);
+  const auto theirs = h5::File::open_read(reference_dir_->path() / "tiny.h5");
+  for (const char* column : {"c", "mu_s", "mu_s_std", "mu_s_stderr", "mu_s_within_run_error", "mu_s_placement_spread",
+                             "mu_s_profile", "mu_s_profile_stderr", "mu_r", "mu_r_std", "mu_r_stderr",
+                             "mu_r_within_run_error", "mu_r_placement_error", "reynolds_number", "temperature",
+                             "half_difference", "half_difference_stderr", "c_eff", "syst_definition", "syst_window",
+                             "syst_total", "c_fit", "c_fit_stderr", "shear_weight", "einstein_mu_r"}) {
+    const auto a = mine.read_doubles(std::string("/methods/pd/table/") + column);
+    const auto b = theirs.read_doubles(std::string("/methods/pd/table/") + column);
+    ASSERT_EQ(a.size(), 3u) << column;
+    ASSERT_EQ(a.size(), b.size()) << column;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      if (std::isnan(b[i])) {
+        EXPECT_TRUE(std::isnan(a[i])) << column << "[" << i << "]";
+      } else {
+        EXPECT_EQ(a[i], b[i]) << column << "[" << i << "]";
+      }
+    }
+  }
+  EXPECT_EQ(mine.attribute_double("/methods/pd", "mu0"), theirs.attribute_double("/methods/pd", "mu0"));
+  EXPECT_EQ(mine.attribute_double("/methods/pd", "mu0_stderr"), theirs.attribute_double("/methods/pd", "mu0_stderr"));
+  EXPECT_EQ(mine.read_ints("/methods/pd/table/count"), theirs.read_ints("/methods/pd/table/count"));
+  // Where mu0 came from: attributes and the borrowed files in the provenance ...
+  EXPECT_EQ(mine.attribute_string("/methods/pd", "mu0_from"), "tiny");
+  EXPECT_EQ(theirs.attribute_string("/methods/pd", "mu0_from"), "");
+  EXPECT_EQ(mine.attribute_string("/campaign", "mu0_from"), "tiny");
+  const auto files = mine.read_string("/mu0_from/files");
+  EXPECT_NE(files.find("tiny.runs/pd-c0.000-r1.h5 finished"), std::string::npos) << files;
+  EXPECT_NE(files.find("tiny.runs/pd-c0.000-r2.h5 finished"), std::string::npos) << files;
+  EXPECT_EQ(mine.attribute_string("/runs/pd-c0.000-r1", "borrowed_from"), "tiny");
+  // ... this campaign's own count and CPU are its four runs.
+  EXPECT_EQ(mine.attribute_int("/status", "runs_planned"), 4);
+  EXPECT_EQ(mine.attribute_int("/status", "runs_finished"), 4);
+  // ... the CSV's data rows are the lender's, with a line saying where c = 0 came from ...
+  const auto data_rows = [](const std::string& csv) {
+    std::istringstream lines(csv);
+    std::string line, rows;
+    while (std::getline(lines, line)) {
+      if (!line.empty() && line[0] != '#') rows += line + "\n";
+    }
+    return rows;
+  };
+  const auto csv = read_file(campaign::products_of(scene).csv);
+  EXPECT_EQ(data_rows(csv), data_rows(*reference_csv_));
+  EXPECT_NE(csv.find("# pd c = 0 (mu0): mu0_from tiny"), std::string::npos) << csv;
+  EXPECT_NE(out.report.find("mu0 from tiny: the c = 0 row is campaign tiny's c = 0 runs"), std::string::npos)
+      << out.report;
+  // ... and --products-only reads the same records into the same table.
+  const auto rebuilt = campaign::rebuild_products(scene);
+  EXPECT_EQ(read_file(campaign::products_of(scene).csv), csv);
+  EXPECT_EQ(rebuilt.runs, 4u);
+}
+
+// A small lender for the checks of mu0_from (c = 0 only, one realization, 1000 steps).
+const char* small_lender = R"(name: lender
+fluid_particles: 400
+concentrations: [0]
+realizations: 1
+steps: 1000
+checkpoint_interval: 0.25
+base: {radius_over_length: 0.15, sample_interval: 10, time_step: 0.005}
+fit: {bootstrap_samples: 0}
+min_window_correlation_times: 0
+require_steady_state: false
+)";
+
+// A borrower NAME of small_lender: c = 0.2, `realizations` placements, `base` as given.
+std::string small_borrower(const std::string& name, int realizations, const std::string& base) {
+  return "name: " + name + "\nmu0_from: lender\nfluid_particles: 400\nconcentrations: [0.2]\nrealizations: " +
+         std::to_string(realizations) + "\nsteps: 1000\ncheckpoint_interval: 0.25\nbase: " + base +
+         "\nfit: {bootstrap_samples: 0}\nmin_window_correlation_times: 0\nrequire_steady_state: false\n";
+}
+
+class Mu0From : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new test_support::TempDir("mu0-from");
+    write_text_atomically(dir_->path() / "lender.yaml", small_lender);
+    campaign::CampaignControl control;
+    control.cores = 1;
+    const auto out = campaign::run_campaign(campaign::load_campaign_scene(dir_->path() / "lender.yaml"), control);
+    ASSERT_EQ(out.finished, 1u) << campaign::summary(out);
+  }
+  static void TearDownTestSuite() { delete dir_; }
+  static campaign::CampaignScene borrower(const std::string& name, int realizations, const std::string& base) {
+    write_text_atomically(dir_->path() / (name + ".yaml"), small_borrower(name, realizations, base));
+    return campaign::load_campaign_scene(dir_->path() / (name + ".yaml"));
+  }
+  static std::string refusal(const campaign::CampaignScene& scene) {
+    campaign::CampaignControl control;
+    control.cores = 1;
+    try {
+      campaign::run_campaign(scene, control);
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "";
+  }
+  static test_support::TempDir* dir_;
+};
+test_support::TempDir* Mu0From::dir_ = nullptr;
+
+// A fluid key that differs (the body force, the sampling) makes the borrowed run another run:
+// refused, naming the borrowed file and the key with both values, before anything runs.
+TEST_F(Mu0From, ABorrowedRunWithOtherFluidKeysIsRefused) {
+  const std::string base = "{radius_over_length: 0.15, sample_interval: 10, time_step: 0.005";
+  const auto m = refusal(borrower("refused", 1, base + ", body_force: 0.5}"));
+  EXPECT_NE(m.find("lender.runs/pd-c0.000-r1.h5"), std::string::npos) << m;
+  EXPECT_NE(m.find("body_force: (absent) against 0.5"), std::string::npos) << m;
+  const auto s = refusal(borrower("refused", 1, "{radius_over_length: 0.15, sample_interval: 20, time_step: 0.005}"));
+  EXPECT_NE(s.find("sample_interval: 10 against 20"), std::string::npos) << s;
+  EXPECT_FALSE(fs::exists(dir_->path() / "refused.runs" / "pd-c0.200-r1.h5")) << "a run started before the refusal";
+}
+
+// Keys that act only on discs may differ (ring_offset, placement, ...): the mu0 row is the lender's.
+TEST_F(Mu0From, DiscOnlyKeysMayDiffer) {
+  const auto scene = borrower("discs", 1, "{radius_over_length: 0.15, sample_interval: 10, time_step: 0.005, ring_offset: -0.5, "
+                                 "placement: random, disc_gap: 1.5, wall_clearance: 1, density_ratio: 1.5}");
+  campaign::CampaignControl control;
+  control.cores = 1;
+  const auto out = campaign::run_campaign(scene, control);
+  ASSERT_TRUE(out.complete) << campaign::summary(out);
+  EXPECT_EQ(out.runs, 1u);
+  const auto mine = h5::File::open_read(campaign::products_of(scene).h5);
+  const auto theirs = h5::File::open_read(dir_->path() / "lender.h5");
+  EXPECT_EQ(mine.attribute_double("/methods/pd", "mu0"), theirs.attribute_double("/methods/pd", "mu0"));
+  EXPECT_EQ(mine.read_doubles("/methods/pd/table/mu_r").at(0), 1.0);
+}
+
+// A borrowed run that is not there yet: no crash, no mean of fewer runs, mu0 and every mu_r NaN,
+// and the report, the CSV, the summary and the progress line say which run is missing.
+TEST_F(Mu0From, AMissingBorrowedRunGivesNanMuRAndSaysSo) {
+  const auto scene = borrower("missing", 2, "{radius_over_length: 0.15, sample_interval: 10, time_step: 0.005}");
+  campaign::CampaignControl control;
+  control.cores = 1;
+  std::string progress_note;
+  std::size_t progress_total = 0;
+  control.progress = [&](const campaign::CampaignProgress& p) {
+    progress_note = p.note;
+    progress_total = p.total;
+  };
+  const auto out = campaign::run_campaign(scene, control);
+  EXPECT_TRUE(out.complete) << campaign::summary(out);  // its own runs are all done
+  EXPECT_EQ(out.runs, 2u);
+  EXPECT_EQ(progress_total, 2u);
+  EXPECT_EQ(progress_note, "mu0 from lender: r2 not finished");
+  EXPECT_EQ(out.mu0_note.rfind("mu0 from lender: r2 not finished (no file ", 0), 0u) << out.mu0_note;
+  EXPECT_NE(campaign::summary(out).find("mu0 from lender: r2 not finished"), std::string::npos);
+  EXPECT_NE(out.report.find("mu0 from lender: r2 not finished"), std::string::npos) << out.report;
+  const auto csv = read_file(campaign::products_of(scene).csv);
+  EXPECT_NE(csv.find("# pd: mu0 from lender: r2 not finished"), std::string::npos) << csv;
+  const auto f = h5::File::open_read(campaign::products_of(scene).h5);
+  EXPECT_TRUE(std::isnan(f.attribute_double("/methods/pd", "mu0")));
+  const auto mu_r = f.read_doubles("/methods/pd/table/mu_r");
+  ASSERT_FALSE(mu_r.empty());
+  for (double v : mu_r) EXPECT_TRUE(std::isnan(v));
+  EXPECT_NE(f.attribute_string("/methods/pd", "mu0_problem").find("r2 not finished"), std::string::npos);
+  const auto files = f.read_string("/mu0_from/files");
+  EXPECT_NE(files.find("lender.runs/pd-c0.000-r2.h5 not finished"), std::string::npos) << files;
 }
 
 TEST(CampaignLock, RefusesASecondHolderAndIsReleased) {

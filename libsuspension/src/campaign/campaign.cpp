@@ -2,6 +2,7 @@
 // worker ranks of an MPI campaign, the products at the end, and the progress line.
 #include <suspension/campaign/campaign.hpp>
 #include <suspension/campaign/lock.hpp>
+#include <suspension/campaign/mu0_from.hpp>
 #include <suspension/campaign/record.hpp>
 #include <suspension/io/atomic_file.hpp>
 #include <suspension/core/error.hpp>
@@ -179,6 +180,13 @@ std::vector<RunRecord> ended_records(const std::vector<std::optional<RunRecord>>
   return out;
 }
 
+// The records of the table: the campaign's own ended runs, then the borrowed c = 0 runs
+// (mu0_from.hpp; their indices follow the plan's).
+std::vector<RunRecord> with_borrowed(std::vector<RunRecord> own, const BorrowedMu0& borrowed) {
+  own.insert(own.end(), borrowed.records.begin(), borrowed.records.end());
+  return own;
+}
+
 std::string concentration_text(double c) {
   char b[32];
   std::snprintf(b, sizeof b, "%.2f", c);
@@ -200,6 +208,9 @@ class Coordinator {
     auto s = scan_runs(scene_, runs_, control_.retry_failed);
     states_ = std::move(s.states);
     records_ = std::move(s.records);
+    // mu0_from: a borrowed file that is not this campaign's c = 0 run refuses the campaign here,
+    // before anything runs.
+    borrowed_ = read_borrowed_mu0(scene_, runs_.size());
   }
 
   CampaignOutcome run(int slots);
@@ -219,6 +230,7 @@ class Coordinator {
   std::optional<CampaignLock> lock_;
   std::vector<State> states_;
   std::vector<std::optional<RunRecord>> records_;
+  BorrowedMu0 borrowed_;  // mu0_from: the lender's c = 0 runs, read again with every table
   std::atomic<bool> stop_{false};
   bool stopping_ = false;
   int remotes_active_ = 0;
@@ -232,7 +244,14 @@ class Coordinator {
 void Coordinator::write_intermediate() {
   auto fast = scene_;
   fast.fit.bootstrap_samples = 0;  // the full fits (bootstrap) at the end of the campaign
-  const auto records = ended_records(records_);
+  try {
+    borrowed_ = read_borrowed_mu0(scene_, runs_.size());  // the lender may have finished more
+  } catch (const Error& e) {
+    // changed under a running campaign: no mu0 now, and said so; the products refuse at the end
+    borrowed_ = BorrowedMu0{};
+    borrowed_.note = e.what();
+  }
+  const auto records = with_borrowed(ended_records(records_), borrowed_);
   const auto table = build_table(fast, records, runs_.size());
   write_campaign_file(fast, records, table, false, products_of(scene_).h5);
 }
@@ -330,6 +349,7 @@ void Coordinator::report_progress(const detail::LocalPool& pool, bool force) {
     if (s == State::failed) ++p.failed;
   }
   p.running = running.size();
+  p.note = borrowed_.short_note.empty() ? borrowed_.note : borrowed_.short_note;
   p.fraction_done = p.total ? (static_cast<double>(p.finished + p.failed) + in_flight) / static_cast<double>(p.total) : 1;
   p.elapsed_seconds = seconds_since(start_);
   const double done_now = static_cast<double>(ended_now_) + in_flight;
@@ -404,9 +424,13 @@ CampaignOutcome Coordinator::run(int slots) {
   return out;
 }
 
-// Write the products from the records; what was made goes to `out.made`.
-void write_products(const CampaignScene& scene, const std::vector<RunRecord>& records, std::size_t planned,
+// Write the products from the records of the campaign's own runs and the borrowed c = 0 runs
+// (mu0_from, read now); what was made goes to `out.made`.
+void write_products(const CampaignScene& scene, const std::vector<RunRecord>& own, std::size_t planned,
                     bool complete, bool all_products, CampaignOutcome& out) {
+  const auto borrowed = read_borrowed_mu0(scene, planned);
+  out.mu0_note = borrowed.note;
+  const auto records = with_borrowed(own, borrowed);
   const auto table = build_table(scene, records, planned);
   const auto p = products_of(scene);
   out.products = p;
@@ -561,11 +585,11 @@ std::function<void(const CampaignProgress&)> stderr_campaign_progress(const std:
     }
     if (p.running_labels.size() > 4) running += ", ...";
     char line[1024];
-    std::snprintf(line, sizeof line, "campaign %s [%s] %zu/%zu runs done%s, %zu running%s%s | ETA %s | %s",
+    std::snprintf(line, sizeof line, "campaign %s [%s] %zu/%zu runs done%s, %zu running%s%s | ETA %s%s%s | %s",
                   name.c_str(), bar.c_str(), p.finished + p.failed, p.total,
                   p.failed ? (" (" + std::to_string(p.failed) + " failed)").c_str() : "", p.running,
                   p.current.empty() ? "" : " at ", p.current.c_str(), duration_text(p.eta_seconds).c_str(),
-                  running.c_str());
+                  p.note.empty() ? "" : " | ", p.note.c_str(), running.c_str());
     if (terminal) {
       std::fprintf(stderr, "\r%-160.160s", line);
       if (end) std::fputc('\n', stderr);
@@ -589,6 +613,7 @@ std::string summary(const CampaignOutcome& o) {
     out << "; compute " << cpu << " CPU-hours";
   }
   out << "\n";
+  if (!o.mu0_note.empty()) out << o.mu0_note << " (mu_r is NaN until it is)\n";
   if (o.stopped) out << "stopped on request: every unfinished run keeps its checkpoint; run the campaign again to continue\n";
   if (!o.complete && !o.stopped && o.writer) out << "incomplete: run the campaign again to continue\n";
   for (const auto& f : o.failures) out << "failed: " << f << "\n";

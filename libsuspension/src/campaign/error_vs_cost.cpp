@@ -80,7 +80,9 @@ ErrorVsCost error_vs_cost(const CampaignScene& scene, const std::vector<RunRecor
   for (const auto& r : records) {
     if (r.status != "finished" || !std::isfinite(r.viscosity)) continue;
     try {
-      series.emplace_back(&r, read_steady_series(runs_directory / r.file));
+      // a borrowed c = 0 run (mu0_from) is in its lender's runs folder
+      const auto dir = r.borrowed_from.empty() ? runs_directory : scene.output_directory / (r.borrowed_from + ".runs");
+      series.emplace_back(&r, read_steady_series(dir / r.file));
     } catch (const Error&) {
       // a run without a steady window takes no part in this analysis
     }

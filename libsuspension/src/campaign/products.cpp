@@ -1,5 +1,6 @@
 // The products of a campaign: NAME.h5, NAME.csv, NAME-closure.yaml, NAME.png (table.hpp).
 #include <suspension/campaign/table.hpp>
+#include <suspension/campaign/mu0_from.hpp>
 #include <suspension/run/parameter_attributes.hpp>
 #include <suspension/closure.hpp>
 #include <suspension/io/atomic_file.hpp>
@@ -82,6 +83,8 @@ void write_runs(h5::File& f, const std::vector<RunRecord>& records) {
     f.set_attribute(g_, "concentration", r.concentration);
     f.set_attribute(g_, "realization", static_cast<std::int64_t>(r.realization));
     f.set_attribute(g_, "seed", static_cast<std::int64_t>(r.seed));
+    // mu0_from: the lender's c = 0 run, its file in OUTPUT/<borrowed_from>.runs/ ("" = this campaign's)
+    f.set_attribute(g_, "borrowed_from", r.borrowed_from);
     if (r.status != "finished") continue;
     const auto put = [&](const std::string& name, double v, const std::string& units) {
       f.set_attribute(g_, name, v);
@@ -145,7 +148,8 @@ void write_runs(h5::File& f, const std::vector<RunRecord>& records) {
     discs.push_back(r.discs);
     threads.push_back(r.threads);
     steady.push_back(r.steady ? 1 : 0);
-    files += (files.empty() ? "" : "\n") + r.method + " " + r.file;
+    files += (files.empty() ? "" : "\n") + r.method + " " +
+             (r.borrowed_from.empty() ? r.file : "../" + r.borrowed_from + ".runs/" + r.file);
   }
   const std::string t = "/runs_table";
   f.write(t + "/concentration", c, "1");
@@ -250,6 +254,38 @@ void write_method_table(h5::File& f, const MethodTable& mt) {
   f.set_attribute("/methods/" + mt.method, "mu0", mt.mu0);
   f.set_attribute("/methods/" + mt.method, "mu0_stderr", mt.mu0_stderr);
   f.set_attribute("/methods/" + mt.method, "mu0_units", viscosity_units);
+  // Where mu0 (the c = 0 row) came from: "" = this campaign's own runs; else the campaign of
+  // mu0_from (its files: /mu0_from), and why mu0 is NaN while one of them is not finished.
+  f.set_attribute("/methods/" + mt.method, "mu0_from", mt.mu0_from);
+  f.set_attribute("/methods/" + mt.method, "mu0_problem", mt.mu0_problem);
+  f.set_attribute(t, "mu0_from", mt.mu0_from);
+}
+
+// /mu0_from: the borrowed c = 0 run files (mu0_from.hpp) and how they were checked.
+void write_mu0_from(h5::File& f, const CampaignScene& scene, const std::vector<RunRecord>& records) {
+  if (scene.mu0_from.empty()) return;
+  const std::string g0 = "/mu0_from";
+  f.create_group(g0);
+  f.set_attribute(g0, "campaign", scene.mu0_from);
+  std::string ignored;
+  for (const auto& k : disc_only_run_keys()) ignored += (ignored.empty() ? "" : ",") + k;
+  f.set_attribute(g0, "ignored_keys", ignored + ",checkpoint_interval,plots");
+  f.set_attribute(g0, "how",
+                  "the c = 0 rows are built from campaign " + scene.mu0_from +
+                      "'s c = 0 run files, read as this campaign's own runs (read_run_record, this campaign's "
+                      "acceptance); each file's stored /scene equals this campaign's composed c = 0 run but for "
+                      "ignored_keys (no effect without discs, or on no result); while one is not finished no "
+                      "borrowed run enters and mu0, mu_r are NaN. mu0 is shared with " + scene.mu0_from +
+                      ": a comparison of the two campaigns' mu_r has correlated mu0 errors");
+  std::string files;
+  for (const auto& r : records) {
+    if (r.borrowed_from.empty()) continue;
+    files += (files.empty() ? "" : "\n") + r.borrowed_from + ".runs/" + r.file + " " + r.status +
+             (r.status == "finished" ? " step " + std::to_string(r.steps) + (r.accepted ? " accepted" : " " + r.rejection)
+                                     : " (" + r.message + ")");
+  }
+  f.write_string(g0 + "/files", files);
+  f.set_attribute(g0 + "/files", "paths_relative_to", "the output directory (of NAME.h5)");
 }
 
 void write_fits(h5::File& f, const FitSet& set) {
@@ -337,6 +373,7 @@ void write_campaign_file(const CampaignScene& scene, const std::vector<RunRecord
     f.write_scalar("/compute/cpu_hours", table.cpu_seconds / 3600.0, "h");
     write_scene_parameters(f, scene);
     write_runs(f, records);
+    write_mu0_from(f, scene, records);
     for (const auto& mt : table.methods) write_method_table(f, mt);
     // /table: the points every fit set "all" (or the single method) used, readable by
     // `suspension closure fit NAME.h5` (closure::read_table, group /table).
@@ -397,6 +434,13 @@ std::string table_csv(const CampaignScene& scene, const CampaignTable& table) {
       out << line;
     }
   }
+  // mu0_from: where the c = 0 rows came from, and why mu_r is NaN while a borrowed run is missing.
+  for (const auto& mt : table.methods) {
+    if (mt.mu0_from.empty()) continue;
+    out << "# " << mt.method << " c = 0 (mu0): mu0_from " << mt.mu0_from << ", the c = 0 runs of campaign "
+        << mt.mu0_from << " (" << mt.mu0_from << ".runs/" << mt.method << "-c0.000-rK.h5), not run here\n";
+    if (!mt.mu0_problem.empty()) out << "# " << mt.method << ": " << mt.mu0_problem << "; mu_r is NaN until it is\n";
+  }
   // Concentrations whose finished runs were all rejected (issue 12: counted, not used).
   for (const auto& mt : table.methods) {
     for (const auto& [c, count] : table.rejected_only(mt.method)) {
@@ -443,7 +487,8 @@ void write_closure_file(const CampaignScene& scene, const CampaignTable& table, 
                           " realizations x " + std::to_string(scene.concentrations.size()) + " concentrations, " +
                           scene.steps_text() + "; best of " +
                           std::to_string(set->fits.size()) + " models by " + scene.fit.criterion +
-                          (table.runs_finished + table.runs_failed < table.runs_planned ? " (campaign incomplete)" : "");
+                          (table.runs_finished + table.runs_failed < table.runs_planned ? " (campaign incomplete)" : "") +
+                          (mt->mu0_from.empty() ? "" : "; mu0 (c = 0) from campaign " + mt->mu0_from + "'s runs");
   closure::save(file, path);
 }
 
@@ -490,6 +535,11 @@ std::string table_report(const CampaignScene& scene, const CampaignTable& table)
   for (const auto& mt : table.methods) {
     out << "\n" << mt.method << ": mu0 = " << g(mt.mu0) << " +- " << g(mt.mu0_stderr, 3) << " (model units, N = "
         << scene.fluid_particles << ")\n";
+    if (!mt.mu0_from.empty()) {
+      out << "  mu0 from " << mt.mu0_from << ": the c = 0 row is campaign " << mt.mu0_from
+          << "'s c = 0 runs (mu0_from; not run here; its mu0 errors are shared with " << mt.mu0_from << ")\n";
+    }
+    if (!mt.mu0_problem.empty()) out << "  " << mt.mu0_problem << ": mu_r is NaN until it is\n";
     char line[512];
     std::snprintf(line, sizeof line, "  %6s %3s %11s %9s %9s %9s %9s %9s %9s %9s\n", "c", "n", "mu_s", "std",
                   "stderr", "within", "placement", "mu_r", "std", "stderr");

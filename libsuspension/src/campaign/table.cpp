@@ -223,6 +223,7 @@ CampaignTable build_table(const CampaignScene& scene, const std::vector<RunRecor
   table.runs_planned = runs_planned;
   table.closure_from = scene.fit.closure_from;
   for (const auto& r : records) {
+    if (!r.borrowed_from.empty()) continue;  // the lender's runs (mu0_from): not this campaign's count or CPU
     if (r.status == "finished") {
       ++table.runs_finished;
       table.cpu_seconds += r.cpu_seconds();
@@ -233,13 +234,28 @@ CampaignTable build_table(const CampaignScene& scene, const std::vector<RunRecor
   for (const auto& method : scene.methods) {
     MethodTable mt;
     mt.method = method;
+    // mu0 from another campaign (mu0_from.hpp): its c = 0 records stand for this campaign's own,
+    // but only all of them: while one is not finished, none enters (mu0 and every mu_r NaN), not
+    // a mean of fewer runs than this campaign would have averaged.
+    mt.mu0_from = scene.mu0_from;
+    std::string missing;
+    for (const auto& r : records) {
+      if (r.group == method && !r.borrowed_from.empty() && r.status != "finished") {
+        missing += std::string(missing.empty() ? "" : "; ") + "r" + std::to_string(r.realization) +
+                   " not finished (" + r.message + ")";
+      }
+    }
+    if (!missing.empty()) mt.mu0_problem = "mu0 from " + scene.mu0_from + ": " + missing;
+    const auto counted = [&](const RunRecord& r) {
+      return r.group == method && (r.borrowed_from.empty() || mt.mu0_problem.empty());
+    };
     std::map<double, std::vector<std::size_t>> by_c;
     for (std::size_t i = 0; i < records.size(); ++i) {
-      if (records[i].group == method && usable(records[i])) by_c[records[i].concentration].push_back(i);
+      if (counted(records[i]) && usable(records[i])) by_c[records[i].concentration].push_back(i);
     }
     std::map<double, std::size_t> finished_at;
     for (const auto& r : records) {
-      if (r.group == method && r.status == "finished") ++finished_at[r.concentration];
+      if (counted(r) && r.status == "finished") ++finished_at[r.concentration];
     }
     for (const auto& [c, runs] : by_c) {
       auto ordered = runs;  // realization order: the statistics do not depend on finishing order

@@ -40,6 +40,9 @@ struct CampaignProgress {
   double elapsed_seconds = 0;   // of this session
   std::vector<std::string> running_labels;  // "pd c=0.300 #2 41%"
   std::string current;          // the concentration(s) being computed, "c = 0.30, 0.35"
+  // mu0_from: which borrowed c = 0 runs are not finished yet ("mu0 from NAME: r2 not finished
+  // (...)"; "" when all are, or without mu0_from). total, finished, the ETA: the planned runs only.
+  std::string note;
 };
 
 struct CampaignControl {
@@ -62,6 +65,7 @@ struct CampaignOutcome {
   std::vector<std::pair<std::string, std::filesystem::path>> made;  // what was written
   std::vector<std::string> failures; // "pd c=0.600 #3: message"
   std::string report;                // the table and fits as text
+  std::string mu0_note;              // BorrowedMu0::note of the products ("" = none missing)
 };
 
 // Run (or continue) a campaign. Throws suspension::Error for a locked campaign, run files

@@ -75,6 +75,9 @@ struct MethodTable {
   std::string method;
   std::vector<ConcentrationRow> rows;     // sorted by c; rows[0] is c = 0 when measured
   double mu0 = 0, mu0_stderr = 0;         // mean mu_s at c = 0 (NaN when not yet measured)
+  // The campaign whose c = 0 runs made rows[0] (scene key mu0_from; "" = this campaign's own),
+  // and, while one of them is not finished, why mu0 is NaN ("mu0 from NAME: r2 not finished (...)").
+  std::string mu0_from, mu0_problem;
   // The (c, mu_r, stderr) points for the fits: c > 0 rows with a finite mu_r and stderr > 0.
   // The fit input: c > 0 with a measured mu_r and error, c <= max_concentration.
   // c is the row's fit axis (axis_c); sigma includes the axis error through the slope.
@@ -115,7 +118,10 @@ struct CampaignTable {
 closure::FitOptions fit_options(const FitSettings& settings);
 
 // Statistics of the finished records (status "finished" with a finite viscosity), fits
-// with the scene's settings. Records of failed runs count in runs_failed only.
+// with the scene's settings. Records of failed runs count in runs_failed only. Records with
+// borrowed_from (mu0_from.hpp: the lender's c = 0 runs) make the c = 0 row like own ones when
+// every one of a method is finished (else none does: mu0 and mu_r NaN, MethodTable::mu0_problem);
+// they count in neither runs_finished nor cpu_seconds (the lender's).
 CampaignTable build_table(const CampaignScene& scene, const std::vector<RunRecord>& records,
                           std::size_t runs_planned);
 
