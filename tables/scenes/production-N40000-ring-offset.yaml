@@ -7,6 +7,11 @@
 name: production-N40000-ring-offset
 methods: [pd]
 fluid_particles: 40000
+# mu0 (c = 0) from production-N40000's c = 0 runs r1-r3 instead of running them again: the same runs by seed
+# (run_seed ignores the campaign's name) and set-up (this scene differs from production-N40000.yaml only in keys that
+# act on discs alone; the campaign checks each borrowed file and refuses one that differs otherwise);
+# campaign/README.md "mu0 from another campaign". The mu0 error is then shared with production-N40000.
+mu0_from: production-N40000
 concentrations: [0.1, 0.3]
 realizations: 3
 steps: 600000

@@ -5,6 +5,11 @@
 name: production-lattice
 methods: [pd]
 fluid_particles: 10000
+# mu0 (c = 0) from production's c = 0 runs r1-r5 instead of running them again: the same runs by seed
+# (run_seed ignores the campaign's name) and set-up (this scene differs from production.yaml only in keys that
+# act on discs alone; the campaign checks each borrowed file and refuses one that differs otherwise);
+# campaign/README.md "mu0 from another campaign". The mu0 error is then shared with production.
+mu0_from: production
 concentrations: [0.45, 0.5, 0.55, 0.6]
 realizations: 5
 steps: 150000
