@@ -423,6 +423,7 @@ TEST_F(Mu0From, AMissingBorrowedRunGivesNanMuRAndSaysSo) {
   EXPECT_EQ(progress_total, 2u);
   EXPECT_EQ(progress_note, "mu0 from lender: r2 not finished");
   EXPECT_EQ(out.mu0_note.rfind("mu0 from lender: r2 not finished (no file ", 0), 0u) << out.mu0_note;
+  EXPECT_NE(out.mu0_note.find("campaign lender plans only 1 realization)"), std::string::npos) << out.mu0_note;
   EXPECT_NE(campaign::summary(out).find("mu0 from lender: r2 not finished"), std::string::npos);
   EXPECT_NE(out.report.find("mu0 from lender: r2 not finished"), std::string::npos) << out.report;
   const auto csv = read_file(campaign::products_of(scene).csv);
@@ -435,6 +436,24 @@ TEST_F(Mu0From, AMissingBorrowedRunGivesNanMuRAndSaysSo) {
   EXPECT_NE(f.attribute_string("/methods/pd", "mu0_problem").find("r2 not finished"), std::string::npos);
   const auto files = f.read_string("/mu0_from/files");
   EXPECT_NE(files.find("lender.runs/pd-c0.000-r2.h5 not finished"), std::string::npos) << files;
+}
+
+// A lender that continues its runs beyond this campaign's last step (another max_steps) made a run
+// this campaign would not make: refused, naming the file and the steps.
+TEST_F(Mu0From, ABorrowedRunContinuedBeyondThisCampaignsLastStepIsRefused) {
+  const std::string keys = "fluid_particles: 400\nrealizations: 1\nsteps: 600\nmin_window_correlation_times: 1000\n"
+                           "base: {sample_interval: 10}\nfit: {bootstrap_samples: 0}\n";
+  write_text_atomically(dir_->path() / "long.yaml", "name: long\nconcentrations: [0]\nmax_steps: 1200\n" + keys);
+  campaign::CampaignControl control;
+  control.cores = 1;
+  const auto lender = campaign::run_campaign(campaign::load_campaign_scene(dir_->path() / "long.yaml"), control);
+  ASSERT_EQ(lender.finished, 1u) << campaign::summary(lender);
+  // 1000 tau_int are out of reach: the lender took its run on to its max_steps, 1200.
+  ASSERT_EQ(h5::File::open_read(dir_->path() / "long.runs" / "pd-c0.000-r1.h5").attribute_int("/status", "step"), 1200);
+  write_text_atomically(dir_->path() / "capped.yaml", "name: capped\nmu0_from: long\nconcentrations: [0.2]\n" + keys);
+  const auto m = refusal(campaign::load_campaign_scene(dir_->path() / "capped.yaml"));
+  EXPECT_NE(m.find("long.runs/pd-c0.000-r1.h5 ran to step 1200"), std::string::npos) << m;
+  EXPECT_NE(m.find("max_steps 0, steps 600"), std::string::npos) << m;
 }
 
 TEST(CampaignLock, RefusesASecondHolderAndIsReleased) {

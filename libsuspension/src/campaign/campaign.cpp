@@ -452,7 +452,12 @@ void write_products(const CampaignScene& scene, const std::vector<RunRecord>& ow
     plot_figure3(scene, table, p.png);
     out.made.emplace_back("Fig. 3: mu_s/mu0 against c with the fitted closures", p.png);
   }
-  const auto cost = error_vs_cost(scene, records, runs_directory(scene));
+  // The same rule for the sub-campaigns: no borrowed c = 0 run while one of them is missing.
+  std::vector<RunRecord> cost_records = records;
+  if (!borrowed.note.empty()) {
+    std::erase_if(cost_records, [](const RunRecord& r) { return !r.borrowed_from.empty(); });
+  }
+  const auto cost = error_vs_cost(scene, cost_records, runs_directory(scene));
   write_text_atomically(p.error_vs_cost_csv, error_vs_cost_csv(cost));
   out.made.emplace_back("stderr of c*_MP against CPU-hours (CSV)", p.error_vs_cost_csv);
   if (can_plot && cost.fit_valid) {

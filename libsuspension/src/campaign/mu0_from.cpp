@@ -124,6 +124,17 @@ BorrowedMu0 read_borrowed_mu0(const CampaignScene& scene, std::size_t first_inde
   ignored.push_back("checkpoint_interval");
   ignored.push_back("plots");
   const auto dir = lender_runs_directory(scene);
+  // How many realizations the lender plans (its NAME.h5, when there is one): a run it never
+  // makes is never finished, and the note says so.
+  std::int64_t lender_realizations = 0;  // 0: not known
+  try {
+    const auto lender = scene.output_directory / (scene.mu0_from + ".h5");
+    if (std::filesystem::exists(lender)) {
+      lender_realizations = h5::File::open_read(lender).attribute_int("/campaign", "realizations");
+    }
+  } catch (const Error&) {
+    // a lender file without the attribute (or being replaced): no hint
+  }
   std::string missing, short_list;
   for (const auto& spec : borrowed_runs(scene, first_index)) {
     const auto path = dir / spec.file;
@@ -133,6 +144,10 @@ BorrowedMu0 read_borrowed_mu0(const CampaignScene& scene, std::size_t first_inde
     std::string why;
     if (!std::filesystem::exists(path)) {
       why = "no file " + path.string();
+      if (lender_realizations > 0 && spec.realization > lender_realizations) {
+        why += "; campaign " + scene.mu0_from + " plans only " + std::to_string(lender_realizations) +
+               (lender_realizations == 1 ? " realization" : " realizations");
+      }
     } else {
       std::string status, stored;
       try {
@@ -154,6 +169,16 @@ BorrowedMu0 read_borrowed_mu0(const CampaignScene& scene, std::size_t first_inde
       if (status == "finished") {
         record = read_run_record(path, spec);
         record.borrowed_from = scene.mu0_from;
+        // Continued by the lender beyond this campaign's last step: not the run it would make.
+        const std::int64_t cap = spec.max_steps > 0 ? spec.max_steps : scene.steps_of(spec.method);
+        if (record.steps > cap) {
+          throw Error("mu0_from: " + scene.mu0_from + " (" + scene.file + "): " + path.string() + " ran to step " +
+                      std::to_string(record.steps) + ", beyond the last step campaign " + scene.name +
+                      " would run it to (max_steps " + std::to_string(spec.max_steps) + ", steps " +
+                      std::to_string(scene.steps_of(spec.method)) +
+                      "): the lender continues its runs further (another max_steps or acceptance); run c = 0 "
+                      "in this campaign instead (drop mu0_from), or give it the lender's max_steps");
+        }
         // As for an own run (scan_runs): a finished run this campaign would continue is not done.
         const auto next = continuation_steps(record, spec);
         if (next > 0) {
