@@ -159,6 +159,8 @@ TEST(ErrorBudget, AComparisonCampaignBecomesASystematicOfTheRowsAndTheParameters
                   0.003);
     }
     EXPECT_NEAR(row.syst_total, std::abs(row.systematic("resolution")), 1e-12);
+    // no definition shift in these rows: eq. (5)'s own total is the same
+    EXPECT_NEAR(row.syst_total_eq5, row.syst_total, 1e-12);
   }
   // The parameter systematic: the refit of the data shifted by each row's systematic.
   const auto& mp = fit_of(table, "maron-pierce");
@@ -177,6 +179,7 @@ TEST(ErrorBudget, AComparisonCampaignBecomesASystematicOfTheRowsAndTheParameters
   campaign::write_campaign_file(scene, records, table, true, dir.path() / "main.h5");
   const auto f = h5::File::open_read(dir.path() / "main.h5");
   EXPECT_TRUE(f.exists("/methods/pd/table/syst_resolution"));
+  EXPECT_TRUE(f.exists("/methods/pd/table/syst_total_eq5"));
   EXPECT_TRUE(f.exists("/comparisons/resolution/other/pd/ratio_minus_one"));
   EXPECT_TRUE(f.has_attribute("/fits/pd/maron-pierce", "c_star_systematic"));
   campaign::write_closure_file(scene, table, dir.path() / "main-closure.yaml");

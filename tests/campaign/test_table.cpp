@@ -305,8 +305,9 @@ TEST(CampaignTable, ShearWeightAndTheEinsteinLimitByHand) {
   EXPECT_NEAR(row.einstein_mu_r, 1.0 + 2.0 * 0.12 * 0.7, 1e-14);
   EXPECT_TRUE(std::isnan(table.methods[0].rows[0].shear_weight));  // c = 0: no discs
   const auto csv = campaign::table_csv(scene, table);
-  EXPECT_NE(csv.find(",c_fit,c_fit_stderr,shear_weight,shear_weight_stderr,einstein_mu_r\n"), std::string::npos);
-  EXPECT_NE(csv.find(",0.7,0.1,1.168\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",c_fit,c_fit_stderr,shear_weight,shear_weight_stderr,einstein_mu_r,syst_total_eq5\n"),
+            std::string::npos);
+  EXPECT_NE(csv.find(",0.7,0.1,1.168,0\n"), std::string::npos) << csv;
   const auto report = campaign::table_report(scene, table);
   EXPECT_NE(report.find("dilute limit: mu_r against 1 + 2 c_eff <w>"), std::string::npos) << report;
   EXPECT_NE(report.find("1.168"), std::string::npos) << report;
@@ -431,6 +432,10 @@ TEST(CampaignTable, ErrorBudgetFromTheDefinitionAndTheWindow) {
   EXPECT_NEAR(rows[1].syst_definition, 2.0 - 2.0 / 1.02, 1e-12);
   EXPECT_NEAR(rows[1].syst_window, 0.5 * 2.0 * 0.04, 1e-12);
   EXPECT_NEAR(rows[1].syst_total, std::hypot(2.0 - 2.0 / 1.02, 0.04), 1e-12);
+  // eq. (5)'s own budget leaves the definition kind out: here the window alone.
+  EXPECT_EQ(rows[0].syst_total_eq5, 0.0);
+  EXPECT_NEAR(rows[1].syst_total_eq5, 0.04, 1e-12);
   const auto csv = campaign::table_csv(scene, table);
   EXPECT_NE(csv.find(",syst_definition,syst_window,syst_total"), std::string::npos);
+  EXPECT_NE(csv.find(",einstein_mu_r,syst_total_eq5\n"), std::string::npos);
 }

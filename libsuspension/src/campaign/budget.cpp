@@ -50,11 +50,14 @@ Curve curve_of(const MethodTable& mt) {
 }
 
 void recompute_total(ConcentrationRow& row) {
-  double sum2 = 0;
+  double sum2 = 0, sum2_eq5 = 0;
   for (const auto& s : row.systematics) {
-    if (std::isfinite(s.shift)) sum2 += s.shift * s.shift;
+    if (!std::isfinite(s.shift)) continue;
+    sum2 += s.shift * s.shift;
+    if (s.kind != "definition") sum2_eq5 += s.shift * s.shift;
   }
   row.syst_total = row.concentration > 0 ? std::sqrt(sum2) : 0.0;
+  row.syst_total_eq5 = row.concentration > 0 ? std::sqrt(sum2_eq5) : 0.0;
 }
 
 std::vector<double> read_or_empty(const h5::File& f, const std::string& path) {
@@ -362,7 +365,7 @@ std::string budget_report(const CampaignTable& table) {
       std::snprintf(line, sizeof line, " %10.10s", s.kind.c_str());
       out << line;
     }
-    out << "      total\n";
+    out << "      total   eq5 total\n";
     for (const auto& r : mt.rows) {
       if (!(r.concentration > 0)) continue;
       std::snprintf(line, sizeof line, "  %7.3f %7.4f %7.4f", r.concentration, r.axis_c, r.mu_r_stderr / r.mu_r);
@@ -371,7 +374,8 @@ std::string budget_report(const CampaignTable& table) {
         std::snprintf(line, sizeof line, " %+10.4f", s.shift / r.mu_r);
         out << line;
       }
-      std::snprintf(line, sizeof line, " %10.4f\n", std::hypot(r.mu_r_stderr, r.syst_total) / r.mu_r);
+      std::snprintf(line, sizeof line, " %10.4f %11.4f\n", std::hypot(r.mu_r_stderr, r.syst_total) / r.mu_r,
+                    std::hypot(r.mu_r_stderr, r.syst_total_eq5) / r.mu_r);
       out << line;
       if (!r.axis_note.empty()) out << "          (" << r.axis_note << ")\n";
     }

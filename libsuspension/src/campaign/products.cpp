@@ -246,6 +246,8 @@ void write_method_table(h5::File& f, const MethodTable& mt) {
           "1 (mu_r |half_difference| / 2: drift left in the windows)");
   f.write(t + "/syst_total", column(mt, [](const auto& r) { return r.syst_total; }),
           "1 (quadrature sum of every systematic of the row: definition, window and fit.systematics)");
+  f.write(t + "/syst_total_eq5", column(mt, [](const auto& r) { return r.syst_total_eq5; }),
+          "1 (syst_total without the definition kind: the systematics of mu_r as eq. (5) defines it)");
   f.write(t + "/shear_weight", column(mt, [](const auto& r) { return r.shear_weight; }),
           "1 (<w>: mean over the discs of 12 ((y_c - L/2)^2 + R_r^2/4) / L^2; 1 for discs spread evenly)");
   f.write(t + "/shear_weight_stderr", column(mt, [](const auto& r) { return r.shear_weight_stderr; }), "1");
@@ -410,7 +412,7 @@ std::string table_csv(const CampaignScene& scene, const CampaignTable& table) {
          "half_difference,half_difference_stderr,syst_definition,syst_window,";
   const auto kinds = systematic_kinds(scene);
   for (std::size_t k = 2; k < kinds.size(); ++k) out << "syst_" << kinds[k] << ",";
-  out << "syst_total,c_fit,c_fit_stderr,shear_weight,shear_weight_stderr,einstein_mu_r\n";
+  out << "syst_total,c_fit,c_fit_stderr,shear_weight,shear_weight_stderr,einstein_mu_r,syst_total_eq5\n";
   for (const auto& mt : table.methods) {
     for (const auto& r : mt.rows) {
       char line[1024];
@@ -429,8 +431,8 @@ std::string table_csv(const CampaignScene& scene, const CampaignTable& table) {
         std::snprintf(line, sizeof line, "%.4g,", shift);
         out << line;
       }
-      std::snprintf(line, sizeof line, "%.4g,%.6g,%.4g,%.5g,%.3g,%.5g\n", r.syst_total, r.axis_c, r.axis_c_stderr,
-                    r.shear_weight, r.shear_weight_stderr, r.einstein_mu_r);
+      std::snprintf(line, sizeof line, "%.4g,%.6g,%.4g,%.5g,%.3g,%.5g,%.4g\n", r.syst_total, r.axis_c,
+                    r.axis_c_stderr, r.shear_weight, r.shear_weight_stderr, r.einstein_mu_r, r.syst_total_eq5);
       out << line;
     }
   }

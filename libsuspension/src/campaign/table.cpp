@@ -119,12 +119,13 @@ void normalise(ConcentrationRow& row, const ConcentrationRow* zero) {
     row.mu_r = 1.0;  // the normalisation point: exact by definition
     row.mu_r_stderr = 0.0;
     row.mu_r_within_run = row.mu_r_placement = 0.0;
-    row.syst_definition = row.syst_window = row.syst_total = 0.0;
+    row.syst_definition = row.syst_window = row.syst_total = row.syst_total_eq5 = 0.0;
     return;
   }
   const double mu_r_profile = row.mu_s_profile / zero->mu_s_profile;
   row.syst_definition = std::isfinite(mu_r_profile) ? std::abs(mu_r_profile - row.mu_r) : nan;
   row.syst_window = std::isfinite(row.half_difference) ? 0.5 * row.mu_r * std::abs(row.half_difference) : nan;
+  row.syst_total_eq5 = std::isfinite(row.syst_window) ? row.syst_window : 0.0;
   row.syst_total = std::hypot(std::isfinite(row.syst_definition) ? row.syst_definition : 0.0,
                               std::isfinite(row.syst_window) ? row.syst_window : 0.0);
   const double rel = row.mu_s.standard_error / row.mu_s.mean;

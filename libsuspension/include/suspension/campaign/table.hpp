@@ -56,6 +56,11 @@ struct ConcentrationRow {
   //               window mean by about half the first-to-second-half difference);
   //   total:      the two in quadrature (resolution and shear rate need their own campaigns).
   double syst_definition = 0, syst_window = 0, syst_total = 0;
+  // syst_total without the definition kind: the systematics of mu_r as eq. (5) defines it, the
+  // width-averaged (flux) viscosity a lubrication model uses. The definition kind compares eq. (5)
+  // with the curvature of the central profile, i.e. with another quantity where the suspension is
+  // not uniform across the channel (tables/README.md, Session 12, item 2); both totals are reported.
+  double syst_total_eq5 = 0;
   // The fit axis (budget.hpp): c_eff (measured, or scaled from a lower row: axis_note) or c.
   double axis_c = 0, axis_c_stderr = 0;
   std::string axis_note;
