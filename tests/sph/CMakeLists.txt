@@ -29,3 +29,6 @@ suspension_add_test(sph_no_slip_disc_tests SOURCES test_no_slip_disc.cpp
 # no-sanitize: ~10 s Release, minutes under ASan; the bookkeeping is Release-checked.
 suspension_add_test(sph_fixed_disc_tests SOURCES test_fixed_disc.cpp
   LIBRARIES suspension::sph suspension::common LABELS no-sanitize TIMEOUT 300)
+# fluid_start: random (issue 16): the melted start's count, closest pair, disorder, seeds.
+suspension_add_test(sph_fluid_start_tests SOURCES test_fluid_start.cpp
+  LIBRARIES suspension::sph suspension::common TIMEOUT 120)

@@ -99,6 +99,13 @@ TEST(SphScene, BadKeysNameTheKeyAndTheRange) {
   EXPECT_NE(solid.find("noslip"), std::string::npos) << solid;
   EXPECT_NE(solid.find("no-slip"), std::string::npos) << solid;  // the allowed values are named
   EXPECT_NE(solid.find("paper"), std::string::npos) << solid;
+  const auto start = expect_input_error("fluid_start: melted\n", "fluid_start");
+  EXPECT_NE(start.find("lattice"), std::string::npos) << start;  // the allowed values are named
+  EXPECT_NE(start.find("random"), std::string::npos) << start;
+  // The random start is for the pure fluid only.
+  const auto start_c = expect_input_error("fluid_particles: 10000\nconcentration: 0.1\nfluid_start: random\n",
+                                          "fluid_start");
+  EXPECT_NE(start_c.find("concentration 0"), std::string::npos) << start_c;
   expect_input_error("equilibration:\n  compression: 0.2\n", "equilibration.compression");
   expect_input_error("core:\n  cutoff: -1\n", "core.cutoff");
   // (6) between rings and fluid: 1 (repulsive branch) or a spline cut-off in (1.12, cutoff].

@@ -94,3 +94,71 @@ FluidLattice fluid_at_rest_density(const particles::ChannelBox& box, int columns
 }
 
 }  // namespace suspension::sph
+
+namespace suspension::sph {
+
+MeltedFluid melt_fluid(const particles::ChannelBox& box, std::vector<particles::LatticeSite> sites,
+                       double min_distance, int sweeps, particles::Random& random) {
+  const double length = box.length, d2 = min_distance * min_distance;
+  const double low = 0.5 * min_distance, high = length - 0.5 * min_distance;
+  // Cells of side >= min_distance (periodic in x, closed in y): a site's conflicts lie in
+  // its own and the eight neighbouring cells.
+  const int cells = std::max(1, static_cast<int>(std::floor(length / min_distance)));
+  const double side = length / cells;
+  auto cell_of = [&](const particles::LatticeSite& s) {
+    const int cx = std::clamp(static_cast<int>(s.x / side), 0, cells - 1);
+    const int cy = std::clamp(static_cast<int>(s.y / side), 0, cells - 1);
+    return cy * cells + cx;
+  };
+  std::vector<std::vector<std::size_t>> members(static_cast<std::size_t>(cells) * cells);
+  std::vector<int> home(sites.size());
+  for (std::size_t i = 0; i < sites.size(); ++i) {
+    home[i] = cell_of(sites[i]);
+    members[home[i]].push_back(i);
+  }
+  auto free_at = [&](std::size_t i, const particles::LatticeSite& t) {
+    const int c = cell_of(t), cx = c % cells, cy = c / cells;
+    for (int oy = -1; oy <= 1; ++oy) {
+      const int y = cy + oy;
+      if (y < 0 || y >= cells) continue;
+      for (int ox = -1; ox <= 1; ++ox) {
+        const int x = ((cx + ox) % cells + cells) % cells;
+        for (const std::size_t j : members[static_cast<std::size_t>(y) * cells + x]) {
+          if (j == i) continue;
+          const double dx = box.minimum_image(t.x - sites[j].x), dy = t.y - sites[j].y;
+          if (dx * dx + dy * dy < d2) return false;
+        }
+      }
+    }
+    return true;
+  };
+  std::vector<double> shift_x(sites.size(), 0.0), shift_y(sites.size(), 0.0);
+  double delta = 0.1 * min_distance, acceptance = 0.0;
+  for (int s = 0; s < sweeps; ++s) {
+    std::size_t accepted = 0;
+    for (std::size_t i = 0; i < sites.size(); ++i) {
+      const double mx = random.uniform(-delta, delta), my = random.uniform(-delta, delta);
+      const particles::LatticeSite trial{box.wrap(sites[i].x + mx), sites[i].y + my};
+      if (trial.y < low || trial.y > high || !free_at(i, trial)) continue;
+      sites[i] = trial;
+      shift_x[i] += mx;
+      shift_y[i] += my;
+      ++accepted;
+      const int c = cell_of(trial);
+      if (c != home[i]) {
+        auto& old = members[home[i]];
+        old.erase(std::find(old.begin(), old.end(), i));
+        members[c].push_back(i);
+        home[i] = c;
+      }
+    }
+    acceptance = sites.empty() ? 0.0 : static_cast<double>(accepted) / static_cast<double>(sites.size());
+    delta = std::clamp(delta * (acceptance > 0.4 ? 1.1 : 0.9), 1e-4 * min_distance, 0.5 * min_distance);
+  }
+  double msd = 0.0;
+  for (std::size_t i = 0; i < sites.size(); ++i) msd += shift_x[i] * shift_x[i] + shift_y[i] * shift_y[i];
+  const double rms = sites.empty() ? 0.0 : std::sqrt(msd / static_cast<double>(sites.size()));
+  return {std::move(sites), rms, acceptance};
+}
+
+}  // namespace suspension::sph

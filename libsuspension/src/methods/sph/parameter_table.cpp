@@ -49,6 +49,10 @@ const std::vector<engine::Parameter<Parameters>>& parameter_table() {
                                     "pressure and mirrored velocity, discs by eq. 6), or SPH boundary particles "
                                     "(Adami, Hu & Adams 2012; no eq. 6 fluid-solid; README \"Solid boundary: "
                                     "no-slip\")"),
+      choice<P, &P::fluid_start>("fluid_start", "fluid_start", {"lattice", "random"},
+                                 "the fluid particles' start: the square lattice of §2, or that lattice melted by "
+                                 "hard-disc Monte Carlo at diameter 0.8 a0 (a disordered state of the same count and "
+                                 "density; concentration 0 only; README \"Disordered start\"), then the equilibration"),
       flag<P, &P::fixed_discs>("fixed_discs", "fixed_discs",
                                "hold every disc at its placed centre and angle (velocity and spin 0) and record "
                                "the force and torque on it (result: /checkpoint/simulation/fixed_discs; README "

@@ -19,6 +19,10 @@ Parameters parameters_from_scene(yaml::Reader& scene, const channel::CommonOptio
                      "1 (repulsive branch only) or (1.12, cutoff]",
                      "the spline of (6) starts at b = (13/7)^(1/6) a = 1.109 a");
   }
+  if (p.fluid_start == FluidStart::random && p.concentration > 0.0) {
+    throw InputError(scene.file(), scene.key_of("fluid_start"), "random", "lattice (with concentration > 0)",
+                     "the random start is made for the pure fluid only (concentration 0; README \"Disordered start\")");
+  }
   // Checks that need several keys: name the key that is best changed.
   const Derived d = engine::derive_from_scene(scene, p, [](const Parameters& q) { return derive(q); });
   if (d.length < 3.0 * (d.cutoff + p.skin * d.distance)) {

@@ -72,6 +72,14 @@ void SphSimulation::build_initial_state() {
   } else {
     fluid.sites = free_lattice_sites(system_.box, lattice.fluid, d.ring_radius + params_.fluid_exclusion * a, centres);
   }
+  if (params_.fluid_start == FluidStart::random) {
+    // The disordered start (README "Disordered start"): the pure fluid's lattice melted by
+    // hard-disc Monte Carlo; the random velocities of the equilibration come after it.
+    if (!centres.empty()) throw Error("fluid_start: random is made for the pure fluid only (concentration 0)");
+    fluid.sites = melt_fluid(system_.box, std::move(fluid.sites), random_start_diameter * d.spacing,
+                             random_start_sweeps, system_.random)
+                      .sites;
+  }
   fluid_columns_ = fluid.columns;
   const auto& kept = fluid.sites;
   std::int32_t tag = 0;

@@ -19,6 +19,7 @@
 
 #include <suspension/particles/channel_box.hpp>
 #include <suspension/particles/channel_lattice.hpp>
+#include <suspension/particles/random.hpp>
 #include <suspension/rigid/placement.hpp>
 
 #include <cstdint>
@@ -51,5 +52,26 @@ struct FluidLattice {
 };
 FluidLattice fluid_at_rest_density(const particles::ChannelBox& box, int columns, double spacing, double radius,
                                    const std::vector<rigid::DiscCentre>& discs);
+
+// The disordered start (`fluid_start: random`, README "Disordered start"): the fluid sites
+// (the pure channel's n x n lattice) moved by hard-disc Monte Carlo at the diameter
+// `min_distance` (uniform trial moves in a square of side 2 delta, rejected if the moved
+// site comes closer than min_distance to another site or than min_distance / 2 to a wall
+// plane y = 0, L; delta adapted towards 40% acceptance, as rigid's packed placement), `sweeps`
+// sweeps in a fixed order, from `random`. The count and so the density stay; no two sites end
+// closer than min_distance if none started so (the lattice: a0 > min_distance). Periodic
+// along x (box.minimum_image), sites wrapped into [0, L).
+// The random start's diameter (a0) and sweeps: hard discs of 0.8 a0 at the lattice's density
+// cover 0.503 of the area, below the hard-disc freezing fraction 0.70, so their equilibrium
+// is a fluid; 400 sweeps carry the sites 1.4 a0 rms from their lattice sites (README "Disordered start").
+constexpr double random_start_diameter = 0.8;
+constexpr int random_start_sweeps = 400;
+struct MeltedFluid {
+  std::vector<particles::LatticeSite> sites;
+  double rms_displacement = 0;  // from the start sites (unwrapped), over all sites
+  double acceptance = 0;        // of the last sweep
+};
+MeltedFluid melt_fluid(const particles::ChannelBox& box, std::vector<particles::LatticeSite> sites,
+                       double min_distance, int sweeps, particles::Random& random);
 
 }  // namespace suspension::sph

@@ -28,6 +28,12 @@ enum class SolidBoundary {
            // extrapolated from the fluid, velocity 2 v_w - v~_w in S_ij; no eq. (6) fluid-solid
 };
 
+// How the fluid particles start (README "Disordered start").
+enum class FluidStart {
+  lattice,  // the perfect square lattice of §2 (default)
+  random    // the lattice melted by hard-disc Monte Carlo (fluid_filling.hpp melt_fluid); pure fluid only
+};
+
 struct Parameters {
   // Resolution and suspension (as PD).
   std::int64_t fluid_particles = 40000;  // N: fluid lattice n x n, n = round(sqrt(N))
@@ -58,6 +64,7 @@ struct Parameters {
   double time_step_ratio = 0.02;  // dt / t*
   double lattice_ratio = 1.0;     // a0 / a
   double random_velocity = 0.01;  // v0 / v_s: random velocities at the start of the equilibration
+  FluidStart fluid_start = FluidStart::lattice;  // scene key `fluid_start: lattice | random`
 
   // Core potential (README: the paper's a_core; our choice a_core = a, f_core = f).
   double core_force = 5.0;   // f_core / f (README: weaker cores let pairs merge next to discs)
