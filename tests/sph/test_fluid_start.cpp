@@ -11,8 +11,10 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdio>
 #include <limits>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 using namespace suspension;
@@ -114,7 +116,7 @@ TEST(SphFluidStart, RandomStartIsTheSameForTheSameSeedAndDiffersBetweenSeeds) {
   ASSERT_EQ(first.x.size(), other.x.size());
   EXPECT_EQ(first.x, again.x);
   EXPECT_EQ(first.y, again.y);
-  // Same tags in the same order? Compare by tag (the list sort may order them differently).
+  // Compare by tag: the cell sort of the list orders the particles by position.
   auto by_tag = [](const Fluid& f) {
     std::vector<std::pair<double, double>> r(f.x.size());
     for (std::size_t i = 0; i < f.x.size(); ++i) r[static_cast<std::size_t>(f.tag[i])] = {f.x[i], f.y[i]};
