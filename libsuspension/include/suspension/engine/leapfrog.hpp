@@ -13,6 +13,7 @@
 //
 // A Model provides (called by every thread of the team):
 //   static constexpr bool packs_positions;  double* packed();   // x, y interleaved (PD's pair loop)
+//   optional: void pack(std::size_t i, double x, double y);     // with packs_positions: a second layout (PD's clusters)
 //   void rebuild_team(bool sort);           // the list (and sort); ends with a barrier
 //   void forces_team(double g);             // pair forces into per-chunk buffers (no final barrier)
 //   void reduce(std::size_t i, double& fx, double& fy);  // the force on particle i from the buffers
@@ -67,6 +68,7 @@ void leapfrog_step_team(ChannelSystem& s, Model& model, double g) {
       if constexpr (Model::packs_positions) {
         xy[2 * i] = x[i];
         xy[2 * i + 1] = y[i];
+        if constexpr (requires { model.pack(i, x[i], y[i]); }) model.pack(i, x[i], y[i]);  // a second layout
       }
       const double dx = x[i] - x0[i], dy = y[i] - y0[i];
       moved2 = std::max(moved2, dx * dx + dy * dy);

@@ -456,6 +456,10 @@ inline bool cpu_has_avx2() {
 template <class Evaluator, bool with_energy = false>
 void add_chunk_forces_packed(const PairList& pl, int t, int chunks, const ChannelBox& box_ref, const double* xy,
                              const Evaluator& pair_ref, double* f, const PairEnergyOut energy = {}) {
+  if (pl.pair_count() == 0) {  // (PD's cluster kernel: the list of a pure fluid is empty)
+    if constexpr (with_energy) *energy.sum = 0.0;  // what the loop sums over no pairs: +0
+    return;
+  }
   const ChannelBox box = box_ref;   // local copies (see add_chunk_forces)
   const Evaluator pair = pair_ref;
   const auto [first, last] = pl.chunk(t, chunks);

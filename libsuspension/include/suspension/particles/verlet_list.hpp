@@ -138,6 +138,9 @@ struct PairList {
 class VerletList {
  public:
   static constexpr std::size_t max_classes = 8;
+  // A classifier's row_class(i) may return this: row i has no pairs at all (its pairs are
+  // computed elsewhere, e.g. PD's cluster kernel for the fluid); the row is left empty.
+  static constexpr int empty_row = -3;
   VerletList() = default;
   // classes in [1, max_classes].
   VerletList(double cutoff, double skin, int classes);
@@ -150,7 +153,8 @@ class VerletList {
 
   // Build from positions. classify(i, j) -> pair class in [0, classes) or -1 (skip).
   // A classifier may also have row_class(i): a class >= 0 that every pair of row i has
-  // (the loop then skips classify for that row), or < 0 (ask per pair).
+  // (the loop then skips classify for that row), empty_row (no pairs), or another value
+  // < 0 (ask per pair).
   template <class Classify>
   void build(const ChannelBox& box, const std::vector<double>& x, const std::vector<double>& y,
              Classify&& classify, int threads);
@@ -253,6 +257,13 @@ void VerletList::build_team(const ChannelBox& box, const std::vector<double>& x,
     int forward[4];
     int nf = 0, previous_cell = -1;
     for (std::size_t i = first; i < last; ++i) {
+      int uniform = -2;  // >= 0: every pair of row i is of this class (the classifier says so)
+      if constexpr (requires { classify.row_class(i); }) uniform = classify.row_class(i);
+      if (uniform == empty_row) {  // no pairs: the row touches only i
+        row_lo_[i] = row_hi_[i] = static_cast<std::int32_t>(i);
+        for (std::size_t k = 0; k < classes; ++k) lists_[k].offsets[i + 1] = 0;
+        continue;
+      }
       const double xi = x[i], yi = y[i];
       const int c = cell[i];
       if (c != previous_cell) {  // rows come in cell order after a sort
@@ -275,8 +286,6 @@ void VerletList::build_team(const ChannelBox& box, const std::vector<double>& x,
       std::size_t before[max_classes];
       for (std::size_t k = 0; k < classes; ++k) before[k] = count[k];
       auto low = static_cast<std::int32_t>(i), high = static_cast<std::int32_t>(i);  // particles this row touches
-      int uniform = -2;  // >= 0: every pair of row i is of this class (the classifier says so)
-      if constexpr (requires { classify.row_class(i); }) uniform = classify.row_class(i);
       if (uniform >= 0) {
         // One class for the whole row (PD: a fluid particle): no classification per pair.
         // Four candidates at a time (after the sort the slots are the particles themselves).
