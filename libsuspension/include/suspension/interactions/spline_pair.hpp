@@ -126,6 +126,25 @@ class SplinePair {
     const Real w = 1.0 - square(clamp_unit((r2 - p_.b2) * p_.inv_spline_width));
     return p_.f_over_a * (w * w) * (s7 - s4);
   }
+  // The same force for the cluster kernel (particles/cluster_pairs.hpp; a GCC vector of
+  // doubles, 4 or 8 lanes): the clamp of u to [0, 1] by comparisons and blends (exact)
+  // instead of clamp_unit's |x| arithmetic (within 2e-16 of u inside (0, 1)), so it differs
+  // from force_over_r by rounding in the spline range b < r < a_cut only; exactly 0 for
+  // r >= a_cut. (Tried: 1/r^2 from a float division and two Newton steps in place of the
+  // double division: 30% slower, the kernel is not bound by the divider.)
+  template <class Vector>
+  [[gnu::always_inline]] Vector force_over_r_tile(Vector r2) const noexcept {
+    const Vector zero = {}, one = zero + 1.0;
+    const Vector s = p_.a2 / r2;
+    const Vector s2 = s * s;
+    const Vector s4 = s2 * s2;
+    const Vector s7 = s4 * s2 * s;
+    Vector u = (r2 - p_.b2) * p_.inv_spline_width;
+    u = u > zero ? u : zero;
+    u = u < one ? u : one;
+    const Vector w = one - u * u;
+    return p_.f_over_a * (w * w) * (s7 - s4);
+  }
   // The spline factor k(r) from r^2.
   double spline(double r2) const noexcept {
     const double w = 1.0 - square(clamp_unit((r2 - p_.b2) * p_.inv_spline_width));
