@@ -28,6 +28,10 @@ int main(int argc, char** argv) {
   const long warmup = argc > 4 ? std::atol(argv[4]) : 200;
   p.seed = 7;
   if (const char* skin = std::getenv("PD_SKIN")) p.skin = std::atof(skin);  // tuning only
+  if (const char* kernel = std::getenv("PD_KERNEL")) {  // rows4 (default) or cluster
+    p.pair_kernel = std::string(kernel) == "cluster" ? suspension::pd::Parameters::PairKernel::cluster
+                                                     : suspension::pd::Parameters::PairKernel::rows4;
+  }
   suspension::pd::ParticleDynamics sim(p);
   sim.advance(warmup);
   const auto builds0 = sim.list_stats().rebuilds;

@@ -27,6 +27,10 @@ const std::vector<engine::Parameter<Parameters>>& parameter_table() {
                                "the law between disc members and wall particles: the full eq. (6), as the "
                                "paper's disc-fluid pairs (the wall rows are frozen fluid), or its repulsive "
                                "branch only, the disc-disc law (no adhesion of discs to the walls; README)"),
+      choice<P, &P::pair_kernel>("pair_kernel", "pair_kernel", {"rows4", "cluster"},
+                                 "the pair-force kernel: rows4, the Verlet list's rows four pairs per "
+                                 "evaluation; cluster, 4 x 4 tiles of clusters of 4 particles for every pair "
+                                 "with a fluid end (the same law, another summation order; README)"),
       flag<P, &P::thermostat_on>("thermostat.enabled", "thermostat",
                                  "the Berendsen strip thermostat; false: NVE-like runs"),
       number<P, &P::strip_width>("thermostat.strip_width", "thermostat_strip_width", "a", {0.0, 1e6, true, false},

@@ -29,11 +29,15 @@ std::string step_text(std::int64_t step) { return "step " + std::to_string(step)
 // Pair classes: 0 = eq. (6) (fluid with anything, disc member with wall unless
 // `disc_wall: repulsive`), 1 = the repulsive disc-disc law (and disc member with wall under
 // `disc_wall: repulsive`); frozen pairs (wall-wall) and same-disc pairs do not interact.
+// With `clusters` (pair_kernel: cluster) every pair with a fluid end is the cluster
+// kernel's: the list keeps only the pairs of two solid particles, fluid rows are empty.
 struct PairClasses {
   const Kind* kind;
   const std::int32_t* body;
   bool wall_repulsive = false;
+  bool clusters = false;
   int operator()(std::size_t i, std::size_t j) const {
+    if (clusters && (kind[i] == Kind::fluid || kind[j] == Kind::fluid)) return -1;
     if (kind[i] == Kind::wall && kind[j] == Kind::wall) return -1;
     if (kind[i] == Kind::member && kind[j] == Kind::member) return body[i] == body[j] ? -1 : 1;
     if (wall_repulsive && ((kind[i] == Kind::member && kind[j] == Kind::wall) ||
@@ -43,7 +47,10 @@ struct PairClasses {
     return 0;
   }
   // A fluid particle's pairs are all of class 0.
-  int row_class(std::size_t i) const { return kind[i] == Kind::fluid ? 0 : -1; }
+  int row_class(std::size_t i) const {
+    if (kind[i] != Kind::fluid) return -1;
+    return clusters ? particles::VerletList::empty_row : 0;
+  }
 };
 
 }  // namespace
@@ -153,6 +160,15 @@ void ParticleDynamics::build_initial_state() {
     system_.discs->place_members(system_.particles);
   }
   compute_forces();
+  if (params_.pair_kernel == Parameters::PairKernel::cluster) {
+    // The same initial state as rows4; from here on the fluid's pairs are cluster tiles.
+    cluster_mode_ = true;
+    // Errors here, not inside a parallel region: a bad SUSPENSION_CLUSTER_ISA, a box too narrow.
+    (void)particles::detail::cluster_isa();
+    particles::ClusterPairList::check(system_.box, system_.list.cutoff() + system_.list.skin(), 2.0 * derived_.spacing);
+    rebuild_list(false);
+    compute_forces();
+  }
 }
 
 // The square lattice does not fit a circle: after the removal some fluid sites lie
@@ -217,6 +233,9 @@ void ParticleDynamics::ensure_buffers() {
   const std::size_t n = system_.particles.size();
   if (forces_.chunks() != threads || forces_.size() != n) forces_.reset(n, threads);
   xy_.resize(2 * n);
+  if (cluster_mode_ && (cluster_forces_.chunks() != threads || cluster_forces_.size() != clusters_.clusters())) {
+    cluster_forces_.reset(clusters_.clusters(), threads);
+  }
   engine::ensure_buffers(system_);
   if (thermostat_) thermostat_->prepare(threads);
 }
@@ -240,9 +259,11 @@ void ParticleDynamics::rebuild_team(bool sort) {
       pack_positions(first, last);  // read by the pair loop after the list build's barrier
     });
   }
-  const PairClasses classify{p.kind.data(), p.body.data(), params_.disc_wall == Parameters::DiscWall::repulsive};
+  const PairClasses classify{p.kind.data(), p.body.data(), params_.disc_wall == Parameters::DiscWall::repulsive,
+                             cluster_mode_};
   // After the sort the particles are in the cell order of system_.sort_grid: its bins are reused.
   system_.list.build_team(system_.box, p.x, p.y, classify, chunks, sort ? &system_.sort_grid : nullptr);
+  if (cluster_mode_) particles::team_single([&] { build_clusters(); });
   // The strip particles until the next rebuild are among those within skin/2 of it now.
   if (thermostat_) {
     particles::for_own_chunks(chunks, [&](int c) {
@@ -258,6 +279,28 @@ void ParticleDynamics::pack_positions(std::size_t first, std::size_t last) {
     xy_[2 * i] = p.x[i];
     xy_[2 * i + 1] = p.y[i];
   }
+  if (cluster_mode_) {
+    for (std::size_t i = first; i < last; ++i) clusters_.pack(i, p.x[i], p.y[i]);
+  }
+}
+
+// Clusters of the current positions (after the list build, from the same positions) and
+// the cluster pairs within the list's range; columns 2 a0 wide (4 particles about a square).
+void ParticleDynamics::build_clusters() {
+  const auto& p = system_.particles;
+  const int threads = thread_count(params_);
+  clusters_.build(system_.box, p.x, p.y, p.kind, system_.list.cutoff() + system_.list.skin(), system_.list.skin(),
+                  2.0 * derived_.spacing, threads);
+  if (cluster_forces_.chunks() != threads || cluster_forces_.size() != clusters_.clusters()) {
+    cluster_forces_.reset(clusters_.clusters(), threads);
+  }
+  cluster_energy_.assign(static_cast<std::size_t>(threads), 0.0);
+}
+
+double ParticleDynamics::cluster_energy(const std::vector<double>& per_chunk) const {
+  double e = 0.0;
+  for (double x : per_chunk) e += x;
+  return e;
 }
 
 void ParticleDynamics::compute_forces() {
@@ -278,10 +321,21 @@ void ParticleDynamics::compute_forces() {
     } else {
       particles::compute_packed_forces_team(system_.list, system_.box, xy_.data(), forces_, nullptr, fluid_law_);
     }
+    if (cluster_mode_) {
+      particles::compute_cluster_forces_team(clusters_, system_.box, cluster_forces_, nullptr, fluid_law_);
+    }
     particles::team_barrier();
     particles::for_own_chunks(threads, [&](int c) {
       const auto [first, last] = particles::chunk_range(p.size(), c, threads);
-      for (std::size_t i = first; i < last; ++i) particles::touched_force(system_.list, forces_, i, p.fx[i], p.fy[i]);
+      for (std::size_t i = first; i < last; ++i) {
+        particles::touched_force(system_.list, forces_, i, p.fx[i], p.fy[i]);
+        if (cluster_mode_) {
+          double cx = 0.0, cy = 0.0;
+          particles::cluster_force(clusters_, cluster_forces_, i, cx, cy);
+          p.fx[i] += cx;
+          p.fy[i] += cy;
+        }
+      }
     });
   }
   if (system_.discs) system_.discs->gather_forces(p);
@@ -300,6 +354,9 @@ struct PdForceModel {
   particles::PairEnergySums* energy = nullptr;
   static constexpr bool packs_positions = true;
   double* packed() { return pd.xy_.data(); }
+  void pack(std::size_t i, double x, double y) {
+    if (pd.cluster_mode_) pd.clusters_.pack(i, x, y);
+  }
   void rebuild_team(bool sort) { pd.rebuild_team(sort); }
   void forces_team(double) {
     auto& s = pd.system_;
@@ -309,8 +366,20 @@ struct PdForceModel {
     } else {
       particles::compute_packed_forces_team(s.list, s.box, pd.xy_.data(), pd.forces_, energy, pd.fluid_law_);
     }
+    if (pd.cluster_mode_) {
+      particles::compute_cluster_forces_team(pd.clusters_, s.box, pd.cluster_forces_,
+                                             energy ? pd.cluster_energy_.data() : nullptr, pd.fluid_law_);
+    }
   }
-  void reduce(std::size_t i, double& fx, double& fy) { particles::touched_force(pd.system_.list, pd.forces_, i, fx, fy); }
+  void reduce(std::size_t i, double& fx, double& fy) {
+    particles::touched_force(pd.system_.list, pd.forces_, i, fx, fy);
+    if (pd.cluster_mode_) {  // rows (the solid pairs) + tiles, in that order
+      double cx = 0.0, cy = 0.0;
+      particles::cluster_force(pd.clusters_, pd.cluster_forces_, i, cx, cy);
+      fx += cx;
+      fy += cy;
+    }
+  }
   void after_kick(int c) {
     if (pd.thermostat_) pd.thermostat_->partial_sums(pd.system_.particles, pd.system_.box, c);
   }
@@ -371,6 +440,18 @@ double ParticleDynamics::potential_energy() const {
   if (system_.discs) {
     e += particles::step_pair_energy(system_.list, 1, system_.box, p.x, p.y, contact_law_, thread_count(params_));
   }
+  if (cluster_mode_) {
+    // The tiles' energies as the step sums them (the same positions packed the same way,
+    // the same kernel; its forces into scratch buffers).
+    for (std::size_t i = 0; i < p.size(); ++i) clusters_.pack(i, p.x[i], p.y[i]);
+    const int threads = thread_count(params_);
+    if (cluster_scratch_.chunks() != threads || cluster_scratch_.size() != clusters_.clusters()) {
+      cluster_scratch_.reset(clusters_.clusters(), threads);
+    }
+    std::vector<double> per_chunk(static_cast<std::size_t>(threads), 0.0);
+    particles::compute_cluster_forces_team(clusters_, system_.box, cluster_scratch_, per_chunk.data(), fluid_law_);
+    e += cluster_energy(per_chunk);
+  }
   return e;
 }
 
@@ -382,7 +463,9 @@ double ParticleDynamics::kinetic_energy() const { return engine::kinetic_energy(
 // separate pass. A hand edit through mutable_particles() must be followed by refresh(), as
 // for the forces (refresh() also drops the step's energy).
 channel::Sample ParticleDynamics::sample() const {
-  const double u = energy_step_ == system_.step ? step_energy_.total() : potential_energy();
+  const double u = energy_step_ != system_.step ? potential_energy()
+                   : cluster_mode_              ? step_energy_.total() + cluster_energy(cluster_energy_)
+                                                : step_energy_.total();
   return engine::measure_sample(system_, u, params_.strip_width * derived_.distance);
 }
 

@@ -62,6 +62,12 @@ struct Parameters {
   // only, the disc-disc law (no adhesion of non-cohesive proppant to the walls). README.
   enum class DiscWall { paper, repulsive };
   DiscWall disc_wall = DiscWall::paper;
+  // The pair-force kernel (scene key `pair_kernel`, issue 14): `rows4`, the Verlet list's
+  // rows four pairs per evaluation (particles/pair_forces.hpp), or `cluster`, 4 x 4 tiles of
+  // particle clusters for every pair with a fluid end (particles/cluster_pairs.hpp): the
+  // same law, another summation order. README "Pair kernels".
+  enum class PairKernel { rows4, cluster };
+  PairKernel pair_kernel = PairKernel::rows4;
 
   std::uint64_t seed = 1;
   int threads = 1;

@@ -17,6 +17,7 @@
 #include <suspension/engine/channel_method.hpp>
 #include <suspension/particles/cell_grid.hpp>
 #include <suspension/particles/channel_box.hpp>
+#include <suspension/particles/cluster_pairs.hpp>
 #include <suspension/particles/pair_forces.hpp>
 #include <suspension/particles/particle_arrays.hpp>
 #include <suspension/particles/random.hpp>
@@ -83,7 +84,8 @@ class ParticleDynamics final : public engine::ChannelMethod {
   void rebuild_list(bool sort);       // rebuild_team in its own region
   void rebuild_team(bool sort);
   void compute_forces();              // pair forces into particles.fx/fy, disc forces
-  void pack_positions(std::size_t first, std::size_t last);  // xy_ from x, y
+  void pack_positions(std::size_t first, std::size_t last);  // xy_ (and the clusters' positions) from x, y
+  void build_clusters();              // clusters_ from the positions (one thread)
   void step_team(bool with_energy);   // with_energy: the pair loop also sums U (step_energy_)
   // The PD force model inside engine::leapfrog_step_team (leapfrog.hpp: the Model contract).
   friend struct PdForceModel;
@@ -100,6 +102,17 @@ class ParticleDynamics final : public engine::ChannelMethod {
   // system_.step == energy_step_; -1 after any change of the state outside advance().
   particles::PairEnergySums step_energy_;
   std::int64_t energy_step_ = -1;
+  // pair_kernel: cluster (README "Pair kernels"): from the end of the construction on (the
+  // initial state and its relaxation are rows4's, bit for bit), every pair with a fluid end
+  // is a tile of clusters_; the Verlet list keeps the solid-solid pairs. clusters_ is
+  // mutable: potential_energy() repacks its positions from the particles (the same values
+  // the step packs), and cluster_scratch_ takes that pass's forces.
+  bool cluster_mode_ = false;
+  mutable particles::ClusterPairList clusters_;
+  particles::ClusterForces cluster_forces_;
+  mutable particles::ClusterForces cluster_scratch_;
+  std::vector<double> cluster_energy_;  // per chunk: the last step's cluster pair energy (with step_energy_)
+  double cluster_energy(const std::vector<double>& per_chunk) const;
   Relaxation relaxation_;
 };
 
