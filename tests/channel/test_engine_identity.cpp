@@ -25,6 +25,12 @@
 // pair energies, another order: <= 5.1e-14 relative in the series of bench/README
 // "Session 11"); SPH's are 8f5a759's.
 //
+// Session 12 (issue 14): the cases pd_cluster_* are PD with `pair_kernel: cluster` (the
+// cluster-pair kernel: the same law, another summation order), recorded from its first
+// version (branch issue-14c); its baseline, AVX2 and AVX-512 builds give these same values
+// (SUSPENSION_CLUSTER_ISA=baseline|avx2|avx512). The pd_* cases (pair_kernel: rows4, the
+// default) are unchanged.
+//
 // To record new values after a deliberate change of the physics:
 //   SUSPENSION_PRINT_CHECKSUMS=1 ./channel_engine_identity_tests
 #include <suspension/engine/simulation.hpp>
@@ -97,6 +103,7 @@ std::string scene_text(const std::string& method, double concentration, int thre
   std::string text = "fluid_particles: 1600\nconcentration: " + std::to_string(concentration) +
                      "\nradius_over_length: 0.1\n";
   if (method == "sph") text += "wall_clearance: 0.5\n";
+  if (method == "pd-cluster") text += "pair_kernel: cluster\n";
   return text;
 }
 
@@ -105,7 +112,9 @@ std::unique_ptr<channel::Simulation> build(const std::string& method, double con
   channel::CommonOptions options;
   options.seed = 7;
   options.threads = threads;
-  if (method == "pd") return std::make_unique<pd::ParticleDynamics>(pd::parameters_from_scene(scene, options));
+  if (method == "pd" || method == "pd-cluster") {
+    return std::make_unique<pd::ParticleDynamics>(pd::parameters_from_scene(scene, options));
+  }
   return std::make_unique<sph::SphSimulation>(sph::parameters_from_scene(scene, options));
 }
 
@@ -213,9 +222,11 @@ TEST_P(EngineIdentity, SameBitsAsBeforeTheEngine) {
 // Two equal runs agree (the precondition of the comparison above; it would fail, e.g.,
 // with an uninitialised buffer).
 TEST(EngineIdentity, RepeatedRunIsIdentical) {
-  const Checksums a = run_checksum("pd", 0.3, 2), b = run_checksum("pd", 0.3, 2);
-  EXPECT_EQ(a.trajectory, b.trajectory);
-  EXPECT_EQ(a.energy, b.energy);
+  for (const char* method : {"pd", "pd-cluster"}) {
+    const Checksums a = run_checksum(method, 0.3, 2), b = run_checksum(method, 0.3, 2);
+    EXPECT_EQ(a.trajectory, b.trajectory) << method;
+    EXPECT_EQ(a.energy, b.energy) << method;
+  }
 }
 
 // The one checkpoint reader (engine/state_file.hpp) checks every particle kind for both
@@ -254,12 +265,18 @@ INSTANTIATE_TEST_SUITE_P(Runs, EngineIdentity,
                                            Case{"pd", 0.0, 2, 0x761b8dff9fb164cbull, 0x018f65fcd70b182cull},
                                            Case{"pd", 0.3, 1, 0x1b8a58baa69a9e94ull, 0x578b9d94b41c4ab0ull},
                                            Case{"pd", 0.3, 2, 0xeb8ca7b56b4d73baull, 0xa6a8226f4f02c593ull},
+                                           Case{"pd-cluster", 0.0, 1, 0x70440414f617155eull, 0x0935478e9a25e842ull},
+                                           Case{"pd-cluster", 0.0, 2, 0x667dcd1a7338bbbdull, 0xf39aaeeac966ccd9ull},
+                                           Case{"pd-cluster", 0.3, 1, 0x84e19023b8170eb3ull, 0xf7ca96e6f23307a5ull},
+                                           Case{"pd-cluster", 0.3, 2, 0x8efc3e8161f28c78ull, 0x6281035b794ca017ull},
                                            Case{"sph", 0.0, 1, 0x99a4d665d155d009ull, 0xfd1b1de846b2663aull},
                                            Case{"sph", 0.0, 2, 0x1485d851fb1672f6ull, 0x4c730e9b1603be23ull},
                                            Case{"sph", 0.3, 1, 0xaa21fa98912146d7ull, 0xaca3d96afe7769acull},
                                            Case{"sph", 0.3, 2, 0xe8db89dea2af5f84ull, 0x0f8d5b330420b897ull}),
                          [](const ::testing::TestParamInfo<Case>& param_info) {
-                           return std::string(param_info.param.method) + (param_info.param.concentration > 0 ? "_c03" : "_c0") +
+                           std::string name = param_info.param.method;
+                           if (name == "pd-cluster") name = "pd_cluster";
+                           return name + (param_info.param.concentration > 0 ? "_c03" : "_c0") +
                                   "_" + std::to_string(param_info.param.threads) + "threads";
                          });
 

@@ -22,3 +22,11 @@ if(TARGET suspension_run)
 endif()
 # test_neighbours.cpp instantiates the 4-lane pair loop (fully inlined; see src/methods/pd/CMakeLists.txt).
 set_source_files_properties(test_neighbours.cpp PROPERTIES COMPILE_OPTIONS -Wno-psabi)
+# The cluster-pair kernel (pair_kernel: cluster, issue 14): forces against the reference
+# sum, conservation, determinism, every instruction-set build's bits, the scene key.
+suspension_add_test(pd_cluster_tests
+  SOURCES test_cluster_kernel.cpp
+  LIBRARIES ${pd_libs}
+  LABELS pd
+  TIMEOUT 300)
+set_source_files_properties(test_cluster_kernel.cpp PROPERTIES COMPILE_OPTIONS -Wno-psabi)
