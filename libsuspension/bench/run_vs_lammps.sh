@@ -13,6 +13,8 @@
 #     STEPS      the timed difference of run lengths (default 2e7 / N particle-steps' worth)
 #   BASE=DIR     optional: a second build (e.g. main before a change) timed the same way, in
 #                the same rotation, so that before/after are measured side by side
+#   EXTRA=TEXT   optional: scene lines added to BUILD_DIR's scenes only (not BASE's), e.g.
+#                EXTRA="pair_kernel: cluster" (a key the base build may not know)
 #
 # Ours: the wall (and user+sys CPU) seconds of two whole `suspension run` processes, of 500
 # and 500 + STEPS steps; their difference excludes set-up, the first sample and the result
@@ -46,11 +48,11 @@ source "$(dirname "${BASH_SOURCE[0]}")/lammps_side.sh"
 
 now() { date +%s.%N; }
 
-# scene FILE N C STEPS SAMPLE_INTERVAL(empty: default) METHOD(pd, sph, sph-noslip)
+# scene FILE N C STEPS SAMPLE_INTERVAL(empty: default) METHOD(pd, sph, sph-noslip) [EXTRA lines]
 scene() {
   { echo "method: ${6%%-*}"; echo "fluid_particles: $2"; echo "concentration: $3"; echo "steps: $4"
     echo "plots: false"; [[ -n "$5" ]] && echo "sample_interval: $5"
-    [[ "$6" == sph-noslip ]] && echo "solid_boundary: no-slip"; true; } > "$1"
+    [[ "$6" == sph-noslip ]] && echo "solid_boundary: no-slip"; [[ -n "${7:-}" ]] && echo "$7"; true; } > "$1"
 }
 # attribute NAME of /parameters/sph in the last long run's result file
 sph_attribute() { h5dump -a "/parameters/sph/$1" "$work/l.h5" | sed -n 's/^ *(0): *//p' | head -1; }
@@ -64,9 +66,10 @@ run_ours() {
 }
 # pair BIN N C STEPS THREADS INTERVAL METHOD -> "wall cpu" of the difference of the two lengths
 pair() {
-  local long=$(( short + $4 )) s l
-  scene "$work/s.yaml" "$2" "$3" "$short" "${6:+$short}" "$7"
-  scene "$work/l.yaml" "$2" "$3" "$long" "${6:+$long}" "$7"
+  local long=$(( short + $4 )) s l extra=""
+  [[ "$1" == "$build/bin/suspension" ]] && extra="${EXTRA:-}"
+  scene "$work/s.yaml" "$2" "$3" "$short" "${6:+$short}" "$7" "$extra"
+  scene "$work/l.yaml" "$2" "$3" "$long" "${6:+$long}" "$7" "$extra"
   s=$(run_ours "$1" "$work/s.yaml" "$5")
   l=$(run_ours "$1" "$work/l.yaml" "$5")
   cp "$work/out.h5" "$work/l.h5"
@@ -74,7 +77,7 @@ pair() {
 }
 
 echo "# machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), load $(cut -d' ' -f1-3 /proc/loadavg)"
-echo "# ours: $build${base:+; base: $base}; difference of $short and $short+STEPS steps; rates in particle-steps/s"
+echo "# ours: $build${EXTRA:+ (scenes + '$EXTRA')}${base:+; base: $base}; difference of $short and $short+STEPS steps; rates in particle-steps/s"
 printf "%-6s %-4s %-10s %-3s %-3s %-6s %11s %11s %6s %11s %11s %7s %11s %7s %-6s\n" N c method thr run side wall_rate cpu_rate samp% lammps_wall lammps_cpu ratio eq_rate eq_s load1
 declare -A acc
 sides=(ours)
