@@ -123,6 +123,21 @@ TEST(PdClusterKernel, ForcesEqualTheReferencePairSum) {
   }
 }
 
+// The same at the production's settings (N = 1e4, c = 0.3, placement packed, disc_wall
+// repulsive, sample_interval-free stepping) after 2000 steps (~300 list rebuilds): the
+// kernel's list stays complete over many rebuilds and discs crossing x = 0 = L.
+TEST(PdClusterKernel, ForcesEqualTheReferencePairSumAtProductionSettings) {
+  pd::Parameters p = scene(10000, 0.3, Kernel::cluster);
+  p.placement = rigid::Placement::packed;
+  p.disc_wall = pd::Parameters::DiscWall::repulsive;
+  pd::ParticleDynamics sim(p);
+  sim.advance(2000);
+  const double worst = worst_relative_error(sim, reference_forces(sim));
+  std::printf("N = 1e4, c = 0.3, packed, repulsive, 2000 steps: largest relative force error %.2e\n", worst);
+  EXPECT_LT(worst, 1e-14);
+  EXPECT_GT(sim.list_stats().rebuilds, 100);
+}
+
 // Newton's third law: every pair adds F to one particle and -F to the other (a tile's j
 // forces are the negated sum of its i forces' terms), so the pair forces on all particles
 // sum to zero to rounding. Tolerance 1e-14 of the sum of |F_i| (a sum of ~1e4 terms of
@@ -216,7 +231,7 @@ TEST(PdClusterKernel, DeterministicCheckpointExactAndStepEnergyEqualsTheSeparate
 }
 
 // The baseline x86-64, AVX2 and AVX-512 builds of the kernel do the same operations in the
-// same order: the same force buffer and energy, bit for bit, on a state with discs and
+// same order: the same force buffer and the energy's r^2 buffers, bit for bit, on a state with discs and
 // boundary tiles (builds the CPU lacks are skipped).
 TEST(PdClusterKernel, EveryInstructionSetBuildGivesTheSameBits) {
   pd::ParticleDynamics sim(scene(3600, 0.2, Kernel::cluster));
@@ -232,9 +247,13 @@ TEST(PdClusterKernel, EveryInstructionSetBuildGivesTheSameBits) {
   EXPECT_GT(boundary, 0u) << "the state should have tiles across x = 0 = L";
   auto run = [&](auto kernel) {
     std::vector<double> f(8 * cl.clusters(), 0.0);
-    double e = 0.0;
+    const std::size_t room = 16 * cl.tiles() + 24;
+    std::vector<double> inner(room), outer(room);
+    particles::detail::TileEnergy e{inner.data(), outer.data(), 0, 0, law.cutoff2(), law.energy_branch2()};
     kernel(cl, 0, cl.i_clusters(), sim.box().length, law, f.data(), &e);
-    f.push_back(e);
+    f.insert(f.end(), inner.begin(), inner.begin() + static_cast<std::ptrdiff_t>(e.inner_count));
+    f.insert(f.end(), outer.begin(), outer.begin() + static_cast<std::ptrdiff_t>(e.outer_count));
+    f.push_back(static_cast<double>(e.inner_count));
     return f;
   };
   const auto base = run(particles::detail::cluster_rows_baseline<interactions::SplinePair, true>);

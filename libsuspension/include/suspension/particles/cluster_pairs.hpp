@@ -38,6 +38,7 @@
 #pragma once
 
 #include <suspension/particles/channel_box.hpp>
+#include <suspension/particles/pair_forces.hpp>
 #include <suspension/particles/particle_arrays.hpp>
 #include <suspension/particles/simd.hpp>
 #include <suspension/particles/team.hpp>
@@ -114,14 +115,25 @@ class ClusterForces {
     const auto c = static_cast<std::size_t>(chunks < 1 ? 1 : chunks);
     f_.resize(c);
     for (auto& b : f_) b.assign(8 * clusters, 0.0);
+    inner_.resize(c);  // (each chunk sizes its own energy buffers: no resize of these in a region)
+    outer_.resize(c);
   }
   std::size_t size() const { return f_.empty() ? 0 : f_[0].size() / 8; }
   int chunks() const { return static_cast<int>(f_.size()); }
   double* f(int t) { return f_[static_cast<std::size_t>(t)].data(); }
   const double* f(int t) const { return f_[static_cast<std::size_t>(t)].data(); }
+  // Chunk t's r^2 buffers of the energy (the step before a sample): the pairs within the
+  // cut-off on eq. (6)'s k = 1 branch and on its spline branch, room for `pairs` + 24.
+  double* inner_r2(int t, std::size_t pairs) { return sized(inner_, t, pairs); }
+  double* outer_r2(int t, std::size_t pairs) { return sized(outer_, t, pairs); }
 
  private:
-  std::vector<std::vector<double>> f_;
+  static double* sized(std::vector<std::vector<double>>& b, int t, std::size_t pairs) {
+    auto& v = b[static_cast<std::size_t>(t)];
+    if (v.size() < pairs + 24) v.resize(pairs + 24);
+    return v.data();
+  }
+  std::vector<std::vector<double>> f_, inner_, outer_;
 };
 
 namespace detail {
@@ -143,19 +155,43 @@ template <class V>
 using Double8 = double __attribute__((vector_size(64)));
 using Mask8 = std::int64_t __attribute__((vector_size(64)));
 
+// The step's energy: r^2 of every pair within the cut-off, in the order the tiles visit
+// them (rows a = 0..3, j lanes 0..3, in every build), into the buffer of its branch of
+// eq. (6) (branch-free compaction: each r^2 is written to both, a count advances by the
+// lane's masks), summed after the loop by pair_energy_sum (pair_forces.hpp: each branch's
+// formula over its own pairs, eight lane sums), as the row kernel does.
+struct TileEnergy {
+  double* inner;
+  double* outer;
+  std::size_t inner_count = 0, outer_count = 0;
+  double cutoff2 = 0, branch2 = 0;
+  template <class V>
+  [[gnu::always_inline]] void keep(V r2) {
+    constexpr int lanes = sizeof(V) / sizeof(double);
+    for (int m = 0; m < lanes; ++m) {
+      const double r = r2[m];
+      const bool within = r < cutoff2, low = r < branch2;
+      inner[inner_count] = r;
+      outer[outer_count] = r;
+      inner_count += static_cast<std::size_t>(within & low);
+      outer_count += static_cast<std::size_t>(within & !low);
+    }
+  }
+};
+
 // One tile, 4 lanes (AVX2 or baseline): the 4 i particles (xi, yi) against cluster J, i
 // broadcast row by row (a = 0..3), the j particles in the lanes. The order of every sum is
 // fixed so that the 8-lane form below (two rows per evaluation) does the same additions:
 //   i forces: fix[a] += g_a (per i, over the j lanes, across the tiles of the i cluster);
 //   j forces: (0 + g_0 + g_2) + (0 + g_1 + g_3), subtracted from f's line of J;
-//   energy:   even rows into energy[0], odd rows into energy[1] (lane sums).
+//   energy:   r^2 of the pairs within the cut-off kept in row order (TileEnergy).
 // `image`: the per-pair minimum image; `diagonal`: J is the i cluster, only the pairs
 // j > i count (the others' r^2 replaced by 4 cut-off^2, where the law is exactly 0).
 template <bool image, bool diagonal, bool with_energy, class Law>
 [[gnu::always_inline]] inline void cluster_tile4(const Law& pair, const double* xc, std::int32_t cluster_j,
                                                  const double (&xi)[4], const double (&yi)[4], Double4 (&fix)[4],
                                                  Double4 (&fiy)[4], double* f, double box_length, double far2,
-                                                 Double4 (&energy)[2]) {
+                                                 TileEnergy& energy) {
   const double* pj = xc + 8 * static_cast<std::size_t>(cluster_j);
   const Double4 xj = load4<Double4>(pj), yj = load4<Double4>(pj + 4);
   const Double4 zero = {0.0, 0.0, 0.0, 0.0};
@@ -178,7 +214,7 @@ template <bool image, bool diagonal, bool with_energy, class Law>
     fiy[a] += gy;
     fjx[a & 1] += gx;
     fjy[a & 1] += gy;
-    if constexpr (with_energy) energy[a & 1] += pair.energy(r2);
+    if constexpr (with_energy) energy.keep(r2);
   }
   double* fj = f + 8 * static_cast<std::size_t>(cluster_j);
   store4(fj, load4<Double4>(fj) - (fjx[0] + fjx[1]));
@@ -189,7 +225,7 @@ template <bool image, bool diagonal, bool with_energy, class Law>
 // next, lanes 0-3 the first row's j lanes, 4-7 the second's: every lane does the 4-lane
 // form's operations on the same numbers and the sums above in the same order (fix2[p]
 // holds fix[2p] | fix[2p + 1]; the j sums' halves are the 4-lane form's two partial sums;
-// the energies are evaluated on the two halves with the 4-lane law), so the same bits.
+// the energy's r^2 are kept in the same order), so the same bits.
 template <class V4>
 [[gnu::always_inline]] inline Double8 join(V4 low, V4 high) noexcept {
   return Double8{low[0], low[1], low[2], low[3], high[0], high[1], high[2], high[3]};
@@ -207,7 +243,7 @@ template <bool image, bool diagonal, bool with_energy, class Law>
 [[gnu::always_inline]] inline void cluster_tile8(const Law& pair, const double* xc, std::int32_t cluster_j,
                                                  const Double8 (&xi)[2], const Double8 (&yi)[2], Double8 (&fix)[2],
                                                  Double8 (&fiy)[2], double* f, double box_length, double far2,
-                                                 Double4 (&energy)[2]) {
+                                                 TileEnergy& energy) {
   const double* pj = xc + 8 * static_cast<std::size_t>(cluster_j);
   const Double4 xj4 = load4<Double4>(pj), yj4 = load4<Double4>(pj + 4);
   const Double8 xj = join(xj4, xj4), yj = join(yj4, yj4);
@@ -233,24 +269,22 @@ template <bool image, bool diagonal, bool with_energy, class Law>
     fiy[p] += gy;
     fjx += gx;
     fjy += gy;
-    if constexpr (with_energy) {
-      energy[0] += pair.energy(low_half(r2));
-      energy[1] += pair.energy(high_half(r2));
-    }
+    if constexpr (with_energy) energy.keep(r2);
   }
   double* fj = f + 8 * static_cast<std::size_t>(cluster_j);
   store4(fj, load4<Double4>(fj) - (low_half(fjx) + high_half(fjx)));
   store4(fj + 4, load4<Double4>(fj + 4) - (low_half(fjy) + high_half(fjy)));
 }
 
-// The tiles of i clusters [first, last) into buffer f; with_energy: the pair energies of
-// the tiles into *energy_sum (the two lane sums added, then (0 + 1) + (2 + 3)).
+// The tiles of i clusters [first, last) into buffer f; with_energy: the r^2 of the pairs
+// within the cut-off into *energy_out's buffers (its counts updated).
 template <int lanes, class Law, bool with_energy>
 [[gnu::always_inline]] inline void cluster_rows(const ClusterPairList& cl, std::size_t first, std::size_t last,
-                                                double box_length, const Law& pair, double* f, double* energy_sum) {
+                                                double box_length, const Law& pair, double* f,
+                                                TileEnergy* energy_out) {
   const double* xc = cl.positions();
   const double far2 = 4.0 * pair.cutoff2();
-  Double4 energy[2] = {};
+  TileEnergy energy = energy_out ? *energy_out : TileEnergy{nullptr, nullptr};
   for (std::size_t q = first; q < last; ++q) {
     const std::int32_t ci = cl.cluster(q);
     const double* pi = xc + 8 * static_cast<std::size_t>(ci);
@@ -300,10 +334,7 @@ template <int lanes, class Law, bool with_energy>
       fi[4 + a] += (sum_y[a][0] + sum_y[a][1]) + (sum_y[a][2] + sum_y[a][3]);
     }
   }
-  if constexpr (with_energy) {
-    const Double4 e = energy[0] + energy[1];
-    *energy_sum = (e[0] + e[1]) + (e[2] + e[3]);
-  }
+  if constexpr (with_energy) *energy_out = energy;
 }
 
 // Which build of the kernel runs: the best the CPU has, or the one named by the
@@ -314,8 +345,8 @@ ClusterIsa cluster_isa();
 
 template <class Law, bool with_energy>
 void cluster_rows_baseline(const ClusterPairList& cl, std::size_t first, std::size_t last, double box_length,
-                           const Law& pair, double* f, double* energy_sum) {
-  cluster_rows<4, Law, with_energy>(cl, first, last, box_length, pair, f, energy_sum);
+                           const Law& pair, double* f, TileEnergy* energy_out) {
+  cluster_rows<4, Law, with_energy>(cl, first, last, box_length, pair, f, energy_out);
 }
 #if defined(__x86_64__) || defined(__i386__)
 // The same compiled for AVX2 and for AVX-512 (8 lanes), chosen at run time. Neither
@@ -323,26 +354,26 @@ void cluster_rows_baseline(const ClusterPairList& cl, std::size_t first, std::si
 template <class Law, bool with_energy>
 __attribute__((target("avx2"))) void cluster_rows_avx2(const ClusterPairList& cl, std::size_t first,
                                                        std::size_t last, double box_length, const Law& pair,
-                                                       double* f, double* energy_sum) {
-  cluster_rows<4, Law, with_energy>(cl, first, last, box_length, pair, f, energy_sum);
+                                                       double* f, TileEnergy* energy_out) {
+  cluster_rows<4, Law, with_energy>(cl, first, last, box_length, pair, f, energy_out);
 }
 template <class Law, bool with_energy>
 __attribute__((target("avx512f"), optimize("fp-contract=off"))) void cluster_rows_avx512(const ClusterPairList& cl, std::size_t first,
                                                             std::size_t last, double box_length, const Law& pair,
-                                                            double* f, double* energy_sum) {
-  cluster_rows<8, Law, with_energy>(cl, first, last, box_length, pair, f, energy_sum);
+                                                            double* f, TileEnergy* energy_out) {
+  cluster_rows<8, Law, with_energy>(cl, first, last, box_length, pair, f, energy_out);
 }
 #endif
 
 template <class Law, bool with_energy>
 void cluster_rows_dispatch(const ClusterPairList& cl, std::size_t first, std::size_t last, double box_length,
-                           const Law& pair, double* f, double* energy_sum) {
+                           const Law& pair, double* f, TileEnergy* energy_out) {
 #if defined(__x86_64__) || defined(__i386__)
   static const ClusterIsa isa = cluster_isa();
-  if (isa == ClusterIsa::avx512) return cluster_rows_avx512<Law, with_energy>(cl, first, last, box_length, pair, f, energy_sum);
-  if (isa == ClusterIsa::avx2) return cluster_rows_avx2<Law, with_energy>(cl, first, last, box_length, pair, f, energy_sum);
+  if (isa == ClusterIsa::avx512) return cluster_rows_avx512<Law, with_energy>(cl, first, last, box_length, pair, f, energy_out);
+  if (isa == ClusterIsa::avx2) return cluster_rows_avx2<Law, with_energy>(cl, first, last, box_length, pair, f, energy_out);
 #endif
-  cluster_rows_baseline<Law, with_energy>(cl, first, last, box_length, pair, f, energy_sum);
+  cluster_rows_baseline<Law, with_energy>(cl, first, last, box_length, pair, f, energy_out);
 }
 }  // namespace detail
 
@@ -358,11 +389,19 @@ void compute_cluster_forces_team(const ClusterPairList& cl, const ChannelBox& bo
     double* f = acc.f(t);
     std::fill(f + 8 * lo, f + 8 * hi, 0.0);
     const auto [first, last] = cl.chunk(t);
-    double* e = energy ? energy + t : nullptr;
-    if (e) {
-      detail::cluster_rows_dispatch<Law, true>(cl, first, last, box.length, law, f, e);
+    if (energy) {
+      // Room for every pair of the chunk's tiles (16 per tile) and a tile's writes past the counts.
+      const std::size_t pairs = 16 * (cl.first_tile(last) - cl.first_tile(first) + (last - first)) + 16;
+      detail::TileEnergy e{acc.inner_r2(t, pairs), acc.outer_r2(t, pairs), 0, 0, law.cutoff2(), 0.0};
+      if constexpr (TwoBranchEnergy<Law>) {
+        e.branch2 = law.energy_branch2();
+      } else {
+        e.branch2 = 2.0 * law.cutoff2();  // one buffer: every pair within the cut-off is "inner"
+      }
+      detail::cluster_rows_dispatch<Law, true>(cl, first, last, box.length, law, f, &e);
+      energy[t] = pair_energy_sum(law, e.inner, e.inner_count, e.outer, e.outer_count);
     } else {
-      detail::cluster_rows_dispatch<Law, false>(cl, first, last, box.length, law, f, e);
+      detail::cluster_rows_dispatch<Law, false>(cl, first, last, box.length, law, f, nullptr);
     }
   });
 }
