@@ -357,8 +357,15 @@ __attribute__((target("avx2"))) void cluster_rows_avx2(const ClusterPairList& cl
                                                        double* f, TileEnergy* energy_out) {
   cluster_rows<4, Law, with_energy>(cl, first, last, box_length, pair, f, energy_out);
 }
+// GCC contracts inside a target("avx512f") function unless told not to; clang has no optimize
+// attribute and is kept from contracting by -ffp-contract=off for the whole project (CMakeLists.txt).
+#if defined(__clang__)
+#define SUSPENSION_AVX512_NO_CONTRACT __attribute__((target("avx512f")))
+#else
+#define SUSPENSION_AVX512_NO_CONTRACT __attribute__((target("avx512f"), optimize("fp-contract=off")))
+#endif
 template <class Law, bool with_energy>
-__attribute__((target("avx512f"), optimize("fp-contract=off"))) void cluster_rows_avx512(const ClusterPairList& cl, std::size_t first,
+SUSPENSION_AVX512_NO_CONTRACT void cluster_rows_avx512(const ClusterPairList& cl, std::size_t first,
                                                             std::size_t last, double box_length, const Law& pair,
                                                             double* f, TileEnergy* energy_out) {
   cluster_rows<8, Law, with_energy>(cl, first, last, box_length, pair, f, energy_out);
